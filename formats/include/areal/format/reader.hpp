@@ -1,0 +1,47 @@
+// Validating reader for packed textures (formats/SPEC.md section 5).
+//
+// Dependency-free and allocation-free apart from the error message: the runtime uses it to
+// view a mapped file in place. Every check of SPEC.md runs before read_texture() returns
+// true; after that the view's pointers may be dereferenced without further bounds checks
+// (the raster table's *values* are still untrusted, see SPEC.md 3.3).
+#pragma once
+
+#include <areal/format/layout.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace areal::format {
+
+/// Pointers into a validated packed texture. Valid while the underlying bytes are.
+struct TextureView {
+    const FileHeader* header = nullptr;
+    const InfoRecord* info = nullptr;
+    std::string_view source_name;
+    std::string_view generator;
+    const Node* nodes = nullptr;
+    std::uint32_t node_count = 0;
+    std::uint32_t max_node_level = 0;  ///< deepest level of any node
+    std::uint32_t leaf_count = 0;
+    const RasterSatRecord* raster = nullptr;  ///< null when no node has a raster payload
+    const std::int64_t* raster_table = nullptr;
+};
+
+struct ReadOptions {
+    bool verify_checksums = true;
+};
+
+/// Validates `size` bytes at `data` (which must be 8-byte aligned) as a packed texture.
+/// On success fills *out and returns true. On failure returns false and sets *error to one
+/// line naming what was wrong and where, e.g. "TREE section (offset 192): node 5:
+/// first_child 3 is not after the node". Never reads outside [data, data + size).
+bool read_texture(const void* data, std::size_t size, const ReadOptions& options,
+                  TextureView* out, std::string* error);
+
+/// True when the major version in a header is one this reader understands, so callers can
+/// tell "unsupported" from "corrupt". Only meaningful when size >= sizeof(FileHeader).
+bool is_unsupported_version(const void* data, std::size_t size);
+
+}  // namespace areal::format

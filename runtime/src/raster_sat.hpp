@@ -1,0 +1,53 @@
+// The raster payload: exact integrals from the RSAT summed-area table (formats/SPEC.md 3.3).
+#pragma once
+
+#include <areal/areal.hpp>
+#include <areal/format/layout.hpp>
+
+#include <cstdint>
+
+namespace areal::detail {
+
+/// A rectangle inside the unit texture, lo <= hi, all in [0,1].
+struct UnitRect {
+    double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+};
+
+/// A non-owning view of an RSAT section. Values of the table are untrusted: every integer
+/// difference wraps (no UB), every index is in range.
+class RasterSat {
+  public:
+    RasterSat() = default;
+    RasterSat(const format::RasterSatRecord* record, const std::int64_t* table);
+
+    bool valid() const { return m_table != nullptr; }
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    int channels() const { return m_channels; }
+
+    /// Exact integral (weighted colour, eq. 3) over r, in unit-texture area units.
+    /// Splits r per axis into a partial first texel, whole texels and a partial last texel;
+    /// the nine blocks are exact integer sums weighted by their (positive) fractional extents,
+    /// so nothing cancels: a rectangle of 1e-9 texel is as exact as a whole tile.
+    Rgba integrate(const UnitRect& r) const;
+
+    /// Colour of texel (i, j) (column i, row j from the top), clamped into range.
+    Rgba texel(int i, int j) const;
+
+    /// Exact sum of the whole texels [i0,i1) x [j0,j1), in fixed point, channel c.
+    /// 0 <= i0 <= i1 <= width, 0 <= j0 <= j1 <= height.
+    std::int64_t block_sum(int i0, int j0, int i1, int j1, int c) const;
+
+    /// 2^-fraction_bits: the value of one stored unit.
+    double unit() const { return m_unit; }
+
+    /// Expands stored channels (Y, YA, RGB, RGBA) into RGBA; missing alpha is `alpha_one`.
+    Rgba expand(const double* values, double alpha_one) const;
+
+  private:
+    const std::int64_t* m_table = nullptr;
+    int m_width = 0, m_height = 0, m_channels = 0;
+    double m_unit = 0;
+};
+
+}  // namespace areal::detail

@@ -1,0 +1,8 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(format)
+add_subdirectory(runtime)
+if(AREAL_BUILD_TOOLS)
+  add_subdirectory(packer)
+endif()
+add_subdirectory(build)

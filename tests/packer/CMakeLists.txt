@@ -1,0 +1,1 @@
+# tests/packer: being written
