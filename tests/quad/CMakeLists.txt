@@ -1,0 +1,1 @@
+# tests/quad: being written
