@@ -15,6 +15,7 @@ option(AREAL_BUILD_TESTS "Build the test suite" ON)
 option(AREAL_BUILD_BENCH "Build the benchmarks" ON)
 option(AREAL_WERROR "Treat warnings in project code as errors" OFF)
 option(AREAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AREAL_SHARED "Build libareal as a shared library (OFF: a static archive)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AREALWarnings)
@@ -25,7 +26,12 @@ if(AREAL_SANITIZE)
 endif()
 
 add_subdirectory(formats)
-add_subdirectory(runtime)
+# Only the runtime follows AREAL_SHARED: internal libraries (format writer, packer, test
+# support) keep the types their own CMakeLists give them.
+block(SCOPE_FOR VARIABLES)
+  set(BUILD_SHARED_LIBS ${AREAL_SHARED})
+  add_subdirectory(runtime)
+endblock()
 
 if(AREAL_BUILD_TOOLS)
   include(AREALDependencies)

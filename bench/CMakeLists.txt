@@ -1,1 +1,15 @@
-# bench: being written
+# bench: programs that measure and print tables; never part of the test run (CTest does not
+# know them). Build with -DCMAKE_BUILD_TYPE=Release for numbers worth reporting.
+#
+#   areal_quad_bench  speed against error of the quad integral (issue 3), side by side with
+#                     N x N supersampling and OpenImageIO's TextureSystem.
+#
+# The bench may link OpenImageIO (for the TextureSystem it compares against); the runtime
+# library it measures does not.
+
+add_executable(areal_quad_bench quad_bench.cpp)
+# The test fixture packs an in-memory image straight through the format writer, so the
+# texture the bench measures is exact and independent of the packer and of image I/O.
+target_include_directories(areal_quad_bench SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(areal_quad_bench PRIVATE
+  areal::areal areal::format_writer OpenImageIO::OpenImageIO areal_warnings)

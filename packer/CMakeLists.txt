@@ -1,1 +1,22 @@
-# packer: being written
+# packer: the packing library (areal_packer: pack + info, no runtime dependency), the render
+# path (areal_packer_render: links the runtime) and the areal-pack CLI on top of both.
+add_library(areal_packer STATIC
+  src/colour.cpp
+  src/pack.cpp
+  src/inspect.cpp)
+target_include_directories(areal_packer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(areal_packer PRIVATE AREAL_PACKER_VERSION="${PROJECT_VERSION}")
+target_link_libraries(areal_packer
+  PUBLIC areal_format_writer
+  PRIVATE OpenImageIO::OpenImageIO TBB::tbb areal_warnings)
+add_library(areal::packer ALIAS areal_packer)
+
+add_library(areal_packer_render STATIC src/render.cpp)
+target_link_libraries(areal_packer_render
+  PUBLIC areal_packer areal::areal
+  PRIVATE OpenImageIO::OpenImageIO TBB::tbb areal_warnings)
+
+add_executable(areal-pack src/main.cpp)
+target_link_libraries(areal-pack PRIVATE areal_packer areal_packer_render CLI11::CLI11
+  areal_warnings)
+install(TARGETS areal-pack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

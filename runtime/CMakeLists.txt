@@ -24,7 +24,8 @@ set_target_properties(areal PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(areal PRIVATE areal_warnings)
+# BUILD_INTERFACE: the warning flags are for building libareal, not part of its export.
+target_link_libraries(areal PRIVATE $<BUILD_INTERFACE:areal_warnings>)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -1,1 +1,201 @@
-// placeholder: being written
+// Format writer: header, section table, 64-byte alignment, CRCs; atomic file output.
+#include <areal/format/writer.hpp>
+
+#include <areal/format/crc32.hpp>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace areal::format {
+namespace {
+
+constexpr std::uint64_t align_up(std::uint64_t x) {
+    return (x + SECTION_ALIGNMENT - 1) / SECTION_ALIGNMENT * SECTION_ALIGNMENT;
+}
+
+void check_sections(const std::vector<SectionSpan>& sections) {
+    if (sections.empty() || sections.size() > MAX_SECTIONS)
+        throw std::invalid_argument("format writer: " + std::to_string(sections.size()) +
+                                    " sections (must be 1.." + std::to_string(MAX_SECTIONS) + ")");
+    for (const SectionSpan& s : sections)
+        if (s.data == nullptr && s.size != 0)
+            throw std::invalid_argument("format writer: section with null data and size " +
+                                        std::to_string(s.size));
+}
+
+/// Header and table for the given sections (CRCs included), plus each section's offset.
+struct Layout {
+    FileHeader header{};
+    std::vector<SectionEntry> table;
+    std::uint64_t file_size = 0;
+};
+
+Layout make_layout(const std::vector<SectionSpan>& sections, bool with_crcs) {
+    check_sections(sections);
+    Layout l;
+    const auto n = std::uint32_t(sections.size());
+    std::uint64_t at = align_up(sizeof(FileHeader) + std::uint64_t(n) * sizeof(SectionEntry));
+    l.table.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        SectionEntry& e = l.table[i];
+        std::memset(&e, 0, sizeof e);
+        e.tag = sections[i].tag;
+        e.offset = at;
+        e.size = sections[i].size;
+        e.crc32 = with_crcs ? crc32(sections[i].data, sections[i].size) : 0;
+        l.file_size = at + e.size;
+        at = align_up(l.file_size);
+    }
+    FileHeader& h = l.header;
+    std::memset(&h, 0, sizeof h);
+    std::memcpy(h.magic, MAGIC, sizeof MAGIC);
+    h.version_major = VERSION_MAJOR;
+    h.version_minor = VERSION_MINOR;
+    h.header_size = sizeof(FileHeader);
+    h.file_size = l.file_size;
+    h.flags = 0;
+    h.section_count = n;
+    h.section_table_offset = sizeof(FileHeader);
+    h.section_entry_size = sizeof(SectionEntry);
+    h.header_crc32 = header_crc32(&h, l.table.data(), l.table.size() * sizeof(SectionEntry));
+    return l;
+}
+
+std::string errno_text(int err) { return std::strerror(err); }
+
+/// Writes all of [data, data + size) to fd, retrying short writes.
+bool write_all(int fd, const void* data, std::size_t size) {
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    while (size > 0) {
+        // Bounded chunks: some kernels cap one write() near 2 GiB.
+        const std::size_t chunk = size < (std::size_t(1) << 30) ? size : (std::size_t(1) << 30);
+        const ssize_t w = ::write(fd, p, chunk);
+        if (w < 0) {
+            if (errno == EINTR) continue;
+            return false;
+        }
+        p += w;
+        size -= std::size_t(w);
+    }
+    return true;
+}
+
+void set_error(std::string* error, std::string message) {
+    if (error) *error = std::move(message);
+}
+
+}  // namespace
+
+std::uint64_t assembled_size(const std::vector<SectionSpan>& sections) {
+    return make_layout(sections, false).file_size;
+}
+
+std::vector<std::uint8_t> assemble_file(const std::vector<SectionSpan>& sections) {
+    const Layout l = make_layout(sections, true);
+    std::vector<std::uint8_t> out(l.file_size, 0);
+    std::memcpy(out.data(), &l.header, sizeof l.header);
+    std::memcpy(out.data() + sizeof l.header, l.table.data(), l.table.size() * sizeof(SectionEntry));
+    for (std::size_t i = 0; i < sections.size(); ++i)
+        if (sections[i].size) std::memcpy(out.data() + l.table[i].offset, sections[i].data, sections[i].size);
+    return out;
+}
+
+void refresh_checksums(std::vector<std::uint8_t>& bytes) {
+    if (bytes.size() < sizeof(FileHeader)) return;
+    FileHeader h;
+    std::memcpy(&h, bytes.data(), sizeof h);
+    const std::uint64_t table_at = h.section_table_offset;
+    const std::uint64_t n = h.section_count;
+    if (n > MAX_SECTIONS || table_at > bytes.size() ||
+        n * sizeof(SectionEntry) > bytes.size() - table_at)
+        return;
+    for (std::uint64_t i = 0; i < n; ++i) {
+        std::uint8_t* ep = bytes.data() + table_at + i * sizeof(SectionEntry);
+        SectionEntry e;
+        std::memcpy(&e, ep, sizeof e);
+        if (e.offset <= bytes.size() && e.size <= bytes.size() - e.offset) {
+            e.crc32 = crc32(bytes.data() + e.offset, std::size_t(e.size));
+            std::memcpy(ep, &e, sizeof e);
+        }
+    }
+    h.header_crc32 = header_crc32(bytes.data(), bytes.data() + table_at,
+                                  std::size_t(n * sizeof(SectionEntry)));
+    std::memcpy(bytes.data() + offsetof(FileHeader, header_crc32), &h.header_crc32, 4);
+}
+
+bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& sections,
+                       std::string* error) {
+    Layout l;
+    try {
+        l = make_layout(sections, true);
+    } catch (const std::exception& e) {
+        set_error(error, e.what());
+        return false;
+    }
+
+    // The temporary file lives beside the output so the final rename stays within one file
+    // system (rename is atomic only there). O_EXCL: never reuse someone else's file.
+    static std::atomic<unsigned> counter{0};
+    std::string tmp;
+    int fd = -1;
+    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+        tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+        fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd < 0 && errno != EEXIST) break;
+    }
+    if (fd < 0) {
+        set_error(error, "cannot create temporary file '" + tmp + "': " + errno_text(errno));
+        return false;
+    }
+    auto fail = [&](const std::string& what) {
+        const int err = errno;
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        set_error(error, what + " '" + tmp + "': " + errno_text(err));
+        return false;
+    };
+
+    static const std::uint8_t ZEROS[SECTION_ALIGNMENT] = {};
+    std::uint64_t at = 0;
+    if (!write_all(fd, &l.header, sizeof l.header) ||
+        !write_all(fd, l.table.data(), l.table.size() * sizeof(SectionEntry)))
+        return fail("cannot write");
+    at = sizeof l.header + l.table.size() * sizeof(SectionEntry);
+    for (std::size_t i = 0; i < sections.size(); ++i) {
+        if (!write_all(fd, ZEROS, std::size_t(l.table[i].offset - at))) return fail("cannot write");
+        if (!write_all(fd, sections[i].data, sections[i].size)) return fail("cannot write");
+        at = l.table[i].offset + sections[i].size;
+    }
+    if (::fsync(fd) != 0) return fail("cannot flush");
+    if (::close(fd) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        set_error(error, "cannot close '" + tmp + "': " + errno_text(err));
+        return false;
+    }
+    if (::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        set_error(error, "cannot rename '" + tmp + "' to '" + path + "': " + errno_text(err));
+        return false;
+    }
+    // Make the rename itself durable (best effort: some file systems refuse to fsync a
+    // directory, and the file is complete either way).
+    const std::size_t slash = path.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+    const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dfd >= 0) {
+        ::fsync(dfd);
+        ::close(dfd);
+    }
+    return true;
+}
+
+}  // namespace areal::format

@@ -25,7 +25,8 @@ struct AxisPieces {
 /// Decomposes [a, b] (finite, a <= b) under `wrap`. `edge_width` is the width of the
 /// content's edge band (one texel) used by Wrap::clamp. The integer parts of a and b are
 /// split off exactly (x - floor(x) is exact in binary floating point), so 1e7 + f and f give
-/// the same pieces.
+/// the same pieces. A zero-length interval (a == b) gives no pieces; empty pieces are never
+/// returned, so every piece has hi > lo and weight > 0.
 AxisPieces wrap_axis(double a, double b, Wrap wrap, double edge_width);
 
 }  // namespace areal::detail

@@ -9,4 +9,9 @@ namespace areal::format {
 /// CRC-32 of `size` bytes, continuing from `crc` (pass the previous result to chain; 0 starts).
 std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0) noexcept;
 
+/// The header_crc32 of SPEC.md 2.1: CRC-32 of the 64-byte header `header` with its
+/// header_crc32 field (bytes 44..47) taken as zero, followed by `table_size` bytes of section
+/// table at `table`.
+std::uint32_t header_crc32(const void* header, const void* table, std::size_t table_size) noexcept;
+
 }  // namespace areal::format

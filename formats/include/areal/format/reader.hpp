@@ -40,8 +40,9 @@ struct ReadOptions {
 bool read_texture(const void* data, std::size_t size, const ReadOptions& options,
                   TextureView* out, std::string* error);
 
-/// True when the major version in a header is one this reader understands, so callers can
-/// tell "unsupported" from "corrupt". Only meaningful when size >= sizeof(FileHeader).
+/// True when `data` starts with the format's magic but carries a major version this reader
+/// does not understand, so callers can tell "unsupported" (Status::unsupported) from
+/// "corrupt" after read_texture() fails. False for anything shorter than the header.
 bool is_unsupported_version(const void* data, std::size_t size);
 
 }  // namespace areal::format

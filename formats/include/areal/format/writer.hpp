@@ -19,8 +19,20 @@ struct SectionSpan {
     std::size_t size = 0;
 };
 
-/// Serialises the whole file into memory, sections in the order given, each 64-aligned.
+/// Serialises the whole file into memory, sections in the order given, each 64-aligned
+/// (zero padding; the file ends at the last section's last byte). Throws
+/// std::invalid_argument for 0 or more than MAX_SECTIONS sections or a null span with a
+/// non-zero size (a programming error, not bad input).
 std::vector<std::uint8_t> assemble_file(const std::vector<SectionSpan>& sections);
+
+/// The file size assemble_file would produce for sections of these sizes.
+std::uint64_t assembled_size(const std::vector<SectionSpan>& sections);
+
+/// Recomputes, in place, the CRC of every section whose table entry lies inside `bytes` and
+/// whose extent does too, then the header CRC. For tests that build deliberately malformed
+/// files (a bad tree, overlapping sections) whose structural errors the CRC check must not
+/// hide. Does nothing if `bytes` is shorter than the header or the table.
+void refresh_checksums(std::vector<std::uint8_t>& bytes);
 
 /// Writes the same bytes assemble_file would, streaming, to a temporary file beside `path`,
 /// flushes it and renames it over `path`. On any failure removes the temporary file, leaves

@@ -1,0 +1,1060 @@
+// areal_quad_bench: speed against error of the quad integral (issue 3, "Evidence: speed
+// against error, measured side by side").
+//
+// A fixed, deterministic set of realistic pixel footprints (every parameter below is a
+// constant in this file, so the committed code is the committed footprint set):
+//   - plane:  a pinhole camera over an infinite textured plane running to the horizon
+//             (magnification near the camera, extreme minification and anisotropy near the
+//             horizon);
+//   - sphere: a unit sphere with the spherical (longitude/latitude) mapping.
+// Rays go through the (m+1)(n+1) pixel corners (the article's Fig. 1); a pixel whose four
+// corner rays hit the surface gives the quad a-b-c-d of its corner hits in texture-plane
+// coordinates. Textures are 1024^2: a checkerboard, a zone plate and value noise, made in
+// memory, packed exactly by the test fixture (no packer, no image I/O) and also written as a
+// linear float EXR and turned into a tiled MIP-mapped texture by OpenImageIO's make_texture.
+//
+// For every scene x texture, against the reference Texture::integrate_quad_exact:
+//   - areal integrate_quad at delta in {0.5, 0.2, 0.1, 0.05, 0.02, 0.01}, and exact mode;
+//   - N x N supersampling, N in {1, 2, 4, 8, 16}: point samples of the in-memory image at
+//     the centres of an N x N grid in the quad's bilinear parameterisation;
+//   - OpenImageIO TextureSystem: trilinear, anisotropic 4, 16, 32, fed the quad's centre and
+//     derivatives.
+// Each quad is timed on its own with steady_clock (one thread, scanline order, after one
+// untimed warm-up pass over the same quads); the timer's own cost, measured at start-up, is
+// subtracted. Output: a table on stdout, and quad_table.md and quad_results.csv in --out-dir.
+//
+// Usage: areal_quad_bench [--out-dir DIR] [--data-dir DIR] [--width W --height H] [--quick]
+
+#include <algorithm>
+
+#include <areal/areal.hpp>
+
+#include "packed_texture_fixture.hpp"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+#include <OpenImageIO/texture.h>
+#include <OpenImageIO/ustring.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using Quad = std::array<areal::Vec2, 4>;
+
+constexpr int TEXTURE_SIDE = 1024;
+constexpr double PI = 3.14159265358979323846;
+const std::vector<double> DELTAS = {0.5, 0.2, 0.1, 0.05, 0.02, 0.01};
+const std::vector<int> SUPERSAMPLE_N = {1, 2, 4, 8, 16};
+const std::vector<int> OIIO_ANISO = {4, 16, 32};
+
+struct Rgb {
+    double r = 0, g = 0, b = 0;
+};
+
+// ------------------------------------------------------------------------------------------
+// Small vector algebra for the cameras.
+
+struct Vec3 {
+    double x = 0, y = 0, z = 0;
+};
+Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Vec3 operator*(Vec3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Vec3 cross(Vec3 a, Vec3 b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+Vec3 normalize(Vec3 a) { return a * (1.0 / std::sqrt(dot(a, a))); }
+
+/// A pinhole camera; corner_ray(i, j) is the ray through pixel corner (i, j), i in [0, W],
+/// j in [0, H], j = 0 at the top of the image.
+struct Camera {
+    Vec3 pos, right, up, forward;
+    double tan_half_v = 0, aspect = 1;
+    int width = 0, height = 0;
+
+    Vec3 corner_ray(int i, int j) const {
+        const double x = (2.0 * i / width - 1.0) * tan_half_v * aspect;
+        const double y = (1.0 - 2.0 * j / height) * tan_half_v;
+        return normalize(forward + right * x + up * y);
+    }
+};
+
+Camera look_along(Vec3 pos, Vec3 forward, double vfov_deg, int width, int height) {
+    Camera cam;
+    cam.pos = pos;
+    cam.forward = normalize(forward);
+    cam.right = normalize(cross(Vec3{0, 1, 0}, cam.forward));
+    cam.up = cross(cam.forward, cam.right);
+    cam.tan_half_v = std::tan(vfov_deg * PI / 360.0);
+    cam.aspect = double(width) / double(height);
+    cam.width = width;
+    cam.height = height;
+    return cam;
+}
+
+// ------------------------------------------------------------------------------------------
+// Scenes: the footprint sets.
+
+struct FootprintSummary {
+    double width_min = 0, width_median = 0, width_max = 0;  ///< sqrt(area), texels
+    double aniso_median = 0, aniso_p99 = 0, aniso_max = 0;  ///< singular-value ratio
+    double magnified_fraction = 0;                          ///< width < 1 texel
+    double extent_max_tiles = 0;                            ///< largest bounding-box side
+};
+
+struct Scene {
+    std::string name;
+    std::string description;
+    std::vector<Quad> quads;
+    std::size_t pixels = 0;
+    std::size_t skipped_miss = 0;  ///< some corner ray missed the surface
+    std::size_t skipped_pole = 0;  ///< the pixel's corners wind around a pole (sphere)
+    FootprintSummary summary;
+};
+
+/// Corner hits of one camera over one surface, then the quads of the pixels whose four
+/// corners all hit.
+struct CornerGrid {
+    int width = 0, height = 0;
+    std::vector<char> hit;
+    std::vector<areal::Vec2> uv;
+    std::vector<double> phi;  ///< longitude of the hit (sphere only), for the pole test
+    std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width + 1) + std::size_t(i); }
+};
+
+/// Plane y = 0 under a camera 1 unit above it, pitched 20 degrees down and turned 30 degrees
+/// so texture axes and screen axes differ; the texture repeats every 32 world units, which
+/// makes the nearest footprints about 0.3 texel wide (magnification) while those in the rows
+/// just below the horizon span many tiles.
+Scene make_plane_scene(int width, int height) {
+    const double yaw = 30.0 * PI / 180.0, pitch = -20.0 * PI / 180.0;
+    const Vec3 forward{std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                       std::cos(pitch) * std::cos(yaw)};
+    const Camera cam = look_along({0.3, 1.0, 0.7}, forward, 60.0, width, height);
+    const double tiles_per_unit = 1.0 / 32.0;
+
+    CornerGrid g;
+    g.width = width;
+    g.height = height;
+    const std::size_t n = std::size_t(width + 1) * std::size_t(height + 1);
+    g.hit.assign(n, 0);
+    g.uv.resize(n);
+    for (int j = 0; j <= height; ++j)
+        for (int i = 0; i <= width; ++i) {
+            const Vec3 d = cam.corner_ray(i, j);
+            if (!(d.y < 0)) continue;  // parallel to or away from the plane: a miss
+            const double t = -cam.pos.y / d.y;
+            const Vec3 p = cam.pos + d * t;
+            g.hit[g.index(i, j)] = 1;
+            g.uv[g.index(i, j)] = {p.x * tiles_per_unit, p.z * tiles_per_unit};
+        }
+
+    Scene s;
+    s.name = "plane";
+    s.description = "pinhole camera " + std::to_string(width) + "x" + std::to_string(height) +
+                    ", vertical fov 60 deg, 1 unit above an infinite plane, pitch -20 deg, yaw "
+                    "30 deg; texture repeats every 32 units";
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            ++s.pixels;
+            const std::size_t c[4] = {g.index(i, j), g.index(i + 1, j), g.index(i + 1, j + 1),
+                                      g.index(i, j + 1)};
+            if (!(g.hit[c[0]] && g.hit[c[1]] && g.hit[c[2]] && g.hit[c[3]])) {
+                ++s.skipped_miss;
+                continue;
+            }
+            s.quads.push_back({g.uv[c[0]], g.uv[c[1]], g.uv[c[2]], g.uv[c[3]]});
+        }
+    return s;
+}
+
+/// Unit sphere seen from distance 3 at 35 degrees elevation (so the north pole is on the
+/// visible disc), spherical mapping u = 2 * longitude / 2pi, v = latitude-from-north / pi: the
+/// texture wraps twice around and once from pole to pole. Seam: each corner's u is taken as
+/// the representative (modulo the period 2) nearest the first corner's. Poles: a pixel whose
+/// corners wind around a pole has no quad (its true footprint is not a quadrilateral in
+/// (u, v)); it is skipped and counted. Pixels next to the pole are kept: they are the most
+/// anisotropic footprints of the set.
+Scene make_sphere_scene(int width, int height) {
+    const double el = 35.0 * PI / 180.0, az = 20.0 * PI / 180.0;
+    const Vec3 pos = Vec3{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)} * 3.0;
+    const Camera cam = look_along(pos, Vec3{} - pos, 45.0, width, height);
+    const double u_repeats = 2.0, v_repeats = 1.0;
+
+    CornerGrid g;
+    g.width = width;
+    g.height = height;
+    const std::size_t n = std::size_t(width + 1) * std::size_t(height + 1);
+    g.hit.assign(n, 0);
+    g.uv.resize(n);
+    g.phi.resize(n);
+    for (int j = 0; j <= height; ++j)
+        for (int i = 0; i <= width; ++i) {
+            const Vec3 d = cam.corner_ray(i, j);
+            // |pos + t d|^2 = 1 with |d| = 1: t^2 + 2 (pos.d) t + |pos|^2 - 1 = 0.
+            const double b = dot(cam.pos, d);
+            const double disc = b * b - (dot(cam.pos, cam.pos) - 1.0);
+            if (!(disc > 0)) continue;
+            const double t = -b - std::sqrt(disc);
+            if (!(t > 0)) continue;
+            const Vec3 p = cam.pos + d * t;
+            const double phi = std::atan2(p.z, p.x);
+            const double theta = std::acos(std::clamp(p.y, -1.0, 1.0));
+            g.hit[g.index(i, j)] = 1;
+            g.phi[g.index(i, j)] = phi;
+            g.uv[g.index(i, j)] = {phi / (2 * PI) * u_repeats, theta / PI * v_repeats};
+        }
+
+    auto wrapped = [](double x, double period) { return x - period * std::round(x / period); };
+    Scene s;
+    s.name = "sphere";
+    s.description = "pinhole camera " + std::to_string(width) + "x" + std::to_string(height) +
+                    ", vertical fov 45 deg, unit sphere at distance 3, elevation 35 deg; "
+                    "spherical mapping, texture twice around, once pole to pole";
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            const std::size_t c[4] = {g.index(i, j), g.index(i + 1, j), g.index(i + 1, j + 1),
+                                      g.index(i, j + 1)};
+            const bool any = g.hit[c[0]] || g.hit[c[1]] || g.hit[c[2]] || g.hit[c[3]];
+            if (!any) continue;  // background: not a pixel of the sphere
+            ++s.pixels;
+            if (!(g.hit[c[0]] && g.hit[c[1]] && g.hit[c[2]] && g.hit[c[3]])) {
+                ++s.skipped_miss;
+                continue;
+            }
+            // Winding of the corners' longitudes around the loop: +-2pi iff a pole is inside.
+            double winding = 0;
+            for (int k = 0; k < 4; ++k)
+                winding += wrapped(g.phi[c[(k + 1) % 4]] - g.phi[c[k]], 2 * PI);
+            if (std::fabs(winding) > PI) {
+                ++s.skipped_pole;
+                continue;
+            }
+            Quad q;
+            for (int k = 0; k < 4; ++k) {
+                q[std::size_t(k)] = g.uv[c[k]];
+                q[std::size_t(k)].x = g.uv[c[0]].x + wrapped(g.uv[c[k]].x - g.uv[c[0]].x, u_repeats);
+            }
+            s.quads.push_back(q);
+        }
+    return s;
+}
+
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    const std::size_t at = std::size_t(q * double(v.size() - 1));
+    return v[at];
+}
+
+FootprintSummary summarise_footprints(const std::vector<Quad>& quads) {
+    std::vector<double> widths, anisos;
+    widths.reserve(quads.size());
+    anisos.reserve(quads.size());
+    FootprintSummary s;
+    std::size_t magnified = 0;
+    const double T = TEXTURE_SIDE;
+    for (const Quad& q : quads) {
+        double area2 = 0;
+        double x0 = q[0].x, x1 = q[0].x, y0 = q[0].y, y1 = q[0].y;
+        for (std::size_t k = 0; k < 4; ++k) {
+            const areal::Vec2& p = q[k];
+            const areal::Vec2& r = q[(k + 1) % 4];
+            area2 += p.x * r.y - r.x * p.y;
+            x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+            y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+        }
+        const double w = std::sqrt(std::fabs(area2) / 2) * T;
+        widths.push_back(w);
+        if (w < 1) ++magnified;
+        s.extent_max_tiles = std::max({s.extent_max_tiles, x1 - x0, y1 - y0});
+        // Anisotropy: the ratio of the singular values of the Jacobian [dP/dx dP/dy], from
+        // averaged opposite edges; s1^2 + s2^2 = |J|_F^2 and s1 s2 = |det J|.
+        const double ax = ((q[1].x - q[0].x) + (q[2].x - q[3].x)) / 2;
+        const double ay = ((q[1].y - q[0].y) + (q[2].y - q[3].y)) / 2;
+        const double bx = ((q[3].x - q[0].x) + (q[2].x - q[1].x)) / 2;
+        const double by = ((q[3].y - q[0].y) + (q[2].y - q[1].y)) / 2;
+        const double f2 = ax * ax + ay * ay + bx * bx + by * by;
+        const double det = std::fabs(ax * by - ay * bx);
+        const double disc = std::sqrt(std::max(0.0, f2 * f2 - 4 * det * det));
+        const double s1 = std::sqrt((f2 + disc) / 2), s2 = std::sqrt(std::max(0.0, (f2 - disc) / 2));
+        anisos.push_back(s2 > 0 ? s1 / s2 : INFINITY);
+    }
+    s.width_min = quantile(widths, 0);
+    s.width_median = quantile(widths, 0.5);
+    s.width_max = quantile(widths, 1);
+    s.aniso_median = quantile(anisos, 0.5);
+    s.aniso_p99 = quantile(anisos, 0.99);
+    s.aniso_max = quantile(anisos, 1);
+    s.magnified_fraction = quads.empty() ? 0 : double(magnified) / double(quads.size());
+    return s;
+}
+
+// ------------------------------------------------------------------------------------------
+// Textures.
+
+struct BenchTexture {
+    std::string name;
+    std::string description;
+    areal::test::Image image;  ///< linear, alpha 1: the exact content of the packed texture
+    double value_range = 0;    ///< max over R, G, B of (max - min)
+    areal::test::PackedTexture packed;
+    std::string tx_path;  ///< the MIP-mapped texture for OpenImageIO
+};
+
+areal::test::Image make_checker() {
+    areal::test::Image img(TEXTURE_SIDE, TEXTURE_SIDE);
+    for (int j = 0; j < TEXTURE_SIDE; ++j)
+        for (int i = 0; i < TEXTURE_SIDE; ++i) {
+            const double v = ((i / 64 + j / 64) % 2) ? 1.0 : 0.0;
+            for (int c = 0; c < 3; ++c) img.at(i, j, c) = v;
+            img.at(i, j, 3) = 1;
+        }
+    return img;
+}
+
+/// 0.5 + 0.5 cos(pi r^2 / 1024), r in texels from the centre: the local frequency
+/// r / 1024 cycles per texel reaches Nyquist (0.5) at the edge's midpoints, r = 512.
+areal::test::Image make_zone_plate() {
+    areal::test::Image img(TEXTURE_SIDE, TEXTURE_SIDE);
+    const double half = TEXTURE_SIDE / 2.0;
+    for (int j = 0; j < TEXTURE_SIDE; ++j)
+        for (int i = 0; i < TEXTURE_SIDE; ++i) {
+            const double x = i + 0.5 - half, y = j + 0.5 - half;
+            const double v = 0.5 + 0.5 * std::cos(PI * (x * x + y * y) / TEXTURE_SIDE);
+            for (int c = 0; c < 3; ++c) img.at(i, j, c) = v;
+            img.at(i, j, 3) = 1;
+        }
+    return img;
+}
+
+/// Fractal value noise, periodic over the texture: octaves with lattice spacing 256 down to
+/// 2 texels, amplitude halving per octave, smoothstep interpolation, each channel its own
+/// mt19937 seed (1001, 1002, 1003); each channel normalised to [0, 1].
+areal::test::Image make_value_noise() {
+    areal::test::Image img(TEXTURE_SIDE, TEXTURE_SIDE);
+    for (int c = 0; c < 3; ++c) {
+        std::mt19937 rng(1001u + unsigned(c));
+        std::uniform_real_distribution<double> uni(0.0, 1.0);
+        std::vector<double> sum(std::size_t(TEXTURE_SIDE) * TEXTURE_SIDE, 0.0);
+        double amplitude = 1;
+        for (int spacing = 256; spacing >= 2; spacing /= 2, amplitude *= 0.5) {
+            const int cells = TEXTURE_SIDE / spacing;
+            std::vector<double> lattice(std::size_t(cells) * std::size_t(cells));
+            for (double& v : lattice) v = uni(rng);
+            auto at = [&](int x, int y) {
+                return lattice[std::size_t((y % cells + cells) % cells) * std::size_t(cells) +
+                               std::size_t((x % cells + cells) % cells)];
+            };
+            for (int j = 0; j < TEXTURE_SIDE; ++j)
+                for (int i = 0; i < TEXTURE_SIDE; ++i) {
+                    const double fx = (i + 0.5) / spacing, fy = (j + 0.5) / spacing;
+                    const int x = int(std::floor(fx)), y = int(std::floor(fy));
+                    double tx = fx - x, ty = fy - y;
+                    tx = tx * tx * (3 - 2 * tx);
+                    ty = ty * ty * (3 - 2 * ty);
+                    const double top = at(x, y) + (at(x + 1, y) - at(x, y)) * tx;
+                    const double bot = at(x, y + 1) + (at(x + 1, y + 1) - at(x, y + 1)) * tx;
+                    sum[std::size_t(j) * TEXTURE_SIDE + std::size_t(i)] += amplitude * (top + (bot - top) * ty);
+                }
+        }
+        const auto [lo, hi] = std::minmax_element(sum.begin(), sum.end());
+        const double lo_v = *lo, span = *hi - *lo;
+        for (int j = 0; j < TEXTURE_SIDE; ++j)
+            for (int i = 0; i < TEXTURE_SIDE; ++i)
+                img.at(i, j, c) = (sum[std::size_t(j) * TEXTURE_SIDE + std::size_t(i)] - lo_v) / span;
+    }
+    for (int j = 0; j < TEXTURE_SIDE; ++j)
+        for (int i = 0; i < TEXTURE_SIDE; ++i) img.at(i, j, 3) = 1;
+    return img;
+}
+
+double value_range(const areal::test::Image& img) {
+    double range = 0;
+    for (int c = 0; c < 3; ++c) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (int j = 0; j < img.height; ++j)
+            for (int i = 0; i < img.width; ++i) {
+                lo = std::min(lo, img.at(i, j, c));
+                hi = std::max(hi, img.at(i, j, c));
+            }
+        range = std::max(range, hi - lo);
+    }
+    return range;
+}
+
+/// Writes the image as a linear float RGB EXR and makes a tiled MIP-mapped texture of it
+/// (box-filtered levels, periodic wrap recorded in the file) with ImageBufAlgo::make_texture.
+bool make_oiio_texture(const areal::test::Image& img, const fs::path& dir, const std::string& name,
+                       std::string* tx_path) {
+    namespace OIIO = OIIO_NAMESPACE;
+    OIIO::ImageSpec spec(img.width, img.height, 3, OIIO::TypeDesc::FLOAT);
+    std::vector<float> pixels(std::size_t(img.width) * std::size_t(img.height) * 3);
+    for (int j = 0; j < img.height; ++j)
+        for (int i = 0; i < img.width; ++i)
+            for (int c = 0; c < 3; ++c)
+                pixels[(std::size_t(j) * std::size_t(img.width) + std::size_t(i)) * 3 + std::size_t(c)] =
+                    float(img.at(i, j, c));
+    OIIO::ImageBuf buf(spec, pixels.data());
+    const std::string exr = (dir / (name + ".exr")).string();
+    const std::string tx = (dir / (name + ".tx")).string();
+    if (!buf.write(exr)) {
+        std::cerr << "areal_quad_bench: cannot write " << exr << ": " << buf.geterror() << "\n";
+        return false;
+    }
+    OIIO::ImageSpec config;
+    config.attribute("maketx:filtername", "box");
+    config.attribute("wrapmodes", "periodic,periodic");
+    if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, exr, tx, config)) {
+        std::cerr << "areal_quad_bench: make_texture " << exr << " -> " << tx << ": "
+                  << OIIO::geterror() << "\n";
+        return false;
+    }
+    *tx_path = tx;
+    return true;
+}
+
+// ------------------------------------------------------------------------------------------
+// Timing and results.
+
+/// One method's row of a table.
+struct MethodResult {
+    std::string family;  ///< areal, exact, supersample, oiio
+    std::string label;
+    double param = 0;  ///< delta, N, or anisotropy (0: trilinear)
+    std::size_t count = 0, failures = 0;
+    double median_ns = 0, p99_ns = 0, mean_ns = 0;
+    double rmse = 0, max_abs = 0;
+    bool has_stats = false;  ///< areal rows: the QuadStats aggregates below are set
+    double mean_fragments = 0, mean_child_fragments = 0, mean_nodes = 0;
+    double mean_area_error = 0, max_area_error = 0;
+    std::uint64_t refinements = 0, refined_quads = 0, fallbacks = 0, capped = 0;
+    std::uint64_t degenerate = 0, self_intersecting = 0;
+};
+
+/// steady_clock's own cost: the median of back-to-back readings.
+double timer_overhead_ns() {
+    std::vector<double> d(200000);
+    for (double& x : d) {
+        const auto t0 = Clock::now();
+        std::atomic_signal_fence(std::memory_order_seq_cst);
+        const auto t1 = Clock::now();
+        x = double(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+    }
+    return quantile(d, 0.5);
+}
+
+/// Runs eval(i, out[i]) over all quads once untimed (warm-up: OIIO tile loads, caches), then
+/// once more timing each call on its own; fills the timing fields of r.
+template <class Eval>
+void time_method(std::size_t n, double overhead_ns, Eval&& eval, std::vector<Rgb>& out,
+                 MethodResult& r) {
+    out.assign(n, Rgb{});
+    for (std::size_t i = 0; i < n; ++i) eval(i, out[i]);
+    std::vector<double> ns(n);
+    double total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto t0 = Clock::now();
+        std::atomic_signal_fence(std::memory_order_seq_cst);
+        eval(i, out[i]);
+        std::atomic_signal_fence(std::memory_order_seq_cst);
+        const auto t1 = Clock::now();
+        const double t =
+            double(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+        ns[i] = std::max(0.0, t - overhead_ns);
+        total += ns[i];
+    }
+    r.count = n;
+    r.median_ns = quantile(ns, 0.5);
+    r.p99_ns = quantile(ns, 0.99);
+    r.mean_ns = n ? total / double(n) : 0;
+}
+
+void fill_errors(const std::vector<Rgb>& out, const std::vector<Rgb>& ref, MethodResult& r) {
+    double sq = 0, mx = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const double e[3] = {out[i].r - ref[i].r, out[i].g - ref[i].g, out[i].b - ref[i].b};
+        for (double x : e) {
+            sq += x * x;
+            mx = std::max(mx, std::fabs(x));
+        }
+    }
+    r.rmse = out.empty() ? 0 : std::sqrt(sq / (3.0 * double(out.size())));
+    r.max_abs = mx;
+}
+
+/// The image as the supersampler reads it: float RGB, 12 bytes a texel (what an efficient
+/// point sampler would store; float rounding, <= 6e-8, is far below every error measured).
+struct PointImage {
+    int width = 0, height = 0;
+    std::vector<float> rgb;
+};
+
+PointImage make_point_image(const areal::test::Image& img) {
+    PointImage p;
+    p.width = img.width;
+    p.height = img.height;
+    p.rgb.resize(std::size_t(img.width) * std::size_t(img.height) * 3);
+    for (int j = 0; j < img.height; ++j)
+        for (int i = 0; i < img.width; ++i)
+            for (int c = 0; c < 3; ++c)
+                p.rgb[(std::size_t(j) * std::size_t(img.width) + std::size_t(i)) * 3 + std::size_t(c)] =
+                    float(img.at(i, j, c));
+    return p;
+}
+
+/// Texel index of texture-plane coordinate x along an axis of n texels, periodic: the texel
+/// that contains the point (SPEC.md 1.1: texel i is [i/n, (i+1)/n)).
+inline std::size_t wrap_texel(double x, int n) {
+    const double t = x * n;
+    auto i = std::int64_t(t);
+    if (double(i) > t) --i;  // floor for negative t
+    // Power-of-two sides (all of this bench's) wrap with a mask, which two's complement makes
+    // right for negative i too; a division would cost more than the rest of the sample.
+    if ((n & (n - 1)) == 0) return std::size_t(i & std::int64_t(n - 1));
+    i %= n;
+    if (i < 0) i += n;
+    return std::size_t(i);
+}
+
+/// N x N supersampling: point samples at the centres of an N x N grid of the bilinear map
+/// P(s, t) = a + s (b - a) + t (d - a) + s t (a - b + c - d), equally weighted.
+inline void supersample(const PointImage& img, const Quad& q, int n, Rgb& out) {
+    const double e1x = q[1].x - q[0].x, e1y = q[1].y - q[0].y;
+    const double e2x = q[3].x - q[0].x, e2y = q[3].y - q[0].y;
+    const double e3x = q[0].x - q[1].x + q[2].x - q[3].x, e3y = q[0].y - q[1].y + q[2].y - q[3].y;
+    double acc[3] = {0, 0, 0};
+    const double inv = 1.0 / n;
+    const float* px = img.rgb.data();
+    for (int jt = 0; jt < n; ++jt) {
+        const double t = (jt + 0.5) * inv;
+        for (int is = 0; is < n; ++is) {
+            const double s = (is + 0.5) * inv;
+            const std::size_t i = wrap_texel(q[0].x + s * e1x + t * e2x + s * t * e3x, img.width);
+            const std::size_t j = wrap_texel(q[0].y + s * e1y + t * e2y + s * t * e3y, img.height);
+            const float* p = px + (j * std::size_t(img.width) + i) * 3;
+            acc[0] += p[0];
+            acc[1] += p[1];
+            acc[2] += p[2];
+        }
+    }
+    const double w = inv * inv;
+    out = {acc[0] * w, acc[1] * w, acc[2] * w};
+}
+
+/// OpenImageIO's lookup inputs for one quad, computed outside the timed call.
+struct OiioQuery {
+    float s, t, dsdx, dtdx, dsdy, dtdy;
+};
+
+OiioQuery oiio_query(const Quad& q) {
+    // Centre: the corners' mean, reduced to [0,1) in double (float cannot hold 1e4 + a
+    // fraction of a texel). Derivatives: averaged opposite edges, a = (i, j), b = (i+1, j),
+    // c = (i+1, j+1), d = (i, j+1), so d/dx is b - a and d/dy is d - a.
+    const double cx = (q[0].x + q[1].x + q[2].x + q[3].x) / 4;
+    const double cy = (q[0].y + q[1].y + q[2].y + q[3].y) / 4;
+    OiioQuery o;
+    o.s = float(cx - std::floor(cx));
+    o.t = float(cy - std::floor(cy));
+    o.dsdx = float(((q[1].x - q[0].x) + (q[2].x - q[3].x)) / 2);
+    o.dtdx = float(((q[1].y - q[0].y) + (q[2].y - q[3].y)) / 2);
+    o.dsdy = float(((q[3].x - q[0].x) + (q[2].x - q[1].x)) / 2);
+    o.dtdy = float(((q[3].y - q[0].y) + (q[2].y - q[1].y)) / 2);
+    return o;
+}
+
+struct Combo {
+    std::string scene, texture;
+    double range = 0;
+    std::vector<MethodResult> rows;
+};
+
+struct RunInfo {
+    std::string date, cpu, load_start, load_end;
+    double overhead_ns = 0;
+    double total_seconds = 0;
+    int width = 0, height = 0;
+};
+
+std::string read_first_line(const char* path) {
+    std::ifstream f(path);
+    std::string line;
+    std::getline(f, line);
+    return line;
+}
+
+std::string cpu_model() {
+    std::ifstream f("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(f, line))
+        if (line.rfind("model name", 0) == 0) {
+            const auto colon = line.find(':');
+            if (colon != std::string::npos) return line.substr(colon + 2);
+        }
+    return "unknown CPU";
+}
+
+std::string strf(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+std::string strf_err(double v) { return v == 0 ? "0" : strf("%.2e", v); }
+
+std::string table_header() {
+    return "| method | median ns | p99 ns | mean ns | RMSE | max abs | max abs / range | "
+           "frags/quad | child frags/quad | nodes/quad | refined quads | fallbacks | capped |\n"
+           "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+}
+
+std::string table_row(const MethodResult& r, double range) {
+    std::ostringstream o;
+    o << "| " << r.label << " | " << strf("%.0f", r.median_ns) << " | " << strf("%.0f", r.p99_ns)
+      << " | " << strf("%.0f", r.mean_ns) << " | " << strf_err(r.rmse) << " | " << strf_err(r.max_abs)
+      << " | " << strf("%.3f", r.max_abs / range) << " | ";
+    if (r.has_stats)
+        o << strf("%.1f", r.mean_fragments) << " | " << strf("%.1f", r.mean_child_fragments) << " | "
+          << strf("%.1f", r.mean_nodes) << " | " << r.refined_quads << " | " << r.fallbacks << " | "
+          << r.capped << " |";
+    else
+        o << "- | - | - | - | - | - |";
+    if (r.failures) o << " (" << r.failures << " failed)";
+    return o.str();
+}
+
+const MethodResult* find(const Combo& c, const std::string& family, double param) {
+    for (const MethodResult& r : c.rows)
+        if (r.family == family && r.param == param) return &r;
+    return nullptr;
+}
+
+/// The targets of issue 3, checked per scene x texture. Returns the Markdown section.
+std::string targets_section(const std::vector<Combo>& combos, bool* all_met) {
+    std::ostringstream o;
+    *all_met = true;
+    o << "## Targets (issue 3)\n\n";
+    o << "| scene x texture | Pareto vs SS N=4 | N=8 | N=16 | median at delta=0.05 <= 1 us | "
+         "max abs <= delta x range, all delta | exact median <= 5 us | SS max abs / range "
+         "(N=4, 8, 16) |\n|---|---|---|---|---|---|---|---|\n";
+    for (const Combo& c : combos) {
+        o << "| " << c.scene << " x " << c.texture << " | ";
+        for (int n : {4, 8, 16}) {
+            const MethodResult* ss = find(c, "supersample", n);
+            std::string which;
+            for (double d : DELTAS) {
+                const MethodResult* a = find(c, "areal", d);
+                if (a && ss && a->rmse < ss->rmse && a->median_ns < ss->median_ns)
+                    which += (which.empty() ? "" : ", ") + strf("%g", d);
+            }
+            if (which.empty()) *all_met = false;
+            o << (which.empty() ? std::string("**not met**") : "met (delta " + which + ")") << " | ";
+        }
+        const MethodResult* a05 = find(c, "areal", 0.05);
+        const bool fast = a05 && a05->median_ns <= 1000;
+        *all_met = *all_met && fast;
+        o << (fast ? "met" : "**not met**") << " (" << strf("%.0f", a05 ? a05->median_ns : 0)
+          << " ns) | ";
+        std::string bad;
+        for (double d : DELTAS) {
+            const MethodResult* a = find(c, "areal", d);
+            if (!a || a->max_abs > d * c.range)
+                bad += (bad.empty() ? "" : ", ") + strf("%g", d) + ": " +
+                       strf("%.3g", a ? a->max_abs / c.range : -1);
+        }
+        *all_met = *all_met && bad.empty();
+        o << (bad.empty() ? std::string("met") : "**not met** (" + bad + ")") << " | ";
+        const MethodResult* ex = find(c, "exact", 0);
+        const bool ex_fast = ex && ex->median_ns <= 5000;
+        *all_met = *all_met && ex_fast;
+        o << (ex_fast ? "met" : "**not met**") << " (" << strf("%.0f", ex ? ex->median_ns : 0)
+          << " ns) | ";
+        std::string ssmax;
+        for (int n : {4, 8, 16}) {
+            const MethodResult* ss = find(c, "supersample", n);
+            ssmax += (ssmax.empty() ? "" : ", ") + strf("%.3f", ss ? ss->max_abs / c.range : -1);
+        }
+        o << ssmax << " |\n";
+    }
+    return o.str();
+}
+
+std::string method_notes(const RunInfo& info) {
+    std::ostringstream o;
+    o << "Method. One thread, quads in scanline order. Every method first runs once over all "
+         "quads untimed (warm-up: OpenImageIO's tile loads, CPU caches), then each quad is "
+         "timed on its own with `std::chrono::steady_clock`; the timer's own cost (median of "
+         "back-to-back readings, "
+      << strf("%.0f", info.overhead_ns)
+      << " ns) is subtracted from every reading. Medians and p99 are over quads. Errors are "
+         "over all quads and the R, G, B channels, against `Texture::integrate_quad_exact` "
+         "(the reference). \"areal delta\" is `Texture::integrate_quad` with that delta (the "
+         "stats columns are means over quads of its `QuadStats`; \"refined quads\" counts "
+         "quads with `refinements > 0`, \"fallbacks\" those with `QUAD_FALLBACK_EXACT`, "
+         "\"capped\" those with `QUAD_LEVEL_CAPPED`). \"SS NxN\" is N^2 point samples of the "
+         "in-memory image (a float RGB copy of the doubles the packed texture holds) at the "
+         "centres of an N x N grid in the quad's bilinear parameterisation, equally "
+         "weighted. \"OIIO\" is "
+         "`TextureSystem::texture` (OpenImageIO "
+      << OIIO_VERSION_STRING
+      << ") on the same image written as a linear float EXR and converted by "
+         "`ImageBufAlgo::make_texture` (box-filtered MIP levels, 64x64 tiles), wrap periodic, "
+         "bilinear interpolation within a level, default `conservative_filter`; it gets the "
+         "quad's centre (reduced to [0,1) in double) and derivatives from averaged opposite "
+         "edges, computed outside the timed call; \"trilinear\" is `MipModeTrilinear`, "
+         "\"aniso K\" is `MipModeAniso` with `anisotropic = K`. Value range is the largest "
+         "max - min over R, G, B of the texture.\n";
+    return o.str();
+}
+
+bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vector<Scene>& scenes,
+                   const std::vector<Combo>& combos) {
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    const fs::path csv_path = out_dir / "quad_results.csv";
+    std::ofstream csv(csv_path);
+    if (!csv) {
+        std::cerr << "areal_quad_bench: cannot write " << csv_path << "\n";
+        return false;
+    }
+    csv << "scene,texture,value_range,family,label,param,quads,failures,median_ns,p99_ns,"
+           "mean_ns,rmse,max_abs,mean_fragments,mean_child_fragments,mean_nodes,"
+           "refined_quads,refinements,fallbacks,capped,degenerate,self_intersecting,"
+           "mean_area_error,max_area_error\n";
+    for (const Combo& c : combos)
+        for (const MethodResult& r : c.rows) {
+            csv << c.scene << ',' << c.texture << ',' << c.range << ',' << r.family << ",\""
+                << r.label << "\"," << r.param << ',' << r.count << ',' << r.failures << ','
+                << r.median_ns << ',' << r.p99_ns << ',' << r.mean_ns << ',' << r.rmse << ','
+                << r.max_abs << ',';
+            if (r.has_stats)
+                csv << r.mean_fragments << ',' << r.mean_child_fragments << ',' << r.mean_nodes
+                    << ',' << r.refined_quads << ',' << r.refinements << ',' << r.fallbacks << ','
+                    << r.capped << ',' << r.degenerate << ',' << r.self_intersecting << ','
+                    << r.mean_area_error << ',' << r.max_area_error << '\n';
+            else
+                csv << ",,,,,,,,,,\n";
+        }
+
+    const fs::path md_path = out_dir / "quad_table.md";
+    std::ofstream md(md_path);
+    if (!md) {
+        std::cerr << "areal_quad_bench: cannot write " << md_path << "\n";
+        return false;
+    }
+    md << "# Quad integral: speed against error\n\n"
+       << "Generated by `areal_quad_bench` (`bench/quad_bench.cpp`, Release build) on "
+       << info.date << ". Machine: " << info.cpu
+       << ", 2 cores (shared with other work; load average at start `" << info.load_start
+       << "`, at end `" << info.load_end << "`). Whole run: " << strf("%.0f", info.total_seconds)
+       << " s.\n\n"
+       << method_notes(info) << "\n## Footprints\n\n"
+       << "| scene | set-up | pixels | quads | skipped: a corner missed | skipped: pole inside | "
+          "footprint width, texels (min / median / max) | magnified (< 1 texel) | anisotropy "
+          "(median / p99 / max) | largest extent, tiles |\n"
+          "|---|---|---:|---:|---:|---:|---|---:|---|---:|\n";
+    for (const Scene& s : scenes) {
+        const FootprintSummary& f = s.summary;
+        md << "| " << s.name << " | " << s.description << " | " << s.pixels << " | "
+           << s.quads.size() << " | " << s.skipped_miss << " | " << s.skipped_pole << " | "
+           << strf("%.3g", f.width_min) << " / " << strf("%.3g", f.width_median) << " / "
+           << strf("%.3g", f.width_max) << " | " << strf("%.0f%%", 100 * f.magnified_fraction)
+           << " | " << strf("%.3g", f.aniso_median) << " / " << strf("%.3g", f.aniso_p99) << " / "
+           << strf("%.3g", f.aniso_max) << " | " << strf("%.3g", f.extent_max_tiles) << " |\n";
+    }
+    md << "\nTextures (1024 x 1024, linear, alpha 1): `checker` 16 x 16 squares of 0 and 1; "
+          "`zoneplate` 0.5 + 0.5 cos(pi r^2 / 1024), r in texels from the centre (Nyquist at "
+          "r = 512); `noise` fractal value noise, 8 octaves, lattice 256 to 2 texels, seeds "
+          "1001-1003, each channel normalised to [0, 1].\n\n## Results\n\n";
+    for (const Combo& c : combos) {
+        md << "### " << c.scene << " x " << c.texture << " (" << c.rows.front().count
+           << " quads, value range " << strf("%.3g", c.range) << ")\n\n"
+           << table_header();
+        for (const MethodResult& r : c.rows) md << table_row(r, c.range) << "\n";
+        md << "\n";
+    }
+    bool all_met = false;
+    md << targets_section(combos, &all_met);
+    md << "\nThe max-abs target is delta x range; the cover's mean can differ from the quad's by "
+          "at most delta / (1 + delta) x range, since the fragments' extra area is at most "
+          "delta x the quad's area (eq. 5).\n";
+    return true;
+}
+
+struct Options {
+    fs::path out_dir = ".";
+    fs::path data_dir = "areal_quad_bench_data";
+    int width = 256, height = 192;
+};
+
+bool parse_args(int argc, char** argv, Options* opt) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&](const char* what) -> const char* {
+            if (i + 1 >= argc) {
+                std::cerr << "areal_quad_bench: " << a << " needs " << what << "\n";
+                return nullptr;
+            }
+            return argv[++i];
+        };
+        if (a == "--out-dir") {
+            const char* v = value("a directory");
+            if (!v) return false;
+            opt->out_dir = v;
+        } else if (a == "--data-dir") {
+            const char* v = value("a directory");
+            if (!v) return false;
+            opt->data_dir = v;
+        } else if (a == "--width" || a == "--height") {
+            const char* v = value("a pixel count");
+            if (!v) return false;
+            const int n = std::atoi(v);
+            if (n < 4 || n > 4096) {
+                std::cerr << "areal_quad_bench: " << a << " " << v << ": want 4..4096\n";
+                return false;
+            }
+            (a == "--width" ? opt->width : opt->height) = n;
+        } else if (a == "--quick") {
+            opt->width = 64;
+            opt->height = 48;
+        } else if (a == "--help" || a == "-h") {
+            std::cout << "usage: areal_quad_bench [--out-dir DIR] [--data-dir DIR] [--width W] "
+                         "[--height H] [--quick]\n"
+                         "  --out-dir   where quad_table.md and quad_results.csv go (default .)\n"
+                         "  --data-dir  where the EXR and .tx textures go (default "
+                         "areal_quad_bench_data)\n"
+                         "  --width/--height  camera image size in pixels (default 256x192)\n"
+                         "  --quick     64x48 cameras (a smoke run; numbers not for reports)\n";
+            std::exit(0);
+        } else {
+            std::cerr << "areal_quad_bench: unknown argument '" << a << "' (try --help)\n";
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    namespace OIIO = OIIO_NAMESPACE;
+    Options opt;
+    if (!parse_args(argc, argv, &opt)) return 2;
+    const auto run_start = Clock::now();
+
+    RunInfo info;
+    {
+        const std::time_t now = std::time(nullptr);
+        char buf[64];
+        std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+        info.date = buf;
+    }
+    info.cpu = cpu_model();
+    info.load_start = read_first_line("/proc/loadavg");
+    info.width = opt.width;
+    info.height = opt.height;
+    info.overhead_ns = timer_overhead_ns();
+
+    std::error_code ec;
+    fs::create_directories(opt.data_dir, ec);
+    if (ec) {
+        std::cerr << "areal_quad_bench: cannot create " << opt.data_dir << ": " << ec.message() << "\n";
+        return 1;
+    }
+
+    // Textures: in memory, packed exactly, and as OIIO textures.
+    std::vector<BenchTexture> textures(3);
+    textures[0].name = "checker";
+    textures[0].image = make_checker();
+    textures[1].name = "zoneplate";
+    textures[1].image = make_zone_plate();
+    textures[2].name = "noise";
+    textures[2].image = make_value_noise();
+    for (BenchTexture& t : textures) {
+        t.value_range = value_range(t.image);
+        try {
+            t.packed = areal::test::make_texture(t.image, 3);
+        } catch (const std::exception& e) {
+            std::cerr << "areal_quad_bench: texture " << t.name << ": " << e.what() << "\n";
+            return 1;
+        }
+        if (!make_oiio_texture(t.image, opt.data_dir, t.name, &t.tx_path)) return 1;
+    }
+
+    std::vector<Scene> scenes;
+    scenes.push_back(make_plane_scene(opt.width, opt.height));
+    scenes.push_back(make_sphere_scene(opt.width, opt.height));
+    for (Scene& s : scenes) {
+        s.summary = summarise_footprints(s.quads);
+        std::cout << s.name << ": " << s.quads.size() << " quads of " << s.pixels << " pixels ("
+                  << s.skipped_miss << " skipped: corner missed, " << s.skipped_pole
+                  << " skipped: pole); footprint width " << strf("%.3g", s.summary.width_min)
+                  << " .. " << strf("%.3g", s.summary.width_max) << " texels, anisotropy up to "
+                  << strf("%.3g", s.summary.aniso_max) << "\n";
+    }
+    std::cout << "timer overhead " << strf("%.0f", info.overhead_ns) << " ns (subtracted)\n\n";
+
+    OIIO::TextureSystem* ts = OIIO::TextureSystem::create(false);
+    ts->attribute("max_memory_MB", 1024.0f);
+    OIIO::TextureSystem::Perthread* perthread = ts->get_perthread_info();
+
+    std::vector<Combo> combos;
+    for (const Scene& scene : scenes)
+        for (const BenchTexture& tex : textures) {
+            Combo combo;
+            combo.scene = scene.name;
+            combo.texture = tex.name;
+            combo.range = tex.value_range;
+            const std::vector<Quad>& quads = scene.quads;
+            const std::size_t n = quads.size();
+            const areal::Texture& texture = *tex.packed.texture;
+
+            // Reference: the exact integral over each quad.
+            std::vector<Rgb> ref(n);
+            std::size_t ref_failures = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                areal::QuadResult res;
+                areal::Error err;
+                if (texture.integrate_quad_exact(quads[i].data(), areal::SampleOptions{}, &res,
+                                                 &err) != areal::Status::ok) {
+                    if (ref_failures++ == 0)
+                        std::cerr << "reference quad " << i << ": " << err.message << "\n";
+                }
+                ref[i] = {res.color.r, res.color.g, res.color.b};
+            }
+
+            std::vector<Rgb> out;
+            std::vector<areal::QuadStats> stats(n);
+            auto run_areal = [&](double delta) {
+                MethodResult r;
+                r.family = delta > 0 ? "areal" : "exact";
+                r.param = delta;
+                r.label = delta > 0 ? "areal delta=" + strf("%g", delta) : "areal exact";
+                r.has_stats = delta > 0;
+                areal::QuadOptions qopt;
+                qopt.delta = delta;
+                std::size_t failures = 0;
+                auto eval = [&](std::size_t i, Rgb& o) {
+                    areal::QuadResult res;
+                    areal::Status st = delta > 0
+                                           ? texture.integrate_quad(quads[i].data(), qopt, &res)
+                                           : texture.integrate_quad_exact(quads[i].data(), qopt, &res);
+                    if (st != areal::Status::ok) ++failures;
+                    o = {res.color.r, res.color.g, res.color.b};
+                    stats[i] = res.stats;
+                };
+                time_method(n, info.overhead_ns, eval, out, r);
+                r.failures = failures / 2;  // counted in both passes
+                fill_errors(out, ref, r);
+                if (r.has_stats && n) {
+                    double frags = 0, child = 0, nodes = 0, aerr = 0;
+                    for (const areal::QuadStats& s : stats) {
+                        frags += double(s.fragments);
+                        child += double(s.child_fragments);
+                        nodes += double(s.nodes_visited);
+                        aerr += s.area_error;
+                        r.max_area_error = std::max(r.max_area_error, s.area_error);
+                        r.refinements += s.refinements;
+                        r.refined_quads += s.refinements > 0;
+                        r.fallbacks += (s.flags & areal::QUAD_FALLBACK_EXACT) != 0;
+                        r.capped += (s.flags & areal::QUAD_LEVEL_CAPPED) != 0;
+                        r.degenerate += (s.flags & areal::QUAD_DEGENERATE) != 0;
+                        r.self_intersecting += (s.flags & areal::QUAD_SELF_INTERSECTING) != 0;
+                    }
+                    r.mean_fragments = frags / double(n);
+                    r.mean_child_fragments = child / double(n);
+                    r.mean_nodes = nodes / double(n);
+                    r.mean_area_error = aerr / double(n);
+                }
+                combo.rows.push_back(r);
+            };
+            for (double d : DELTAS) run_areal(d);
+            run_areal(0);
+
+            const PointImage points = make_point_image(tex.image);
+            for (int N : SUPERSAMPLE_N) {
+                MethodResult r;
+                r.family = "supersample";
+                r.param = N;
+                r.label = "SS " + std::to_string(N) + "x" + std::to_string(N);
+                auto eval = [&](std::size_t i, Rgb& o) { supersample(points, quads[i], N, o); };
+                time_method(n, info.overhead_ns, eval, out, r);
+                fill_errors(out, ref, r);
+                combo.rows.push_back(r);
+            }
+
+            std::vector<OiioQuery> queries(n);
+            for (std::size_t i = 0; i < n; ++i) queries[i] = oiio_query(quads[i]);
+            OIIO::TextureSystem::TextureHandle* handle =
+                ts->get_texture_handle(OIIO::ustring(tex.tx_path), perthread);
+            if (!handle) {
+                std::cerr << "areal_quad_bench: OpenImageIO cannot open " << tex.tx_path << "\n";
+                return 1;
+            }
+            for (int aniso : std::vector<int>{0, 4, 16, 32}) {
+                MethodResult r;
+                r.family = "oiio";
+                r.param = aniso;
+                r.label = aniso == 0 ? "OIIO trilinear" : "OIIO aniso " + std::to_string(aniso);
+                OIIO::TextureOpt topt;
+                topt.swrap = topt.twrap = OIIO::TextureOpt::WrapPeriodic;
+                topt.interpmode = OIIO::TextureOpt::InterpBilinear;
+                topt.mipmode = aniso == 0 ? OIIO::TextureOpt::MipModeTrilinear
+                                          : OIIO::TextureOpt::MipModeAniso;
+                topt.anisotropic = aniso == 0 ? 1 : aniso;
+                std::size_t failures = 0;
+                auto eval = [&](std::size_t i, Rgb& o) {
+                    const OiioQuery& q = queries[i];
+                    float rgb[3] = {0, 0, 0};
+                    if (!ts->texture(handle, perthread, topt, q.s, q.t, q.dsdx, q.dtdx, q.dsdy,
+                                     q.dtdy, 3, rgb))
+                        ++failures;
+                    o = {rgb[0], rgb[1], rgb[2]};
+                };
+                time_method(n, info.overhead_ns, eval, out, r);
+                r.failures = failures / 2;
+                if (r.failures) std::cerr << "OIIO: " << ts->geterror() << "\n";
+                fill_errors(out, ref, r);
+                combo.rows.push_back(r);
+            }
+
+            std::cout << "## " << combo.scene << " x " << combo.texture << " (" << n
+                      << " quads, value range " << strf("%.3g", combo.range) << ")";
+            if (ref_failures) std::cout << " -- " << ref_failures << " reference quads FAILED";
+            std::cout << "\n" << table_header();
+            for (const MethodResult& r : combo.rows) std::cout << table_row(r, combo.range) << "\n";
+            std::cout << std::endl;
+            combos.push_back(std::move(combo));
+        }
+    OIIO::TextureSystem::destroy(ts);
+
+    info.load_end = read_first_line("/proc/loadavg");
+    info.total_seconds = std::chrono::duration<double>(Clock::now() - run_start).count();
+    bool all_met = false;
+    std::cout << targets_section(combos, &all_met) << "\n";
+    std::cout << "whole run " << strf("%.0f", info.total_seconds) << " s\n";
+    if (!write_outputs(opt.out_dir, info, scenes, combos)) return 1;
+    std::cout << "wrote " << (opt.out_dir / "quad_table.md").string() << " and "
+              << (opt.out_dir / "quad_results.csv").string() << "\n";
+    return 0;
+}

@@ -1,0 +1,80 @@
+// The raster packer: an image file in, a packed texture (formats/SPEC.md) out.
+//
+// The whole pipeline lives here so tests call it directly; `areal-pack` only parses
+// arguments and reports. Every failure is a PackError whose message is one line saying what
+// was wrong and where (the path, the texel, what OpenImageIO said).
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace areal::packer {
+
+/// The packer's version, as written into INFO (generator "areal-pack <version>").
+const char* version_string() noexcept;
+/// The same as INFO's packer_version: major << 16 | minor << 8 | patch.
+std::uint32_t version_code() noexcept;
+
+/// A packing, inspection or rendering failure; what() is one line.
+class PackError : public std::runtime_error {
+  public:
+    explicit PackError(const std::string& message);
+};
+
+/// How integer and float sources are interpreted (SPEC.md 1.2).
+enum class ColorSpace {
+    automatic,  ///< OIIO's oiio:ColorSpace attribute; else integer = sRGB, float = linear
+    srgb,       ///< sRGB-encoded colour channels (alpha is never encoded)
+    linear,     ///< already linear light
+};
+
+/// Parses "auto", "srgb" or "linear" (case-insensitive); throws PackError otherwise.
+ColorSpace parse_color_space(const std::string& text);
+
+struct PackOptions {
+    ColorSpace color_space = ColorSpace::automatic;
+    /// Refuse images with more texels than this before allocating anything (2^28: 16384^2).
+    std::uint64_t max_texels = std::uint64_t(1) << 28;
+    /// Refuse to produce a packed file larger than this many bytes (default 4 GiB). The
+    /// summed-area table is held in memory while packing, so this also bounds memory.
+    std::uint64_t max_output_bytes = std::uint64_t(4) << 30;
+    /// Worker threads (0: all cores). The output does not depend on it.
+    int threads = 0;
+};
+
+/// What pack_file did.
+struct PackSummary {
+    std::string source_name;      ///< the input's base name, as stored in INFO
+    std::uint32_t width = 0, height = 0;
+    std::uint32_t source_channels = 0;  ///< channels in the source file (as INFO records)
+    std::uint32_t stored_channels = 0;  ///< channels of the table (1 Y, 2 YA, 3 RGB, 4 RGBA)
+    std::uint32_t source_format = 0;    ///< SPEC.md 3.1 source_format code
+    std::uint32_t source_transfer = 0;  ///< 1 sRGB, 2 linear
+    std::uint32_t source_alpha = 0;     ///< 0 none, 1 straight, 2 premultiplied
+    std::uint32_t tree_depth = 0;
+    std::uint32_t node_count = 0;
+    std::uint32_t leaf_count = 0;
+    bool uniform = false;               ///< all texels equal: a single uniform leaf, no RSAT
+    std::int32_t fraction_bits = -1;    ///< -1 when uniform
+    double mean[4] = {0, 0, 0, 0};      ///< root mean, linear premultiplied RGBA
+    std::uint64_t source_bytes = 0;     ///< W*H*channels*bytes per channel
+    std::uint64_t packed_bytes = 0;     ///< size of the written file
+};
+
+/// Reads `input` through OpenImageIO (PNG, JPEG, TIFF, OpenEXR, ...), converts it to linear
+/// premultiplied colour, builds the summed-area table and writes `output` atomically (a
+/// temporary file beside it, renamed into place). On failure nothing is written or changed
+/// and PackError is thrown. The output bytes depend only on the input and the options.
+PackSummary pack_file(const std::string& input, const std::string& output,
+                      const PackOptions& options = {});
+
+/// Names of the codes in PackSummary / INFO, for reports.
+const char* source_format_name(std::uint32_t code) noexcept;    ///< "u8", "half", ...
+const char* source_transfer_name(std::uint32_t code) noexcept;  ///< "sRGB", "linear"
+const char* source_alpha_name(std::uint32_t code) noexcept;     ///< "no alpha", ...
+
+/// One line describing a pack, for `areal-pack pack`.
+std::string format_summary(const PackSummary& summary, const std::string& output);
+
+}  // namespace areal::packer

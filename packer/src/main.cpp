@@ -1,0 +1,102 @@
+// areal-pack: parses arguments, calls the packer library, reports. Errors: one line on
+// stderr, "areal-pack: error: ...", exit 1 (2 for usage errors).
+#include <areal/packer/inspect.hpp>
+#include <areal/packer/pack.hpp>
+#include <areal/packer/render.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+namespace {
+
+int fail(const std::string& message, int code) {
+    std::string line = message;
+    for (char& ch : line)
+        if (ch == '\n' || ch == '\r') ch = ' ';
+    std::cerr << "areal-pack: error: " << line << "\n";
+    return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace areal::packer;
+    CLI::App app{"areal-pack: packs images into areal textures (exact area-integral filtering)"};
+    app.set_version_flag("--version", std::string("areal-pack ") + version_string());
+    app.require_subcommand(1);
+
+    std::string input, output, colour = "auto", size;
+    int threads = 0;
+    double max_output_gib = 4.0;
+    bool exr_float = false;
+
+    CLI::App* pack = app.add_subcommand("pack", "pack an image (PNG, JPEG, TIFF, OpenEXR, ...)");
+    pack->add_option("INPUT", input, "source image")->required();
+    pack->add_option("-o,--output", output, "packed texture to write")->required();
+    pack->add_option("--colorspace", colour,
+                     "how colour samples are encoded: auto (OIIO's colour-space tag, else "
+                     "integer = sRGB, float = linear), srgb or linear")
+        ->check(CLI::IsMember({"auto", "srgb", "linear"}, CLI::ignore_case));
+    pack->add_option("--threads", threads, "worker threads (0: all cores); output is identical")
+        ->check(CLI::Range(0, 1024));
+    pack->add_option("--max-output-gib", max_output_gib,
+                     "refuse to write a packed file larger than this (GiB, default 4)")
+        ->check(CLI::PositiveNumber);
+
+    CLI::App* info = app.add_subcommand("info", "describe a packed texture");
+    info->add_option("FILE", input, "packed texture")->required();
+
+    CLI::App* render = app.add_subcommand(
+        "render", "render a packed texture as an image, each pixel the exact mean over its square");
+    render->add_option("FILE", input, "packed texture")->required();
+    render->add_option("-o,--output", output, "image to write (.png: 8-bit sRGB; .exr: linear)")
+        ->required();
+    render->add_option("--size", size, "output size WxH, e.g. 512x512")->required();
+    render->add_flag("--float", exr_float, "EXR: write 32-bit float instead of half");
+    render->add_option("--threads", threads, "worker threads (0: all cores); output is identical")
+        ->check(CLI::Range(0, 1024));
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return fail(std::string(e.what()) + " (run 'areal-pack --help')", 2);
+    }
+
+    try {
+        if (*pack) {
+            PackOptions options;
+            options.color_space = parse_color_space(colour);
+            options.threads = threads;
+            options.max_output_bytes = std::uint64_t(max_output_gib * double(std::uint64_t(1) << 30));
+            const PackSummary summary = pack_file(input, output, options);
+            std::cout << format_summary(summary, output) << "\n";
+        } else if (*info) {
+            std::cout << describe_file(input);
+        } else if (*render) {
+            RenderOptions options;
+            try {
+                parse_size(size, &options);
+            } catch (const PackError& e) {
+                return fail(e.what(), 2);
+            }
+            options.exr_float = exr_float;
+            options.threads = threads;
+            render_file(input, output, options);
+            std::cout << "rendered " << input << " -> " << output << " (" << options.width << "x"
+                      << options.height << ")\n";
+        }
+    } catch (const std::exception& e) {
+        return fail(e.what(), 1);
+    }
+    return 0;
+}

@@ -1,0 +1,193 @@
+// `areal-pack render`: every output pixel is the runtime's exact integral over its square of
+// the unit texture divided by the square's area -- an exact box-filtered resize.
+#include <areal/packer/colour.hpp>
+#include <areal/packer/pack.hpp>
+#include <areal/packer/render.hpp>
+
+#include <areal/areal.hpp>
+
+#include <OpenImageIO/imageio.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <vector>
+
+#include <unistd.h>
+
+namespace areal::packer {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string one_line(std::string s) {
+    for (char& ch : s)
+        if (ch == '\n' || ch == '\r') ch = ' ';
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s.empty() ? std::string("unknown error") : s;
+}
+
+struct RowError {
+    int x = -1;
+    std::string message;
+};
+
+}  // namespace
+
+void parse_size(const std::string& text, RenderOptions* options) {
+    static const std::regex PATTERN("^([0-9]{1,6})[xX]([0-9]{1,6})$");
+    std::smatch m;
+    const std::string bad = "bad --size '" + text + "': expected WxH with 1 <= W, H <= 65536";
+    if (!std::regex_match(text, m, PATTERN)) throw PackError(bad);
+    const long w = std::stol(m[1].str()), h = std::stol(m[2].str());
+    if (w < 1 || h < 1 || w > 65536 || h > 65536) throw PackError(bad);
+    if (std::uint64_t(w) * std::uint64_t(h) > (std::uint64_t(1) << 28))
+        throw PackError("bad --size '" + text + "': more than 2^28 pixels");
+    options->width = int(w);
+    options->height = int(h);
+}
+
+void render_file(const std::string& input, const std::string& output,
+                 const RenderOptions& options) {
+    const int W = options.width, H = options.height;
+    if (W < 1 || H < 1 || W > 65536 || H > 65536 ||
+        std::uint64_t(W) * std::uint64_t(H) > (std::uint64_t(1) << 28))
+        throw PackError("bad output size " + std::to_string(W) + "x" + std::to_string(H));
+    const fs::path out(output);
+    std::string ext = out.extension().string();
+    for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    const bool png = ext == ".png";
+    if (!png && ext != ".exr")
+        throw PackError("cannot write '" + output + "': the output must be .png or .exr");
+    std::error_code ec;
+    const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
+    if (!fs::is_directory(parent, ec))
+        throw PackError("cannot write '" + output + "': directory '" + parent.string() +
+                        "' does not exist");
+
+    areal::Error err;
+    const std::shared_ptr<const areal::Texture> tex = areal::Texture::open(input, &err);
+    if (!tex) throw PackError("cannot open '" + input + "': " + one_line(err.message));
+    const areal::TextureInfo& info = tex->info();
+    const int C = info.kind == areal::TextureKind::raster && info.source_channels >= 1 &&
+                          info.source_channels <= 4
+                      ? int(info.source_channels)
+                      : 4;
+    const bool has_alpha = C == 2 || C == 4;
+
+    // Means, linear premultiplied RGBA, row 0 = v in [0, 1/H) (the top of the source).
+    std::vector<double> mean(std::size_t(W) * std::size_t(H) * 4);
+    std::vector<RowError> errors(static_cast<std::size_t>(H));
+    auto render_rows = [&] {
+        tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& r) {
+            for (int y = r.begin(); y < r.end(); ++y) {
+                // Pixel edges from one expression, so neighbours share them exactly.
+                const double v0 = double(y) / H, v1 = double(y + 1) / H;
+                for (int x = 0; x < W; ++x) {
+                    const double u0 = double(x) / W, u1 = double(x + 1) / W;
+                    areal::AreaIntegral a;
+                    areal::Error e;
+                    if (tex->integrate_rect(u0, v0, u1, v1, areal::SampleOptions{}, &a, &e) !=
+                        areal::Status::ok) {
+                        errors[std::size_t(y)] = {x, one_line(e.message)};
+                        return;
+                    }
+                    const double area = (u1 - u0) * (v1 - v0);
+                    double* p = &mean[(std::size_t(y) * std::size_t(W) + std::size_t(x)) * 4];
+                    p[0] = a.integral.r / area;
+                    p[1] = a.integral.g / area;
+                    p[2] = a.integral.b / area;
+                    p[3] = a.integral.a / area;
+                }
+            }
+        });
+    };
+    if (options.threads > 0) {
+        tbb::task_arena arena(options.threads);
+        arena.execute(render_rows);
+    } else {
+        render_rows();
+    }
+    for (int y = 0; y < H; ++y)
+        if (errors[std::size_t(y)].x >= 0)
+            throw PackError("'" + input + "': integrating pixel (" +
+                            std::to_string(errors[std::size_t(y)].x) + ", " + std::to_string(y) +
+                            ") failed: " + errors[std::size_t(y)].message);
+
+    OIIO::ImageSpec spec(W, H, C, png ? OIIO::TypeDesc::UINT8
+                                      : (options.exr_float ? OIIO::TypeDesc::FLOAT
+                                                           : OIIO::TypeDesc::HALF));
+    static const char* NAMES[4][4] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
+    spec.channelnames.clear();
+    for (int c = 0; c < C; ++c) spec.channelnames.push_back(NAMES[C - 1][c]);
+    spec.alpha_channel = has_alpha ? C - 1 : -1;
+    std::vector<float> fpix;
+    std::vector<std::uint8_t> bpix;
+    if (png) {
+        // PNG stores straight alpha and sRGB-encoded colour: un-premultiply in linear light,
+        // clamp, encode. We hand OIIO straight values and say so, so it does not divide again.
+        spec.attribute("oiio:ColorSpace", "sRGB");
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+        bpix.resize(std::size_t(W) * std::size_t(H) * std::size_t(C));
+        auto to8 = [](double v) {
+            return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
+        };
+        for (std::size_t i = 0; i < std::size_t(W) * std::size_t(H); ++i) {
+            const double* p = &mean[i * 4];
+            const double a = has_alpha ? std::clamp(p[3], 0.0, 1.0) : 1.0;
+            const int colours = has_alpha ? C - 1 : C;
+            for (int c = 0; c < colours; ++c) {
+                const double straight = a > 0 ? p[c] / a : 0.0;
+                bpix[i * std::size_t(C) + std::size_t(c)] =
+                    to8(srgb_oetf(std::clamp(straight, 0.0, 1.0)));
+            }
+            if (has_alpha) bpix[i * std::size_t(C) + std::size_t(C - 1)] = to8(a);
+        }
+    } else {
+        spec.attribute("oiio:ColorSpace", "Linear");
+        spec.attribute("compression", "zip");
+        fpix.resize(std::size_t(W) * std::size_t(H) * std::size_t(C));
+        for (std::size_t i = 0; i < std::size_t(W) * std::size_t(H); ++i) {
+            const double* p = &mean[i * 4];
+            float* q = &fpix[i * std::size_t(C)];
+            if (C == 1) q[0] = float(p[0]);
+            else if (C == 2) q[0] = float(p[0]), q[1] = float(p[3]);
+            else
+                for (int c = 0; c < C; ++c) q[c] = float(p[c]);
+        }
+    }
+
+    // Written beside the output under a hidden temporary name (keeping the extension, which
+    // is how OIIO picks the format) and renamed into place.
+    const fs::path tmp = parent / ("." + out.filename().string() + ".tmp-" +
+                                   std::to_string(::getpid()) + ext);
+    auto fail = [&](const std::string& what) {
+        std::error_code ignored;
+        fs::remove(tmp, ignored);
+        throw PackError("cannot write '" + output + "': " + one_line(what));
+    };
+    {
+        auto o = OIIO::ImageOutput::create(tmp.string());
+        if (!o) fail(OIIO::geterror());
+        if (!o->open(tmp.string(), spec)) fail(o->geterror());
+        const bool ok = png ? o->write_image(OIIO::TypeDesc::UINT8, bpix.data())
+                            : o->write_image(OIIO::TypeDesc::FLOAT, fpix.data());
+        if (!ok) {
+            const std::string e = o->geterror();
+            o->close();
+            fail(e);
+        }
+        if (!o->close()) fail(o->geterror());
+    }
+    fs::rename(tmp, out, ec);
+    if (ec) fail(ec.message());
+}
+
+}  // namespace areal::packer

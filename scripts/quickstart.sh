@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# The main job on a shipped sample, from a clean clone: installs the dependencies (a no-op
+# when present), configures and builds a Release areal-pack, packs a texture from samples/,
+# prints what was packed (areal-pack info), renders the packed texture back to an image
+# (every pixel the exact integral over its square) and says where the files are.
+#
+# Usage: scripts/quickstart.sh [IMAGE]      (default: the first image in samples/)
+# Environment:
+#   AREAL_BUILD_DIR   build directory (default: <repo>/build/quickstart)
+#   AREAL_OUT_DIR     where the packed texture and the render go (default: <repo>/out/quickstart)
+#   AREAL_JOBS        build parallelism (default: all cores)
+#   AREAL_SKIP_DEPS=1 skip scripts/install-deps.sh
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${AREAL_BUILD_DIR:-$root/build/quickstart}"
+out="${AREAL_OUT_DIR:-$root/out/quickstart}"
+jobs="${AREAL_JOBS:-$(nproc 2>/dev/null || echo 2)}"
+
+step() { printf '\n== %s\n' "$*"; }
+die() {
+    echo "quickstart.sh: $*" >&2
+    exit 1
+}
+
+# Resolve the input before anything slow, so a wrong argument fails at once.
+if [ $# -gt 1 ]; then
+    die "usage: scripts/quickstart.sh [IMAGE]"
+elif [ $# -eq 1 ]; then
+    [ -f "$1" ] || die "no such file: $1"
+    sample="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
+else
+    sample=""
+    # Prefer a named showcase sample if the samples/ folder has one; else the first image.
+    for f in "$root"/samples/*.png "$root"/samples/*.exr "$root"/samples/*.tif \
+        "$root"/samples/*.tiff "$root"/samples/*.jpg "$root"/samples/*.jpeg; do
+        if [ -f "$f" ]; then
+            sample="$f"
+            break
+        fi
+    done
+    [ -n "$sample" ] || die "no image (png, exr, tif, jpg) found in $root/samples/"
+fi
+
+if [ "${AREAL_SKIP_DEPS:-0}" != 1 ]; then
+    step "dependencies"
+    "$root/scripts/install-deps.sh"
+fi
+
+step "configure ($build)"
+# Only the tools: the quick start needs neither the test suite nor the benchmarks.
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DAREAL_BUILD_TOOLS=ON -DAREAL_BUILD_TESTS=OFF -DAREAL_BUILD_BENCH=OFF
+
+step "build areal-pack (-j $jobs)"
+cmake --build "$build" --parallel "$jobs" --target areal-pack
+
+pack="$build/packer/areal-pack"
+[ -x "$pack" ] || pack="$(find "$build" -type f -name areal-pack -perm -u+x | head -n 1)"
+[ -n "$pack" ] && [ -x "$pack" ] || die "areal-pack was not built under $build"
+
+mkdir -p "$out"
+name="$(basename "${sample%.*}")"
+packed="$out/$name.areal"
+render="$out/$name.render.png"
+
+step "pack $sample"
+t0=$(date +%s%N)
+"$pack" pack "$sample" -o "$packed"
+t1=$(date +%s%N)
+printf 'packed in %d ms\n' "$(((t1 - t0) / 1000000))"
+
+step "info $packed"
+"$pack" info "$packed"
+
+# Render at the source's own size when iinfo can tell it ("file : W x H, ..."), so the render
+# is a texel-for-texel round trip; otherwise 512x512.
+size="512x512"
+if command -v iinfo >/dev/null 2>&1; then
+    dims="$(iinfo "$sample" 2>/dev/null | sed -n 's/.*: *\([0-9]\+\) x *\([0-9]\+\).*/\1x\2/p' |
+        head -n 1)"
+    [ -n "$dims" ] && size="$dims"
+fi
+
+step "render $size"
+"$pack" render "$packed" -o "$render" --size "$size"
+
+src_bytes=$(stat -c %s "$sample")
+packed_bytes=$(stat -c %s "$packed")
+step "files"
+printf '  source:  %s (%d bytes on disk)\n' "$sample" "$src_bytes"
+printf '  packed:  %s (%d bytes)\n' "$packed" "$packed_bytes"
+printf '  render:  %s (%s, each pixel the exact integral over its square)\n' "$render" "$size"
+printf '  tool:    %s (try: %s --help)\n' "$pack" "$pack"
