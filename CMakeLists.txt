@@ -18,6 +18,7 @@ option(AREAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(AREAL_SHARED "Build libareal as a shared library (OFF: a static archive)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)  # CMAKE_INSTALL_LIBDIR etc. for every directory's install rules
 include(AREALWarnings)
 
 if(AREAL_SANITIZE)

@@ -139,7 +139,9 @@ struct CornerGrid {
     std::vector<char> hit;
     std::vector<areal::Vec2> uv;
     std::vector<double> phi;  ///< longitude of the hit (sphere only), for the pole test
-    std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width + 1) + std::size_t(i); }
+    std::size_t index(int i, int j) const {
+        return std::size_t(j) * std::size_t(width + 1) + std::size_t(i);
+    }
 };
 
 /// Plane y = 0 under a camera 1 unit above it, pitched 20 degrees down and turned 30 degrees
@@ -197,7 +199,8 @@ Scene make_plane_scene(int width, int height) {
 /// anisotropic footprints of the set.
 Scene make_sphere_scene(int width, int height) {
     const double el = 35.0 * PI / 180.0, az = 20.0 * PI / 180.0;
-    const Vec3 pos = Vec3{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)} * 3.0;
+    const Vec3 pos =
+        Vec3{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)} * 3.0;
     const Camera cam = look_along(pos, Vec3{} - pos, 45.0, width, height);
     const double u_repeats = 2.0, v_repeats = 1.0;
 
@@ -253,7 +256,8 @@ Scene make_sphere_scene(int width, int height) {
             Quad q;
             for (int k = 0; k < 4; ++k) {
                 q[std::size_t(k)] = g.uv[c[k]];
-                q[std::size_t(k)].x = g.uv[c[0]].x + wrapped(g.uv[c[k]].x - g.uv[c[0]].x, u_repeats);
+                q[std::size_t(k)].x =
+                    g.uv[c[0]].x + wrapped(g.uv[c[k]].x - g.uv[c[0]].x, u_repeats);
             }
             s.quads.push_back(q);
         }
@@ -297,7 +301,8 @@ FootprintSummary summarise_footprints(const std::vector<Quad>& quads) {
         const double f2 = ax * ax + ay * ay + bx * bx + by * by;
         const double det = std::fabs(ax * by - ay * bx);
         const double disc = std::sqrt(std::max(0.0, f2 * f2 - 4 * det * det));
-        const double s1 = std::sqrt((f2 + disc) / 2), s2 = std::sqrt(std::max(0.0, (f2 - disc) / 2));
+        const double s1 = std::sqrt((f2 + disc) / 2),
+                     s2 = std::sqrt(std::max(0.0, (f2 - disc) / 2));
         anisos.push_back(s2 > 0 ? s1 / s2 : INFINITY);
     }
     s.width_min = quantile(widths, 0);
@@ -375,14 +380,16 @@ areal::test::Image make_value_noise() {
                     ty = ty * ty * (3 - 2 * ty);
                     const double top = at(x, y) + (at(x + 1, y) - at(x, y)) * tx;
                     const double bot = at(x, y + 1) + (at(x + 1, y + 1) - at(x, y + 1)) * tx;
-                    sum[std::size_t(j) * TEXTURE_SIDE + std::size_t(i)] += amplitude * (top + (bot - top) * ty);
+                    sum[std::size_t(j) * TEXTURE_SIDE + std::size_t(i)] +=
+                        amplitude * (top + (bot - top) * ty);
                 }
         }
         const auto [lo, hi] = std::minmax_element(sum.begin(), sum.end());
         const double lo_v = *lo, span = *hi - *lo;
         for (int j = 0; j < TEXTURE_SIDE; ++j)
             for (int i = 0; i < TEXTURE_SIDE; ++i)
-                img.at(i, j, c) = (sum[std::size_t(j) * TEXTURE_SIDE + std::size_t(i)] - lo_v) / span;
+                img.at(i, j, c) =
+                    (sum[std::size_t(j) * TEXTURE_SIDE + std::size_t(i)] - lo_v) / span;
     }
     for (int j = 0; j < TEXTURE_SIDE; ++j)
         for (int i = 0; i < TEXTURE_SIDE; ++i) img.at(i, j, 3) = 1;
@@ -413,8 +420,8 @@ bool make_oiio_texture(const areal::test::Image& img, const fs::path& dir, const
     for (int j = 0; j < img.height; ++j)
         for (int i = 0; i < img.width; ++i)
             for (int c = 0; c < 3; ++c)
-                pixels[(std::size_t(j) * std::size_t(img.width) + std::size_t(i)) * 3 + std::size_t(c)] =
-                    float(img.at(i, j, c));
+                pixels[(std::size_t(j) * std::size_t(img.width) + std::size_t(i)) * 3 +
+                       std::size_t(c)] = float(img.at(i, j, c));
     OIIO::ImageBuf buf(spec, pixels.data());
     const std::string exr = (dir / (name + ".exr")).string();
     const std::string tx = (dir / (name + ".tx")).string();
@@ -518,8 +525,8 @@ PointImage make_point_image(const areal::test::Image& img) {
     for (int j = 0; j < img.height; ++j)
         for (int i = 0; i < img.width; ++i)
             for (int c = 0; c < 3; ++c)
-                p.rgb[(std::size_t(j) * std::size_t(img.width) + std::size_t(i)) * 3 + std::size_t(c)] =
-                    float(img.at(i, j, c));
+                p.rgb[(std::size_t(j) * std::size_t(img.width) + std::size_t(i)) * 3 +
+                      std::size_t(c)] = float(img.at(i, j, c));
     return p;
 }
 
@@ -538,28 +545,42 @@ inline std::size_t wrap_texel(double x, int n) {
 }
 
 /// N x N supersampling: point samples at the centres of an N x N grid of the bilinear map
-/// P(s, t) = a + s (b - a) + t (d - a) + s t (a - b + c - d), equally weighted.
+/// P(s, t) = a + s (b - a) + t (d - a) + s t (a - b + c - d), each weighted by the map's
+/// Jacobian |det dP/d(s,t)|, so that the estimate converges to what the reference computes,
+/// the area mean over the quad. (Equal weights would converge to another average, biased
+/// wherever the quad is far from a parallelogram, as next to the sphere's pole.)
 inline void supersample(const PointImage& img, const Quad& q, int n, Rgb& out) {
     const double e1x = q[1].x - q[0].x, e1y = q[1].y - q[0].y;
     const double e2x = q[3].x - q[0].x, e2y = q[3].y - q[0].y;
     const double e3x = q[0].x - q[1].x + q[2].x - q[3].x, e3y = q[0].y - q[1].y + q[2].y - q[3].y;
-    double acc[3] = {0, 0, 0};
+    double acc[3] = {0, 0, 0}, wsum = 0;
     const double inv = 1.0 / n;
     const float* px = img.rgb.data();
     for (int jt = 0; jt < n; ++jt) {
         const double t = (jt + 0.5) * inv;
+        const double dsx = e1x + t * e3x, dsy = e1y + t * e3y;  // dP/ds at this t
         for (int is = 0; is < n; ++is) {
             const double s = (is + 0.5) * inv;
+            const double w = std::fabs(dsx * (e2y + s * e3y) - dsy * (e2x + s * e3x));
             const std::size_t i = wrap_texel(q[0].x + s * e1x + t * e2x + s * t * e3x, img.width);
             const std::size_t j = wrap_texel(q[0].y + s * e1y + t * e2y + s * t * e3y, img.height);
             const float* p = px + (j * std::size_t(img.width) + i) * 3;
-            acc[0] += p[0];
-            acc[1] += p[1];
-            acc[2] += p[2];
+            acc[0] += w * p[0];
+            acc[1] += w * p[1];
+            acc[2] += w * p[2];
+            wsum += w;
         }
     }
-    const double w = inv * inv;
-    out = {acc[0] * w, acc[1] * w, acc[2] * w};
+    // A zero-area quad has no weight anywhere: the texel at its centre stands for it, as the
+    // runtime's point sample does for a degenerate quad.
+    if (!(wsum > 0)) {
+        const std::size_t i = wrap_texel((q[0].x + q[1].x + q[2].x + q[3].x) / 4, img.width);
+        const std::size_t j = wrap_texel((q[0].y + q[1].y + q[2].y + q[3].y) / 4, img.height);
+        const float* p = px + (j * std::size_t(img.width) + i) * 3;
+        out = {p[0], p[1], p[2]};
+        return;
+    }
+    out = {acc[0] / wsum, acc[1] / wsum, acc[2] / wsum};
 }
 
 /// OpenImageIO's lookup inputs for one quad, computed outside the timed call.
@@ -624,21 +645,21 @@ std::string strf_err(double v) { return v == 0 ? "0" : strf("%.2e", v); }
 
 std::string table_header() {
     return "| method | median ns | p99 ns | mean ns | RMSE | max abs | max abs / range | "
-           "frags/quad | child frags/quad | nodes/quad | refined quads | fallbacks | capped |\n"
+           "frags/quad | child frags/quad | nodes/quad | refined quads (refinements) | fallbacks | "
+           "capped |\n"
            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
 }
 
 std::string table_row(const MethodResult& r, double range) {
     std::ostringstream o;
     o << "| " << r.label << " | " << strf("%.0f", r.median_ns) << " | " << strf("%.0f", r.p99_ns)
-      << " | " << strf("%.0f", r.mean_ns) << " | " << strf_err(r.rmse) << " | " << strf_err(r.max_abs)
-      << " | " << strf("%.3f", r.max_abs / range) << " | ";
+      << " | " << strf("%.0f", r.mean_ns) << " | " << strf_err(r.rmse) << " | "
+      << strf_err(r.max_abs) << " | " << strf("%.3f", r.max_abs / range) << " | ";
     if (r.has_stats)
-        o << strf("%.1f", r.mean_fragments) << " | " << strf("%.1f", r.mean_child_fragments) << " | "
-          << strf("%.1f", r.mean_nodes) << " | " << r.refined_quads << " | " << r.fallbacks << " | "
-          << r.capped << " |";
-    else
-        o << "- | - | - | - | - | - |";
+        o << strf("%.1f", r.mean_fragments) << " | " << strf("%.1f", r.mean_child_fragments)
+          << " | " << strf("%.1f", r.mean_nodes) << " | " << r.refined_quads << " ("
+          << r.refinements << ") | " << r.fallbacks << " | " << r.capped << " |";
+    else o << "- | - | - | - | - | - |";
     if (r.failures) o << " (" << r.failures << " failed)";
     return o.str();
 }
@@ -668,7 +689,8 @@ std::string targets_section(const std::vector<Combo>& combos, bool* all_met) {
                     which += (which.empty() ? "" : ", ") + strf("%g", d);
             }
             if (which.empty()) *all_met = false;
-            o << (which.empty() ? std::string("**not met**") : "met (delta " + which + ")") << " | ";
+            o << (which.empty() ? std::string("**not met**") : "met (delta " + which + ")")
+              << " | ";
         }
         const MethodResult* a05 = find(c, "areal", 0.05);
         const bool fast = a05 && a05->median_ns <= 1000;
@@ -713,8 +735,9 @@ std::string method_notes(const RunInfo& info) {
          "quads with `refinements > 0`, \"fallbacks\" those with `QUAD_FALLBACK_EXACT`, "
          "\"capped\" those with `QUAD_LEVEL_CAPPED`). \"SS NxN\" is N^2 point samples of the "
          "in-memory image (a float RGB copy of the doubles the packed texture holds) at the "
-         "centres of an N x N grid in the quad's bilinear parameterisation, equally "
-         "weighted. \"OIIO\" is "
+         "centres of an N x N grid in the quad's bilinear parameterisation, each weighted by "
+         "the parameterisation's Jacobian so the estimate converges to the reference's area "
+         "mean. \"OIIO\" is "
          "`TextureSystem::texture` (OpenImageIO "
       << OIIO_VERSION_STRING
       << ") on the same image written as a linear float EXR and converted by "
@@ -752,8 +775,7 @@ bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vect
                     << ',' << r.refined_quads << ',' << r.refinements << ',' << r.fallbacks << ','
                     << r.capped << ',' << r.degenerate << ',' << r.self_intersecting << ','
                     << r.mean_area_error << ',' << r.max_area_error << '\n';
-            else
-                csv << ",,,,,,,,,,\n";
+            else csv << ",,,,,,,,,,\n";
         }
 
     const fs::path md_path = out_dir / "quad_table.md";
@@ -763,11 +785,10 @@ bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vect
         return false;
     }
     md << "# Quad integral: speed against error\n\n"
-       << "Generated by `areal_quad_bench` (`bench/quad_bench.cpp`, Release build) on "
-       << info.date << ". Machine: " << info.cpu
-       << ", 2 cores (shared with other work; load average at start `" << info.load_start
-       << "`, at end `" << info.load_end << "`). Whole run: " << strf("%.0f", info.total_seconds)
-       << " s.\n\n"
+       << "Generated by `areal_quad_bench` (`bench/quad_bench.cpp`, Release build) on " << info.date
+       << ". Machine: " << info.cpu << ", 2 cores (shared with other work; load average at start `"
+       << info.load_start << "`, at end `" << info.load_end
+       << "`). Whole run: " << strf("%.0f", info.total_seconds) << " s.\n\n"
        << method_notes(info) << "\n## Footprints\n\n"
        << "| scene | set-up | pixels | quads | skipped: a corner missed | skipped: pole inside | "
           "footprint width, texels (min / median / max) | magnified (< 1 texel) | anisotropy "
@@ -878,7 +899,8 @@ int main(int argc, char** argv) {
     std::error_code ec;
     fs::create_directories(opt.data_dir, ec);
     if (ec) {
-        std::cerr << "areal_quad_bench: cannot create " << opt.data_dir << ": " << ec.message() << "\n";
+        std::cerr << "areal_quad_bench: cannot create " << opt.data_dir << ": " << ec.message()
+                  << "\n";
         return 1;
     }
 
@@ -956,9 +978,9 @@ int main(int argc, char** argv) {
                 std::size_t failures = 0;
                 auto eval = [&](std::size_t i, Rgb& o) {
                     areal::QuadResult res;
-                    areal::Status st = delta > 0
-                                           ? texture.integrate_quad(quads[i].data(), qopt, &res)
-                                           : texture.integrate_quad_exact(quads[i].data(), qopt, &res);
+                    areal::Status st =
+                        delta > 0 ? texture.integrate_quad(quads[i].data(), qopt, &res)
+                                  : texture.integrate_quad_exact(quads[i].data(), qopt, &res);
                     if (st != areal::Status::ok) ++failures;
                     o = {res.color.r, res.color.g, res.color.b};
                     stats[i] = res.stats;

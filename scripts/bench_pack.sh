@@ -27,11 +27,13 @@ die() { echo "bench_pack.sh: $*" >&2; exit 1; }
 if [[ -z "${AREAL_PACK:-}" ]]; then
     AREAL_PACK="$(find "$BUILD" -type f -name areal-pack -perm -u+x 2>/dev/null | head -n1)"
 fi
-[[ -n "$AREAL_PACK" && -x "$AREAL_PACK" ]] || die "no areal-pack under $BUILD (build it, or set AREAL_PACK)"
+[[ -n "$AREAL_PACK" && -x "$AREAL_PACK" ]] ||
+    die "no areal-pack under $BUILD (build it, or set AREAL_PACK)"
 command -v "$MAKETX" >/dev/null || die "maketx not found (apt-get install -y openimageio-tools)"
 if [[ ! -x /usr/bin/time ]]; then
     echo "bench_pack.sh: installing GNU time for peak-RSS measurement" >&2
-    apt-get install -y time >/dev/null || die "/usr/bin/time missing and apt-get install time failed"
+    apt-get install -y time >/dev/null ||
+        die "/usr/bin/time missing and apt-get install time failed"
 fi
 mkdir -p "$WORK" "$(dirname "$OUT_MD")"
 
@@ -95,11 +97,15 @@ measure() {
     echo "$wall $rss" >>"$WORK/$name.times"
 }
 
-median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
+median() {
+    sort -g | awk '{ a[NR] = $1 }
+                   END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'
+}
 
 PACK_CMD=("$AREAL_PACK" pack "$BIG" -o "$WORK/photo4096.areal" "${PACK_THREADS[@]}")
 MAKETX_CMD=("$MAKETX" --threads 2 "$BIG" -o "$WORK/photo4096.tx")
 rm -f "$WORK/pack.times" "$WORK/maketx.times"
+LOAD_BEFORE="$(cat /proc/loadavg)"
 for ((r = 1; r <= RUNS; ++r)); do
     echo "run $r/$RUNS" >&2
     measure pack "$WORK/photo4096.areal" "${PACK_CMD[@]}"
@@ -130,7 +136,8 @@ shopt -s nullglob
 for src in "$ROOT"/samples/*.{png,jpg,jpeg,tif,tiff,exr}; do
     base="$(basename "$src")"
     read -r raw w h ch fmt < <(source_bytes "$src")
-    "$AREAL_PACK" pack "$src" -o "$WORK/$base.areal" "${PACK_THREADS[@]}" >"$WORK/sample.log" 2>&1 ||
+    "$AREAL_PACK" pack "$src" -o "$WORK/$base.areal" "${PACK_THREADS[@]}" \
+        >"$WORK/sample.log" 2>&1 ||
         { cat "$WORK/sample.log" >&2; die "areal-pack failed on $src"; }
     "$MAKETX" --threads 2 "$src" -o "$WORK/$base.tx" >"$WORK/sample.log" 2>&1 ||
         { cat "$WORK/sample.log" >&2; die "maketx failed on $src"; }
@@ -145,30 +152,42 @@ done
 [[ -n "$sample_rows" ]] || sample_rows="| (no images in samples/) | | | | | | | |"$'\n'
 
 # --- report ----------------------------------------------------------------------------
+cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+pack_runs="$(cut -d' ' -f1 "$WORK/pack.times" | paste -sd' ')"
+mtx_runs="$(cut -d' ' -f1 "$WORK/maketx.times" | paste -sd' ')"
+pack_cmd_text="$(echo areal-pack pack photo4096.png -o photo4096.areal "${PACK_THREADS[@]}")"
+row() {  # row TOOL COMMAND WALL RUNS RSS_KB OUTPUT_BYTES
+    awk -v t="$1" -v c="$2" -v w="$3" -v runs="$4" -v r="$5" -v o="$6" \
+        'BEGIN { printf "| %s | `%s` | %.2f | %s | %.0f | %d |\n", t, c, w, runs, r / 1024, o }'
+}
 {
     echo "# Packing: speed and size (raw tables from scripts/bench_pack.sh)"
     echo
-    echo "Run $(date -u '+%Y-%m-%d %H:%M UTC') on $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')), load average before: \`$(cat /proc/loadavg)\`. maketx $("$MAKETX" --version 2>&1 | head -n1). areal-pack: \`$("$AREAL_PACK" --version 2>&1 | head -n1)\`."
+    echo "Run $(date -u '+%Y-%m-%d %H:%M UTC') on $(nproc) cores ($cpu), load average" \
+         "before: \`$LOAD_BEFORE\`, after: \`$(cat /proc/loadavg)\`." \
+         "maketx $("$MAKETX" --version 2>&1 | head -n1);" \
+         "areal-pack: \`$("$AREAL_PACK" --version 2>&1 | head -n1)\`."
     echo
     echo "## 4096 x 4096 RGB8 PNG ($big_png bytes; $RUNS runs each, interleaved; medians)"
     echo
-    echo "| tool | command | wall s (median) | wall s (runs) | peak RSS MiB (median) | output bytes |"
+    echo "| tool | command | wall s (median) | wall s (runs) | peak RSS MiB (median) |" \
+         "output bytes |"
     echo "|---|---|---:|---|---:|---:|"
-    awk -v w="$pack_wall" -v r="$pack_rss" -v o="$big_areal" -v runs="$(cut -d' ' -f1 "$WORK/pack.times" | paste -sd' ')" \
-        -v c="$(echo areal-pack pack photo4096.png -o photo4096.areal "${PACK_THREADS[@]}")" \
-        'BEGIN { printf "| areal-pack | `%s` | %.2f | %s | %.0f | %d |\n", c, w, runs, r / 1024, o }'
-    awk -v w="$mtx_wall" -v r="$mtx_rss" -v o="$big_tx" -v runs="$(cut -d' ' -f1 "$WORK/maketx.times" | paste -sd' ')" \
-        -v c="maketx --threads 2 photo4096.png -o photo4096.tx" \
-        'BEGIN { printf "| maketx | `%s` | %.2f | %s | %.0f | %d |\n", c, w, runs, r / 1024, o }'
+    row areal-pack "$pack_cmd_text" "$pack_wall" "$pack_runs" "$pack_rss" "$big_areal"
+    row maketx "maketx --threads 2 photo4096.png -o photo4096.tx" "$mtx_wall" "$mtx_runs" \
+        "$mtx_rss" "$big_tx"
     echo
     awk -v p="$pack_wall" -v m="$mtx_wall" 'BEGIN {
-        printf "areal-pack / maketx wall time: %.2f (target: <= 1.00, %s)\n", p / m, (p <= m) ? "met" : "not met" }'
+        printf "areal-pack / maketx wall time: %.2f (target: <= 1.00, %s)\n", p / m,
+               (p <= m) ? "met" : "not met" }'
     echo
     echo "## Samples: packed size against the source"
     echo
-    echo "| sample | source | file bytes | uncompressed bytes | .areal bytes | .areal / uncompressed | maketx .tx bytes | .areal / .tx |"
+    echo "| sample | source | file bytes | uncompressed bytes | .areal bytes |" \
+         ".areal / uncompressed | maketx .tx bytes | .areal / .tx |"
     echo "|---|---|---:|---:|---:|---:|---:|---:|"
     printf '%s' "$sample_rows"
     echo
-    echo "Uncompressed = W x H x channels x bytes per channel of the source. Target (issue 2): .areal <= 1.5x uncompressed."
+    echo "Uncompressed = W x H x channels x bytes per channel of the source." \
+         "Target (issue 2): .areal <= 1.5x uncompressed."
 } | tee "$OUT_MD"

@@ -76,6 +76,7 @@ step "info $packed"
 # Render at the source's own size when iinfo can tell it ("file : W x H, ..."), so the render
 # is a texel-for-texel round trip; otherwise 512x512.
 size="512x512"
+dims=""
 if command -v iinfo >/dev/null 2>&1; then
     dims="$(iinfo "$sample" 2>/dev/null | sed -n 's/.*: *\([0-9]\+\) x *\([0-9]\+\).*/\1x\2/p' |
         head -n 1)"
@@ -84,6 +85,14 @@ fi
 
 step "render $size"
 "$pack" render "$packed" -o "$render" --size "$size"
+
+# At the source's own size every pixel is the mean over exactly one texel, so an 8-bit sRGB
+# source should come back unchanged: show how close (informational; tests check it strictly).
+if [ "$size" = "${dims:-}" ] && command -v oiiotool >/dev/null 2>&1; then
+    step "compare render with source"
+    { oiiotool "$sample" "$render" --diff 2>&1 || true; } | grep -v '^Computing diff' |
+        sed 's/^/  /' || true
+fi
 
 src_bytes=$(stat -c %s "$sample")
 packed_bytes=$(stat -c %s "$packed")

@@ -11,7 +11,37 @@
 #include <iostream>
 #include <string>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 namespace {
+
+/// Points stderr at /dev/null while the library works. Some image libraries print their own
+/// diagnostics there (libpng's default error handler writes "libpng error: ..." before
+/// OpenImageIO turns the failure into an error message, which our one line already carries),
+/// and the CLI's contract is one line per error.
+class QuietStderr {
+  public:
+    QuietStderr() {
+        std::fflush(stderr);
+        m_saved = ::dup(2);
+        const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+        if (m_saved >= 0 && null_fd >= 0) ::dup2(null_fd, 2);
+        if (null_fd >= 0) ::close(null_fd);
+    }
+    ~QuietStderr() {
+        std::fflush(stderr);
+        if (m_saved >= 0) {
+            ::dup2(m_saved, 2);
+            ::close(m_saved);
+        }
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+  private:
+    int m_saved = -1;
+};
 
 int fail(const std::string& message, int code) {
     std::string line = message;
@@ -78,10 +108,19 @@ int main(int argc, char** argv) {
             options.color_space = parse_color_space(colour);
             options.threads = threads;
             options.max_output_bytes = std::uint64_t(max_output_gib * double(std::uint64_t(1) << 30));
-            const PackSummary summary = pack_file(input, output, options);
+            PackSummary summary;
+            {
+                QuietStderr quiet;
+                summary = pack_file(input, output, options);
+            }
             std::cout << format_summary(summary, output) << "\n";
         } else if (*info) {
-            std::cout << describe_file(input);
+            std::string report;
+            {
+                QuietStderr quiet;
+                report = describe_file(input);
+            }
+            std::cout << report;
         } else if (*render) {
             RenderOptions options;
             try {
@@ -91,7 +130,10 @@ int main(int argc, char** argv) {
             }
             options.exr_float = exr_float;
             options.threads = threads;
-            render_file(input, output, options);
+            {
+                QuietStderr quiet;
+                render_file(input, output, options);
+            }
             std::cout << "rendered " << input << " -> " << output << " (" << options.width << "x"
                       << options.height << ")\n";
         }

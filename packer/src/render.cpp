@@ -143,8 +143,11 @@ void render_file(const std::string& input, const std::string& output,
             const double* p = &mean[i * 4];
             const double a = has_alpha ? std::clamp(p[3], 0.0, 1.0) : 1.0;
             const int colours = has_alpha ? C - 1 : C;
+            // A pixel whose alpha encodes to 0 is transparent black: dividing by a mean
+            // alpha that is only rounding noise (1e-17) would turn noise into colour.
+            const bool transparent = to8(a) == 0;
             for (int c = 0; c < colours; ++c) {
-                const double straight = a > 0 ? p[c] / a : 0.0;
+                const double straight = transparent ? 0.0 : p[c] / a;
                 bpix[i * std::size_t(C) + std::size_t(c)] =
                     to8(srgb_oetf(std::clamp(straight, 0.0, 1.0)));
             }

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <new>
 #include <string>
@@ -45,18 +46,31 @@ areal_status finish(areal::Status s, const areal::Error& e) noexcept {
 
 bool valid_wrap(int w) { return w >= AREAL_WRAP_PERIODIC && w <= AREAL_WRAP_BORDER; }
 
+/// The int a C caller stored in an enum field. C enums are ints and may hold any value; in
+/// C++ loading an out-of-range value as the enum type is undefined, so read the bytes.
+int raw_wrap(const areal_wrap& field) {
+    static_assert(sizeof(areal_wrap) == sizeof(int), "C enums are int-sized on this ABI");
+    int v;
+    std::memcpy(&v, &field, sizeof v);
+    return v;
+}
+
 /// Converts C sample options (NULL: defaults). The enums of a C caller may hold any int:
 /// reject out-of-range values here rather than cast them into a C++ enum.
 bool to_cpp(const areal_sample_options* in, areal::SampleOptions* out, const char* fn) {
     *out = areal::SampleOptions{};
     if (in == nullptr) return true;
-    if (!valid_wrap(int(in->wrap_u)) || !valid_wrap(int(in->wrap_v))) {
-        fail(AREAL_INVALID_ARGUMENT, (std::string(fn) + ": wrap_u/wrap_v is not an areal_wrap "
-                                                        "value (0..3)").c_str());
+    const int wu = raw_wrap(in->wrap_u), wv = raw_wrap(in->wrap_v);
+    if (!valid_wrap(wu) || !valid_wrap(wv)) {
+        fail(AREAL_INVALID_ARGUMENT,
+             (std::string(fn) + ": " + (valid_wrap(wu) ? "wrap_v " + std::to_string(wv)
+                                                       : "wrap_u " + std::to_string(wu)) +
+              " is not an areal_wrap value (0..3)")
+                 .c_str());
         return false;
     }
-    out->wrap_u = static_cast<areal::Wrap>(int(in->wrap_u));
-    out->wrap_v = static_cast<areal::Wrap>(int(in->wrap_v));
+    out->wrap_u = static_cast<areal::Wrap>(wu);
+    out->wrap_v = static_cast<areal::Wrap>(wv);
     out->border = {in->border.r, in->border.g, in->border.b, in->border.a};
     return true;
 }

@@ -46,6 +46,9 @@ Content::Content(const format::TextureView& view)
         m_edge_u = m_edge_v = std::ldexp(1.0, -int(std::min(view.max_node_level,
                                                                format::MAX_TREE_DEPTH)));
     }
+    m_raster_root = m_raster.valid() && m_nodes != nullptr && m_node_count >= 1 &&
+                    m_nodes[0].first_child == 0 &&
+                    format::payload_kind(m_nodes[0].payload) == format::PayloadKind::raster;
     // Exact for a raster root (the table's total), the float means otherwise.
     std::uint64_t visited = 0;
     m_total = integrate_rect(UnitRect{0, 0, 1, 1}, &visited);

@@ -44,6 +44,10 @@ class Content {
     double edge_width_u() const { return m_edge_u; }
     double edge_width_v() const { return m_edge_v; }
 
+    /// True when the whole unit texture is one raster payload leaf (every raster file with
+    /// more than one colour, SPEC.md 3.2): raster() then answers any rectangle directly.
+    bool raster_root() const { return m_raster_root; }
+
     const format::Node* nodes() const { return m_nodes; }
     const RasterSat& raster() const { return m_raster; }
 
@@ -53,6 +57,7 @@ class Content {
     RasterSat m_raster;
     Rgba m_total{};
     double m_edge_u = 1, m_edge_v = 1;
+    bool m_raster_root = false;
 };
 
 /// A node's mean as Rgba.

@@ -3,7 +3,6 @@
 #include "fragment_cover.hpp"
 
 #include <cfloat>
-#include <climits>
 
 namespace areal::detail {
 
@@ -182,11 +181,10 @@ double strip_count(const QuadGeometry& g, int k, StripAxis axis) {
 }
 
 double cover_area(const QuadGeometry& g, int k, StripAxis axis, double give_up_above) {
+    // The same strips as for_each_fragment, summed, with an early exit.
+    using namespace cover_internal;
     double sum = 0;
     bool gave_up = false;
-    // for_each_fragment has no early exit; the abandoned sweep just stops accumulating work
-    // that matters by skipping the rest cheaply.
-    using namespace cover_internal;
     Side sides[4];
     sweep_sides(g, axis, sides);
     const bool cols = axis == StripAxis::columns;
@@ -252,6 +250,7 @@ CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fr
     plan.level_eq9 = level_eq9(g.perimeter, g.area, delta);
     int k = std::min(std::max(plan.level_eq9, level_floor(g)), cap);
     for (;;) {
+        plan.level = k;
         if (!choose_set(g, k, max_fragments, &plan)) {
             // The work bound: the set eq. (5) needs would exceed max_fragments.
             plan.build = false;

@@ -1,1 +1,333 @@
-// placeholder: being written
+// The integral colour of a pixel's footprint quad (the article's method, Fig. 2, eqs. 3-9),
+// its exact mode, and the batch entry point.
+//
+// integrate_quad, step by step:
+//   0. Validate; reduce the corners by an exact integer shift (periodic / mirror), order them
+//      canonically and measure S_PP, P_PP (fragment_cover.hpp). Zero area: point sample.
+//   1-2. delta is the caller's; k from eq. (9), clamped into [level_floor, cap].
+//   3-8. The fragment sets Gx (columns) and Gz (rows) at level k by the strip sweep; the set
+//      with the smaller total area is kept; while its achieved error eq. (5) exceeds delta,
+//      k + 1 (eq. (8) is only an estimate). A set over max_fragments is not built; when no
+//      set fits, the exact integral is taken instead (QUAD_FALLBACK_EXACT).
+//   Fig. 2d. Each fragment is integrated exactly through the wrap by integrate_plane_rect:
+//      its child fragments are the products of the two axes' tile pieces, whole tiles
+//      counted once with a multiplicity (a fragment over 10^6 tiles costs what one over two
+//      does). Each child fragment's weighted colour, eq. (3), comes from the content walk.
+//      The walk is ours (the article defers it): a raster file is one payload leaf backed by
+//      an exact summed-area table, so a child fragment of any size costs O(1), and the cost
+//      trap of the issue (a strip one level-k column wide gets no help from coarser nodes,
+//      so a naive walk costs its height in level-k cells) does not arise: the format avoids
+//      it. Tree content (vector art) uses the same walk, whose covered nodes contribute
+//      mean * area without descending.
+//   (4) colour = (sum of weighted colours) / (sum of fragment areas).
+//
+// Nothing here allocates: a quad costs O(fragments) time and O(1) memory.
+#include "fragment_cover.hpp"
+#include "quad_exact.hpp"
+#include "rect_integral.hpp"
+#include "texture_impl.hpp"
+
+#include <areal/areal.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <new>
+#include <string>
+
+namespace areal {
+
+namespace {
+
+using detail::QuadGeometry;
+
+/// Sets *error (when given) and returns the status. The message is built only on failure.
+Status fail(Error* error, Status status, const std::string& where, const std::string& what) {
+    if (error != nullptr) {
+        error->status = status;
+        error->message = where + ": " + what;
+    }
+    return status;
+}
+
+std::string number(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+bool valid_wrap(Wrap w) { return int(w) >= int(Wrap::periodic) && int(w) <= int(Wrap::border); }
+
+bool finite_rgba(const Rgba& c) {
+    return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a);
+}
+
+/// Checks pointers, corners and the shared options; returns ok or invalid_argument.
+Status check_common(const Vec2* corners, const SampleOptions& options, const void* out,
+                    const std::string& where, Error* error) {
+    if (corners == nullptr) return fail(error, Status::invalid_argument, where, "corners is null");
+    if (out == nullptr) return fail(error, Status::invalid_argument, where, "out is null");
+    static const char NAMES[4] = {'a', 'b', 'c', 'd'};
+    for (int i = 0; i < 4; ++i)
+        if (!std::isfinite(corners[i].x) || !std::isfinite(corners[i].y))
+            return fail(error, Status::invalid_argument, where,
+                        std::string("corner ") + std::to_string(i) + " (" + NAMES[i] +
+                            ") is not finite: (" + number(corners[i].x) + ", " +
+                            number(corners[i].y) + ")");
+    if (!valid_wrap(options.wrap_u))
+        return fail(error, Status::invalid_argument, where, "wrap_u is not a Wrap value (0..3)");
+    if (!valid_wrap(options.wrap_v))
+        return fail(error, Status::invalid_argument, where, "wrap_v is not a Wrap value (0..3)");
+    if (!finite_rgba(options.border))
+        return fail(error, Status::invalid_argument, where, "border colour is not finite");
+    return Status::ok;
+}
+
+Rgba divided(const Rgba& c, double s) { return {c.r / s, c.g / s, c.b / s, c.a / s}; }
+
+void add(Rgba* sum, const Rgba& c) {
+    sum->r += c.r;
+    sum->g += c.g;
+    sum->b += c.b;
+    sum->a += c.a;
+}
+
+/// A plane coordinate mapped into [0,1] by the wrap, for the point sample of a degenerate
+/// quad; *outside is set for Wrap::border outside [0,1).
+double wrap_coordinate(double x, Wrap wrap, bool* outside) {
+    switch (wrap) {
+        case Wrap::periodic: {
+            const double f = x - std::floor(x);
+            return f < 1.0 ? f : 0.0;
+        }
+        case Wrap::mirror: {
+            const double t = std::floor(x);
+            const bool odd = std::fabs(std::fmod(t, 2.0)) == 1.0;
+            const double f = odd ? (t + 1.0) - x : x - t;
+            return std::clamp(f, 0.0, 1.0);
+        }
+        case Wrap::clamp: return std::clamp(x, 0.0, 1.0);
+        case Wrap::border:
+            if (x < 0.0 || x >= 1.0) *outside = true;
+            return std::clamp(x, 0.0, 1.0);
+    }
+    return 0.0;
+}
+
+/// Zero-area quads (all corners equal, collinear corners, a folded sliver): an area
+/// integral is 0/0, so the colour is the point sample at the corners' centroid (our choice:
+/// the limit of the mean over ever thinner quads around a point of continuity), area 0.
+void point_sample(const detail::Content& content, const QuadGeometry& g,
+                  const SampleOptions& options, QuadResult* r) {
+    // The centroid in reduced coordinates (equivalent under periodic / mirror wrap; clamp
+    // and border are not reduced).
+    const double cx = ((g.corner[0].x + g.corner[1].x) + (g.corner[2].x + g.corner[3].x)) * 0.25;
+    const double cy = ((g.corner[0].y + g.corner[1].y) + (g.corner[2].y + g.corner[3].y)) * 0.25;
+    bool outside = false;
+    const double u = wrap_coordinate(cx, options.wrap_u, &outside);
+    const double v = wrap_coordinate(cy, options.wrap_v, &outside);
+    r->color = outside ? options.border : content.point(u, v);
+    r->integral = Rgba{};
+    r->area = 0;
+    r->cover_area = 0;
+    r->stats.flags |= QUAD_DEGENERATE;
+}
+
+/// The region's exact integral (exact mode and the cover's fallback). Returns false when
+/// the work estimate is beyond EXACT_WORK_LIMIT.
+bool exact_integral(const detail::Content& content, const QuadGeometry& g,
+                    const SampleOptions& options, QuadResult* r) {
+    double work = 0;
+    for (int p = 0; p < g.polygon_count; ++p)
+        work += detail::exact_work_estimate(content, g.polygon[p], g.polygon_size[p]);
+    if (!(work <= detail::EXACT_WORK_LIMIT)) return false;
+    detail::WalkCounters counters;
+    Rgba sum;
+    // Reduced coordinates: the integral is the plane's (the shift is a whole period).
+    for (int p = 0; p < g.polygon_count; ++p)
+        add(&sum, detail::integrate_plane_polygon(content, g.polygon[p], g.polygon_size[p],
+                                                  options, &counters));
+    r->integral = sum;
+    r->area = g.area;
+    r->cover_area = g.area;
+    r->color = divided(sum, g.area);
+    r->stats.child_fragments += counters.child_fragments;
+    r->stats.nodes_visited += counters.nodes_visited;
+    r->stats.area_error = 0;
+    return true;
+}
+
+/// Integrates the planned cover: eq. (3) per child fragment, eq. (4) for the colour.
+void cover_integral(const detail::Content& content, const QuadGeometry& g,
+                    const detail::CoverPlan& plan, const SampleOptions& options, QuadResult* r) {
+    detail::WalkCounters counters;
+    Rgba sum;
+    double cover_area = 0;
+    std::uint64_t fragments = 0;
+    detail::for_each_fragment(g, plan.level, plan.axis,
+                              [&](double x0, double y0, double x1, double y1) {
+                                  ++fragments;
+                                  cover_area += (x1 - x0) * (y1 - y0);
+                                  add(&sum, detail::integrate_plane_rect(content, x0, y0, x1,
+                                                                         y1, options, &counters));
+                              });
+    r->integral = sum;
+    r->area = g.area;
+    r->cover_area = cover_area;
+    r->color = divided(sum, cover_area);  // eq. (4)
+    r->stats.level = plan.level;
+    r->stats.set = plan.axis == detail::StripAxis::columns ? FragmentSet::columns : FragmentSet::rows;
+    r->stats.fragments = fragments;
+    r->stats.child_fragments += counters.child_fragments;
+    r->stats.nodes_visited += counters.nodes_visited;
+    r->stats.refinements = plan.refinements;
+    r->stats.area_error = plan.area_error;
+    if (plan.capped) r->stats.flags |= QUAD_LEVEL_CAPPED;
+}
+
+Status too_much_work(Error* error, const std::string& where, const QuadGeometry& g) {
+    return fail(error, Status::unsupported, where,
+                "the exact integral of this quad (extent " + number(g.x_max - g.x_min) + " x " +
+                    number(g.y_max - g.y_min) +
+                    " tiles) would cross more texel lines than the exact mode's work bound; "
+                    "use integrate_quad with delta > 0");
+}
+
+/// Both entry points: exact (delta == 0 or integrate_quad_exact) or the article's cover.
+Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOptions& options,
+                 bool exact, QuadResult* out, const std::string& where, Error* error) {
+    const QuadGeometry g = detail::make_quad_geometry(corners, options.wrap_u, options.wrap_v);
+    if (!std::isfinite(g.area) || !std::isfinite(g.perimeter))
+        return fail(error, Status::invalid_argument, where,
+                    "the quad's extent overflows a double (corners too far apart)");
+    QuadResult r;
+    if (g.self_intersecting) r.stats.flags |= QUAD_SELF_INTERSECTING;
+    if (g.degenerate) {
+        point_sample(impl.content, g, options, &r);
+        *out = r;
+        return Status::ok;
+    }
+    if (!exact) {
+        const int cap = detail::level_cap(g, impl.info.tree_depth, options.max_level);
+        const double budget = double(options.max_fragments);
+        detail::CoverPlan plan = detail::plan_cover(g, options.delta, cap, budget);
+        r.stats.level_eq9 = plan.level_eq9;
+        if (!plan.build) {
+            // Work bound: the cover eq. (5) needs is over max_fragments. The exact integral
+            // instead, whose cost is the boundary's, not the cover's.
+            if (exact_integral(impl.content, g, options, &r)) {
+                r.stats.flags |= QUAD_FALLBACK_EXACT;
+                *out = r;
+                return Status::ok;
+            }
+            // Both over their bounds (a huge, thin quad): the finest cover within budget,
+            // flagged as capped (its error is reported in stats.area_error).
+            const int eq9 = plan.level_eq9;
+            plan = detail::plan_affordable_cover(g, plan.level, budget);
+            plan.level_eq9 = eq9;
+            if (!plan.build) return too_much_work(error, where, g);
+        }
+        cover_integral(impl.content, g, plan, options, &r);
+        *out = r;
+        return Status::ok;
+    }
+    if (!exact_integral(impl.content, g, options, &r)) return too_much_work(error, where, g);
+    *out = r;
+    return Status::ok;
+}
+
+Status out_of_memory(Error* error, const char* where) noexcept {
+    if (error != nullptr) {
+        error->status = Status::out_of_memory;
+        try {
+            error->message = std::string(where) + ": out of memory";
+        } catch (...) {
+            error->message.clear();
+        }
+    }
+    return Status::out_of_memory;
+}
+
+Status internal_error(Error* error, const char* where) noexcept {
+    if (error != nullptr) {
+        error->status = Status::internal_error;
+        try {
+            error->message = std::string(where) + ": internal error";
+        } catch (...) {
+            error->message.clear();
+        }
+    }
+    return Status::internal_error;
+}
+
+}  // namespace
+
+Status Texture::integrate_quad(const Vec2 corners[4], const QuadOptions& options,
+                               QuadResult* out, Error* error) const noexcept {
+    static const char* const WHERE = "integrate_quad";
+    try {
+        const Status s = check_common(corners, options, out, WHERE, error);
+        if (s != Status::ok) return s;
+        if (!(options.delta >= 0.0) || !std::isfinite(options.delta))
+            return fail(error, Status::invalid_argument, WHERE,
+                        "delta must be finite and >= 0 (got " + number(options.delta) + ")");
+        if (options.max_level < -1)
+            return fail(error, Status::invalid_argument, WHERE,
+                        "max_level must be >= 0, or -1 for automatic (got " +
+                            std::to_string(options.max_level) + ")");
+        return integrate(*m_impl, corners, options, options.delta == 0.0, out, WHERE, error);
+    } catch (const std::bad_alloc&) {
+        return out_of_memory(error, WHERE);
+    } catch (...) {
+        return internal_error(error, WHERE);
+    }
+}
+
+Status Texture::integrate_quad_exact(const Vec2 corners[4], const SampleOptions& options,
+                                     QuadResult* out, Error* error) const noexcept {
+    static const char* const WHERE = "integrate_quad_exact";
+    try {
+        const Status s = check_common(corners, options, out, WHERE, error);
+        if (s != Status::ok) return s;
+        QuadOptions o;
+        static_cast<SampleOptions&>(o) = options;
+        o.delta = 0;
+        return integrate(*m_impl, corners, o, true, out, WHERE, error);
+    } catch (const std::bad_alloc&) {
+        return out_of_memory(error, WHERE);
+    } catch (...) {
+        return internal_error(error, WHERE);
+    }
+}
+
+Status Texture::integrate_quads(const Vec2* corners, std::size_t count, const QuadOptions& options,
+                                QuadResult* results, Error* error) const noexcept {
+    if (count == 0) return Status::ok;
+    try {
+        if (corners == nullptr)
+            return fail(error, Status::invalid_argument, "integrate_quads", "corners is null");
+        if (results == nullptr)
+            return fail(error, Status::invalid_argument, "integrate_quads", "results is null");
+        // One quad at a time: no state is shared between quads or calls, so any number of
+        // threads may run batches on one texture at once.
+        for (std::size_t i = 0; i < count; ++i) {
+            Error e;
+            const Status s = integrate_quad(corners + 4 * i, options, results + i,
+                                            error != nullptr ? &e : nullptr);
+            if (s != Status::ok) {
+                if (error != nullptr) {
+                    error->status = s;
+                    error->message = "integrate_quads: quad " + std::to_string(i) + ": " + e.message;
+                }
+                return s;
+            }
+        }
+        return Status::ok;
+    } catch (const std::bad_alloc&) {
+        return out_of_memory(error, "integrate_quads");
+    } catch (...) {
+        return internal_error(error, "integrate_quads");
+    }
+}
+
+}  // namespace areal

@@ -14,36 +14,54 @@ namespace areal::detail {
 
 namespace {
 
-/// One axis of a rectangle in texel units: up to three blocks of texels, block b covering
-/// texels [line[b], line[b+1]), each with the fraction of it the rectangle covers. A partial
-/// first texel, the whole texels between (weight 1) and a partial last texel: the weights
-/// are positive extents, never differences of large numbers, so nothing cancels.
-struct AxisBlocks {
-    int line[4] = {0, 0, 0, 0};
-    double weight[3] = {0, 0, 0};
-    int count = 0;
+/// A coordinate t split into two halves of at most 26 significant bits (Veltkamp), so that
+/// th * n and tl * n are exact products for any n <= 2^16 (17 bits): the exact (t + s) * n is
+/// then available without a fused multiply-add (a library call on baseline x86-64).
+struct Split {
+    double hi, lo;
 };
 
-/// The texel that t (in [0,1]) falls in, from the exact product t * n: t * n rounded could
-/// land on the wrong side of a texel line, fma(t, n, -i) has the sign of the exact t*n - i.
-int texel_index(double t, double nd, int n) {
-    int i = int(std::floor(t * nd));
-    if (i > 0 && std::fma(t, nd, -double(i)) < 0.0) --i;
-    else if (i + 1 < n && std::fma(t, nd, -double(i + 1)) >= 0.0) ++i;
-    return std::clamp(i, 0, n - 1);
+Split split(double t) {
+    const double c = 134217729.0 * t;  // 2^27 + 1
+    const double hi = c - (c - t);
+    return {hi, t - hi};
 }
 
-AxisBlocks axis_blocks(double t0, double t1, int n) {
-    AxisBlocks out;
+/// (t + s) * n - k for an integer k (s * n - k passed as `offset`), rounded at most twice and
+/// with the sign of the exact value: th * n + offset is exact when the result is small
+/// (Sterbenz: th * n is then within a factor of two of -offset), and adding tl * n rounds
+/// once. So a partial-texel extent of 1e-9 texel keeps its relative precision, where t * n
+/// rounded first would carry an absolute error of an ulp of n (1e-13 texel for n = 1024).
+double scaled_minus(const Split& t, double nd, double offset) {
+    return (t.hi * nd + offset) + t.lo * nd;
+}
+
+/// The texel that t + s (in [0,1]) falls in: the rounded (t + s) * n could land on the
+/// wrong side of a texel line; scaled_minus has the sign of the exact difference.
+int texel_index(const Split& t, double sn, double nd, int n) {
+    const double x = scaled_minus(t, nd, sn);
+    int i = x > 0.0 ? int(x) : 0;  // x >= 0 up to rounding: truncation is floor
+    if (i > n - 1) i = n - 1;
+    if (i > 0 && scaled_minus(t, nd, sn - double(i)) < 0.0) --i;
+    else if (i + 1 < n && scaled_minus(t, nd, sn - double(i + 1)) >= 0.0) ++i;
+    return i;
+}
+
+/// The blocks of [t0 + s, t1 + s] on an axis of n texels (s a small integer, see
+/// integrate_shifted; 0 for integrate).
+RasterAxis axis_blocks(double t0, double t1, double s, int n) {
+    RasterAxis out;
     // Clamp into [0,1] (the contract); NaN fails both comparisons and becomes 0 / 1.
-    t0 = t0 > 0.0 ? std::min(t0, 1.0) : 0.0;
-    t1 = t1 < 1.0 ? std::max(t1, 0.0) : 1.0;
+    const double lo = -s, hi = 1.0 - s;
+    t0 = t0 > lo ? std::min(t0, hi) : lo;
+    t1 = t1 < hi ? std::max(t1, lo) : hi;
     if (!(t1 > t0)) return out;
-    const double nd = double(n);
-    const int i0 = texel_index(t0, nd, n);
+    const double nd = double(n), sn = s * nd;
+    const Split s0 = split(t0), s1 = split(t1);
+    const int i0 = texel_index(s0, sn, nd, n);
     // The last texel the interval reaches into: t1 on a texel line ends the previous one.
-    int i1 = texel_index(t1, nd, n);
-    if (i1 > i0 && std::fma(t1, nd, -double(i1)) <= 0.0) --i1;
+    int i1 = texel_index(s1, sn, nd, n);
+    if (i1 > i0 && scaled_minus(s1, nd, sn - double(i1)) <= 0.0) --i1;
     if (i0 == i1) {
         // Inside one texel: t1 - t0 is exact when t0, t1 are close (Sterbenz), so a
         // rectangle of 1e-9 texel keeps full relative precision.
@@ -51,14 +69,13 @@ AxisBlocks axis_blocks(double t0, double t1, int n) {
         out.line[1] = i0 + 1;
         out.weight[0] = std::min((t1 - t0) * nd, 1.0);
         out.count = 1;
+        out.length = out.weight[0];
         return out;
     }
-    // The partial extents from fma: (i0+1) - t0*n and t1*n - i1 rounded once each, so an
-    // interval of 1e-9 texel that straddles a texel line keeps its relative precision too
-    // (t*n rounded first would carry an absolute error of an ulp of n, 1e-13 texel).
+    // The partial extents (i0+1) - (t0+s)*n and (t1+s)*n - i1, each nearly exact.
     out.line[0] = i0;
     out.line[1] = i0 + 1;
-    out.weight[0] = std::min(-std::fma(t0, nd, -double(i0 + 1)), 1.0);
+    out.weight[0] = std::min(-scaled_minus(s0, nd, sn - double(i0 + 1)), 1.0);
     int b = 1;
     if (i1 > i0 + 1) {
         out.line[2] = i1;
@@ -66,9 +83,40 @@ AxisBlocks axis_blocks(double t0, double t1, int n) {
         b = 2;
     }
     out.line[b + 1] = i1 + 1;
-    out.weight[b] = std::min(std::fma(t1, nd, -double(i1)), 1.0);
+    out.weight[b] = std::min(scaled_minus(s1, nd, sn - double(i1)), 1.0);
     out.count = b + 1;
+    out.length = out.weight[0] + double(i1 - i0 - 1) + out.weight[b];
     return out;
+}
+
+/// Eq. (3) per block: the weighted colour of a block is the exact integer sum of its texels
+/// times the covered fraction on each axis. The sum is a difference of differences of table
+/// entries (wrapping): D[q][p] = F[line_v q][line_u p+1] - F[line_v q][line_u p] once per
+/// table row and u block, then block (p, q) = D[q+1][p] - D[q][p]. C is a template parameter
+/// so the channel loops unroll.
+template <int C>
+void block_sums(const std::int64_t* table, std::size_t row, const RasterAxis& u,
+                const RasterAxis& v, double* sum) {
+    std::uint64_t d[4][3][C];
+    for (int q = 0; q <= v.count; ++q) {
+        const std::int64_t* line = table + std::size_t(v.line[q]) * row * C;
+        const std::int64_t* e = line + std::size_t(u.line[0]) * C;
+        for (int p = 0; p < u.count; ++p) {
+            const std::int64_t* f = line + std::size_t(u.line[p + 1]) * C;
+#pragma GCC unroll 4
+            for (int c = 0; c < C; ++c) d[q][p][c] = std::uint64_t(f[c]) - std::uint64_t(e[c]);
+            e = f;
+        }
+    }
+    double acc[C] = {};
+    for (int q = 0; q < v.count; ++q)
+        for (int p = 0; p < u.count; ++p) {
+            const double w = u.weight[p] * v.weight[q];
+#pragma GCC unroll 4
+            for (int c = 0; c < C; ++c)  // two's complement conversion of the wrapped sum
+                acc[c] += w * double(std::int64_t(d[q + 1][p][c] - d[q][p][c]));
+        }
+    for (int c = 0; c < C; ++c) sum[c] = acc[c];
 }
 
 }  // namespace
@@ -84,6 +132,7 @@ RasterSat::RasterSat(const format::RasterSatRecord* record, const std::int64_t* 
         return;
     }
     m_unit = std::ldexp(1.0, -record->fraction_bits);
+    m_texel_area = 1.0 / (double(m_width) * double(m_height));  // of the unit texture
     m_table = table;
 }
 
@@ -122,46 +171,48 @@ Rgba RasterSat::texel(int i, int j) const {
     return expand(v, 1.0);
 }
 
-Rgba RasterSat::integrate(const UnitRect& r) const {
+Rgba RasterSat::integrate(const UnitRect& r) const { return integrate_shifted(r, 0.0, 0.0); }
+
+Rgba RasterSat::integrate_shifted(const UnitRect& r, double su, double sv) const {
     if (!valid()) return {};
-    const AxisBlocks bu = axis_blocks(r.u0, r.u1, m_width);
-    const AxisBlocks bv = axis_blocks(r.v0, r.v1, m_height);
-    if (bu.count == 0 || bv.count == 0) return {};
+    return integrate_axes(axis_blocks(r.u0, r.u1, su, m_width),
+                          axis_blocks(r.v0, r.v1, sv, m_height));
+}
 
-    // Read the (count+1) x (count+1) grid of table entries at the block lines once (at most
-    // 16 corners per channel instead of 36), then difference them per block.
-    const int C = m_channels;
+RasterAxis RasterSat::axis_u(double t0, double t1, double shift) const {
+    return valid() ? axis_blocks(t0, t1, shift, m_width) : RasterAxis{};
+}
+
+RasterAxis RasterSat::axis_v(double t0, double t1, double shift) const {
+    return valid() ? axis_blocks(t0, t1, shift, m_height) : RasterAxis{};
+}
+
+namespace {
+
+/// A RasterAxis is safe to index the table with: 1..3 blocks, lines increasing within
+/// [0, n]. Those from axis_blocks always are; this guards hand-made ones.
+bool valid_axis(const RasterAxis& a, int n) {
+    if (a.count < 1 || a.count > 3 || a.line[0] < 0 || a.line[a.count] > n) return false;
+    for (int b = 0; b < a.count; ++b)
+        if (a.line[b] >= a.line[b + 1]) return false;
+    return true;
+}
+
+}  // namespace
+
+Rgba RasterSat::integrate_axes(const RasterAxis& u, const RasterAxis& v) const {
+    if (!valid() || !valid_axis(u, m_width) || !valid_axis(v, m_height)) return {};
     const std::size_t row = std::size_t(m_width) + 1;
-    std::uint64_t corner[4][4][4];
-    for (int q = 0; q <= bv.count; ++q)
-        for (int p = 0; p <= bu.count; ++p) {
-            const std::int64_t* e =
-                m_table + (std::size_t(bv.line[q]) * row + std::size_t(bu.line[p])) * std::size_t(C);
-            for (int c = 0; c < C; ++c) corner[q][p][c] = std::uint64_t(e[c]);
-        }
-
-    // Eq. (3) per block: the weighted colour is the exact integer sum of its texels times
-    // the covered fraction on each axis; texel area is 1/(W*H) of the unit texture.
     double sum[4] = {0, 0, 0, 0};
-    for (int q = 0; q < bv.count; ++q)
-        for (int p = 0; p < bu.count; ++p) {
-            const double w = bu.weight[p] * bv.weight[q];
-            for (int c = 0; c < C; ++c) {
-                const std::uint64_t s = corner[q + 1][p + 1][c] - corner[q][p + 1][c] -
-                                        corner[q + 1][p][c] + corner[q][p][c];
-                sum[c] += w * double(std::int64_t(s));
-            }
-        }
-    const double scale = m_unit / (double(m_width) * double(m_height));
-    double area_texels = 0;  // covered area in texels, for the implied alpha of 1
-    {
-        double su = 0, sv = 0;
-        for (int p = 0; p < bu.count; ++p) su += bu.weight[p] * double(bu.line[p + 1] - bu.line[p]);
-        for (int q = 0; q < bv.count; ++q) sv += bv.weight[q] * double(bv.line[q + 1] - bv.line[q]);
-        area_texels = su * sv;
+    switch (m_channels) {
+        case 1: block_sums<1>(m_table, row, u, v, sum); break;
+        case 2: block_sums<2>(m_table, row, u, v, sum); break;
+        case 3: block_sums<3>(m_table, row, u, v, sum); break;
+        default: block_sums<4>(m_table, row, u, v, sum); break;
     }
-    for (int c = 0; c < C; ++c) sum[c] *= scale;
-    return expand(sum, area_texels / (double(m_width) * double(m_height)));
+    const double scale = m_unit * m_texel_area;
+    for (double& x : sum) x *= scale;
+    return expand(sum, u.length * v.length * m_texel_area);
 }
 
 }  // namespace areal::detail

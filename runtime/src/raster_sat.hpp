@@ -13,6 +13,18 @@ struct UnitRect {
     double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
 };
 
+/// One axis of a rectangle in texel units (RasterSat::axis_u / axis_v): up to three blocks of
+/// texels, block b covering texels [line[b], line[b+1]) with the fraction weight[b] of each
+/// covered. A partial first texel, the whole texels between (weight 1) and a partial last
+/// texel: the weights are positive extents, never differences of large numbers, so nothing
+/// cancels.
+struct RasterAxis {
+    int line[4] = {0, 0, 0, 0};
+    double weight[3] = {0, 0, 0};
+    int count = 0;      ///< blocks; 0: the interval is empty
+    double length = 0;  ///< covered length in texels, sum of weight[b] * texels in block b
+};
+
 /// A non-owning view of an RSAT section. Values of the table are untrusted: every integer
 /// difference wraps (no UB), every index is in range.
 class RasterSat {
@@ -31,6 +43,20 @@ class RasterSat {
     /// so nothing cancels: a rectangle of 1e-9 texel is as exact as a whole tile.
     Rgba integrate(const UnitRect& r) const;
 
+    /// integrate() over [r.u0 + su, r.u1 + su] x [r.v0 + sv, r.v1 + sv] for small integers
+    /// su, sv, where those sums need not be doubles: texel coordinates come from
+    /// fma(t, n, s * n), rounded once, so a rectangle just left of or above a tile border
+    /// (plane coordinates in (-1/2, 0), AxisPiece::shifted) keeps its full precision.
+    Rgba integrate_shifted(const UnitRect& r, double su, double sv) const;
+
+    /// The axes of integrate_shifted on their own, so that a caller combining several
+    /// pieces per axis (rect_integral.cpp: up to 3 x 3 child fragments) computes each once.
+    RasterAxis axis_u(double t0, double t1, double shift = 0) const;
+    RasterAxis axis_v(double t0, double t1, double shift = 0) const;
+
+    /// Exact integral over the product of two axes (what integrate_shifted returns).
+    Rgba integrate_axes(const RasterAxis& u, const RasterAxis& v) const;
+
     /// Colour of texel (i, j) (column i, row j from the top), clamped into range.
     Rgba texel(int i, int j) const;
 
@@ -48,6 +74,7 @@ class RasterSat {
     const std::int64_t* m_table = nullptr;
     int m_width = 0, m_height = 0, m_channels = 0;
     double m_unit = 0;
+    double m_texel_area = 0;
 };
 
 }  // namespace areal::detail

@@ -1,43 +1,109 @@
 // Exact integral over an axis-aligned rectangle of the texture plane: the article's child
 // fragments (Fig. 2d) are the products of the two axes' wrap pieces, each integrated by the
-// content's tree walk and weighted by its multiplicity (eq. 3), then summed.
+// content and weighted by its multiplicity (eq. 3), then summed. Whole tiles are one piece
+// with a count, so the cost is at most 3 x 3 content queries whatever the rectangle's size.
 #include "rect_integral.hpp"
 
 #include "wrap_axis.hpp"
 
 namespace areal::detail {
 
-Rgba integrate_plane_rect(const Content& content, double u0, double v0, double u1, double v1,
-                          const SampleOptions& options, WalkCounters* counters) {
-    const AxisPieces pu = wrap_axis(u0, u1, options.wrap_u, content.edge_width_u());
-    const AxisPieces pv = wrap_axis(v0, v1, options.wrap_v, content.edge_width_v());
+namespace {
+
+/// A raster root: every child fragment is a product of one u piece and one v piece, so each
+/// axis piece is turned into texel blocks once (at most 3 + 3 instead of 9 + 9 times).
+Rgba integrate_raster(const Content& content, const AxisPieces& pu, const AxisPieces& pv,
+                      const SampleOptions& options, WalkCounters* counters) {
+    const RasterSat& raster = content.raster();
+    RasterAxis au[3], av[3];
+    double wu[3] = {0, 0, 0}, wv[3] = {0, 0, 0};
+    // The exact form of a piece just left of or above a tile border (AxisPiece::shifted):
+    // its tile coordinates are not doubles, its plane coordinates are.
+    for (int i = 0; i < pu.count; ++i) {
+        const AxisPiece& x = pu.piece[i];
+        if (x.outside) continue;
+        au[i] = x.shifted ? raster.axis_u(x.plane_lo, x.plane_hi, 1.0) : raster.axis_u(x.lo, x.hi);
+        wu[i] = x.shifted ? 1.0 : x.weight;
+    }
+    for (int j = 0; j < pv.count; ++j) {
+        const AxisPiece& y = pv.piece[j];
+        if (y.outside) continue;
+        av[j] = y.shifted ? raster.axis_v(y.plane_lo, y.plane_hi, 1.0) : raster.axis_v(y.lo, y.hi);
+        wv[j] = y.shifted ? 1.0 : y.weight;
+    }
     Rgba sum;
-    std::uint64_t visited = 0, fragments = 0;
+    std::uint64_t visited = 0;
     for (int j = 0; j < pv.count; ++j) {
         const AxisPiece& y = pv.piece[j];
         for (int i = 0; i < pu.count; ++i) {
             const AxisPiece& x = pu.piece[i];
-            ++fragments;
             Rgba c;
-            double weight = x.weight * y.weight;
+            double wx, wy;
             if (x.outside || y.outside) {
                 // Wrap::border: the border colour over the piece's area.
                 c = options.border;
-                weight *= (x.hi - x.lo) * (y.hi - y.lo);
+                wx = x.weight * (x.hi - x.lo);
+                wy = y.weight * (y.hi - y.lo);
             } else if (x.lo == 0.0 && x.hi == 1.0 && y.lo == 0.0 && y.hi == 1.0) {
-                c = content.total();  // whole tiles: the unit texture's integral, no walk
+                c = content.total();  // whole tiles: the unit texture's integral
+                wx = x.weight;
+                wy = y.weight;
             } else {
-                c = content.integrate_rect(UnitRect{x.lo, y.lo, x.hi, y.hi}, &visited);
+                c = raster.integrate_axes(au[i], av[j]);
+                wx = wu[i];
+                wy = wv[j];
+                ++visited;
             }
-            sum.r += c.r * weight;
-            sum.g += c.g * weight;
-            sum.b += c.b * weight;
-            sum.a += c.a * weight;
+            // (c * wx) * wy, not c * (wx * wy): clamp's stretch weights L / edge_width can be
+            // huge on both axes while the piece's own integral is small.
+            sum.r += c.r * wx * wy;
+            sum.g += c.g * wx * wy;
+            sum.b += c.b * wx * wy;
+            sum.a += c.a * wx * wy;
         }
     }
     if (counters != nullptr) {
         counters->nodes_visited += visited;
-        counters->child_fragments += fragments;
+        counters->child_fragments += std::uint64_t(pu.count) * std::uint64_t(pv.count);
+    }
+    return sum;
+}
+
+}  // namespace
+
+Rgba integrate_plane_rect(const Content& content, double u0, double v0, double u1, double v1,
+                          const SampleOptions& options, WalkCounters* counters) {
+    const AxisPieces pu = wrap_axis(u0, u1, options.wrap_u, content.edge_width_u());
+    const AxisPieces pv = wrap_axis(v0, v1, options.wrap_v, content.edge_width_v());
+    if (content.raster_root()) return integrate_raster(content, pu, pv, options, counters);
+
+    // Tree content: each child fragment walks the tree (Content::integrate_rect).
+    Rgba sum;
+    std::uint64_t visited = 0;
+    for (int j = 0; j < pv.count; ++j) {
+        const AxisPiece& y = pv.piece[j];
+        for (int i = 0; i < pu.count; ++i) {
+            const AxisPiece& x = pu.piece[i];
+            Rgba c;
+            double wx = x.weight, wy = y.weight;
+            if (x.outside || y.outside) {
+                c = options.border;
+                wx *= x.hi - x.lo;
+                wy *= y.hi - y.lo;
+            } else if (x.lo == 0.0 && x.hi == 1.0 && y.lo == 0.0 && y.hi == 1.0) {
+                c = content.total();
+            } else {
+                c = content.integrate_rect(UnitRect{x.lo, y.lo, x.hi, y.hi}, &visited);
+            }
+            sum.r += c.r * wx * wy;
+            sum.g += c.g * wx * wy;
+            sum.b += c.b * wx * wy;
+            sum.a += c.a * wx * wy;
+        }
+    }
+    if (counters != nullptr) {
+        counters->nodes_visited += visited;
+        counters->child_fragments += std::uint64_t(pu.count) * std::uint64_t(pv.count);
     }
     return sum;
 }

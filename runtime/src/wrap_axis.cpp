@@ -47,6 +47,15 @@ void add_exact(AxisPieces* out, double lo, double hi, double len) {
     add(out, lo, hi, len / (hi - lo));
 }
 
+/// Marks the piece just added as lying in tile -1 with exact plane coordinates [x0, x1].
+void mark_shifted(AxisPieces* out, int count_before, double x0, double x1) {
+    if (out->count == count_before) return;  // nothing was added
+    AxisPiece& p = out->piece[out->count - 1];
+    p.shifted = true;
+    p.plane_lo = x0;
+    p.plane_hi = x1;
+}
+
 /// Periodic: a partial first tile, the whole tiles between as one piece [0,1] with their
 /// count as weight (so 10^6 tiles cost what two do), a partial last tile.
 AxisPieces periodic(double a, double b) {
@@ -54,6 +63,7 @@ AxisPieces periodic(double a, double b) {
     const TileSplit sa = split_tile(a), sb = split_tile(b);
     if (sa.tile == sb.tile) {
         add_exact(&out, sa.frac, sb.frac, b - a);  // b - a is exact when a and b are close
+        if (sa.tile == -1.0) mark_shifted(&out, 0, a, b);
         return out;
     }
     // sb.tile > sa.tile. The first tile from sa.frac to 1; when sa.frac == 0 it is whole and
@@ -61,10 +71,16 @@ AxisPieces periodic(double a, double b) {
     // -a in tile -1) whenever the piece is short enough for its rounding to matter.
     double whole = sb.tile - sa.tile - 1.0;  // exact for |tiles| < 2^53; beyond, the count is
                                              // as exact as the coordinates themselves
-    if (sa.frac == 0.0) whole += 1.0;
-    else add_exact(&out, sa.frac, 1.0, (sa.tile + 1.0) - a);
+    if (sa.frac == 0.0) {
+        whole += 1.0;
+    } else {
+        add_exact(&out, sa.frac, 1.0, (sa.tile + 1.0) - a);
+        if (sa.tile == -1.0) mark_shifted(&out, 0, a, 0.0);
+    }
     add(&out, 0.0, 1.0, whole);
+    const int before = out.count;
     add(&out, 0.0, sb.frac, 1.0);
+    if (sb.tile == -1.0) mark_shifted(&out, before, -1.0, b);
     return out;
 }
 

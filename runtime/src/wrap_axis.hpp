@@ -15,6 +15,12 @@ struct AxisPiece {
     double lo = 0, hi = 0;  ///< inside [0,1], lo <= hi
     double weight = 1;      ///< copies of this piece (whole tiles; clamp's stretched edge band)
     bool outside = false;   ///< Wrap::border: this piece lies outside the texture (length weight*(hi-lo))
+    /// Periodic pieces in tile -1: the tile-local coordinate 1 + x of -1/2 < x < 0 is not a
+    /// double, so lo and hi are rounded (up to 2^-54 off) and weight restores the length.
+    /// Consumers that can take it use the exact form instead: the piece is precisely
+    /// [plane_lo + 1, plane_hi + 1] with weight 1 (RasterSat::integrate_shifted).
+    bool shifted = false;
+    double plane_lo = 0, plane_hi = 0;  ///< plane coordinates when shifted
 };
 
 struct AxisPieces {

@@ -1,1 +1,16 @@
-# tests/packer: being written
+# Packer tests: the library (pack, info, render) called directly, and the areal-pack CLI run as
+# a child process (exit codes, one-line errors). Test images are written with OpenImageIO into
+# a temporary directory.
+add_executable(packer_test
+  colour_test.cpp
+  pack_test.cpp
+  alpha_test.cpp
+  inspect_test.cpp
+  atomic_test.cpp
+  render_test.cpp
+  cli_test.cpp)
+target_link_libraries(packer_test PRIVATE areal_packer areal_packer_render areal_format_writer
+  OpenImageIO::OpenImageIO GTest::gtest_main areal_warnings)
+target_compile_definitions(packer_test PRIVATE AREAL_PACK_EXE="$<TARGET_FILE:areal-pack>")
+add_dependencies(packer_test areal-pack)
+gtest_discover_tests(packer_test DISCOVERY_TIMEOUT 60)

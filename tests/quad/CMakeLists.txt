@@ -1,1 +1,15 @@
-# tests/quad: being written
+# Quad integral tests (issue 3): the article's fragment cover, the exact mode, the hard cases
+# and the accuracy properties. Textures are built in memory by tests/support's fixture.
+# fragment_cover.cpp (pure geometry, no dependencies) is compiled in as well, so its unit
+# tests can reach the internals that libareal keeps hidden.
+add_executable(quad_test
+  fragment_cover_test.cpp
+  quad_cases_test.cpp
+  quad_accuracy_test.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/fragment_cover.cpp)
+target_include_directories(quad_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/runtime/src)
+find_package(Threads REQUIRED)
+target_link_libraries(quad_test PRIVATE areal::areal areal_format_writer GTest::gtest_main
+  Threads::Threads areal_warnings)
+gtest_discover_tests(quad_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quad)

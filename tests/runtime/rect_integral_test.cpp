@@ -31,6 +31,7 @@ TEST_P(RectVsBruteForce, RandomRectanglesMatchBruteForce) {
         EXPECT_NEAR(got.area, double(ref.area), 1e-15 * double(ref.area)) << describe(r);
         const double err = mean_error(got, ref);
         EXPECT_LE(err, MEAN_TOLERANCE) << describe(r);
+        EXPECT_LE(err, fixed_point_bound(shape.w, shape.h)) << describe(r);
         worst = std::max(worst, err);
     }
     std::printf("[ info ] %dx%d: largest mean-colour error %.3g over %d rectangles\n", shape.w,
@@ -74,6 +75,7 @@ TEST(RectIntegral, BillionthOfATexelIsExact) {
         const RefResult ref = reference_rect(img, 4, r.u0, r.v0, r.u1, r.v1);
         const double err = mean_error(got, ref);
         EXPECT_LE(err, MEAN_TOLERANCE) << describe(r);
+        EXPECT_LE(err, fixed_point_bound(37, 23)) << describe(r);
         worst = std::max(worst, err);
     }
     std::printf("[ info ] 1e-9-texel rectangles: largest mean-colour error %.3g\n", worst);
@@ -92,6 +94,7 @@ TEST(RectIntegral, MillionsOfTilesMatchBruteForce) {
         const AreaIntegral got = lib_rect(*p.texture, r);
         const RefResult ref = reference_rect(img, 4, r.u0, r.v0, r.u1, r.v1);
         EXPECT_LE(mean_error(got, ref), MEAN_TOLERANCE) << describe(r);
+        EXPECT_LE(mean_error(got, ref), fixed_point_bound(31, 19)) << describe(r);
     }
 }
 
@@ -183,6 +186,8 @@ TEST(RectIntegral, ChannelLayoutsExpand) {
             const AreaIntegral got = lib_rect(*p.texture, r);
             const RefResult ref = reference_rect(img, channels, r.u0, r.v0, r.u1, r.v1);
             EXPECT_LE(mean_error(got, ref), MEAN_TOLERANCE)
+                << channels << " channels, " << describe(r);
+            EXPECT_LE(mean_error(got, ref), fixed_point_bound(23, 11))
                 << channels << " channels, " << describe(r);
         }
     }

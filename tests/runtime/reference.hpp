@@ -6,9 +6,9 @@
 // The integral is separable: every wrap mode maps each axis on its own, so the integral of
 // [a,b] x [c,d] is sum_i sum_j wu[i] wv[j] value[i][j] where wu[i] is the length of [a,b]
 // that lands in texel column i. The reference computes those lengths in long double (x87,
-// 64-bit significand) in texel units: a double coordinate times n <= 2048 is exact there, and
-// a double minus its integer part is exact too, so a 1e-9-texel interval straddling a texel
-// line keeps its relative precision. Whole tiles are counted with a simple loop when there
+// 64-bit significand) in plane texel units: a double coordinate times n <= 2048 is exact
+// there and texel lines are integers, so a 1e-9-texel interval straddling a texel line or a
+// tile border keeps its relative precision. Whole tiles are counted with a simple loop when there
 // are few, and by their number (each adds 1/n to every column) when there are many.
 #pragma once
 
@@ -31,24 +31,21 @@ struct AxisLengths {
     Real total = 0;        ///< b - a
 };
 
-/// Adds the part of the unit-tile interval [lo, hi] (in [0,1], tile-local) to `w`, reflected
-/// (x -> 1 - x) when `reflect`.
-inline void add_local(std::vector<Real>& w, Real lo, Real hi, bool reflect) {
+/// Adds the part [lo, hi] of the plane that lies in tile t (t <= lo <= hi <= t + 1) to `w`:
+/// in plane texel units X = x * n (exact in long double for a double x and n <= 2048) the
+/// texel lines are the integers, so each overlap min(X1, k+1) - max(X0, k) is exact too; the
+/// plane texel k is column k - t*n of the tile, reflected (n - 1 - column) when `reflect`.
+inline void add_in_tile(std::vector<Real>& w, Real t, Real lo, Real hi, bool reflect) {
     const int n = int(w.size());
-    if (reflect) {
-        const Real t = lo;
-        lo = 1 - hi;
-        hi = 1 - t;
-    }
-    const Real x0 = lo * n, x1 = hi * n;
-    int i0 = int(std::floor(x0));
-    int i1 = int(std::ceil(x1));
-    if (i0 < 0) i0 = 0;
-    if (i1 > n) i1 = n;
-    for (int i = i0; i < i1; ++i) {
-        const Real a = x0 > i ? x0 : Real(i);
-        const Real b = x1 < i + 1 ? x1 : Real(i + 1);
-        if (b > a) w[i] += (b - a) / n;
+    const Real x0 = lo * n, x1 = hi * n, base = t * n;
+    for (Real k = std::floor(x0); k < x1; k += 1) {
+        const Real a = x0 > k ? x0 : k;
+        const Real b = x1 < k + 1 ? x1 : k + 1;
+        if (!(b > a)) continue;
+        int col = int(k - base);
+        if (col < 0 || col >= n) continue;  // only at lo == t + 1 or hi == t (empty)
+        if (reflect) col = n - 1 - col;
+        w[std::size_t(col)] += (b - a) / n;
     }
 }
 
@@ -60,7 +57,7 @@ inline AxisLengths axis_lengths(double a_in, double b_in, Wrap wrap, int n) {
     if (!(b > a)) return out;
     if (wrap == Wrap::clamp || wrap == Wrap::border) {
         const Real lo = a > 0 ? a : 0, hi = b < 1 ? b : 1;
-        if (hi > lo) add_local(out.in, lo, hi, false);
+        if (hi > lo) add_in_tile(out.in, 0, lo, hi, false);
         const Real left = a < 0 ? (b < 0 ? b : 0) - a : 0;
         const Real right = b > 1 ? b - (a > 1 ? a : 1) : 0;
         if (wrap == Wrap::clamp) {
@@ -76,7 +73,7 @@ inline AxisLengths axis_lengths(double a_in, double b_in, Wrap wrap, int n) {
     auto tile = [&](Real t, Real lo, Real hi) {
         // Mirror reflects the odd tiles. fmod on long double is exact.
         const bool odd = wrap == Wrap::mirror && std::fabs(std::fmod(t, Real(2))) == 1;
-        add_local(out.in, lo - t, hi - t, odd);
+        add_in_tile(out.in, t, lo, hi, odd);
     };
     if (ta == tb) {
         tile(ta, a, b);

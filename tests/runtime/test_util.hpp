@@ -25,6 +25,16 @@ namespace areal::test {
 /// integral itself is ~1e-15 and any absolute bound on it would be vacuous.
 inline constexpr double MEAN_TOLERANCE = 1e-6;
 
+/// The tighter bound the design itself promises, asserted beside the requirement so that a
+/// precision slip far below 1e-6 (a partial-texel weight taken as a difference of rounded
+/// texel coordinates costs ~1e-7 on a 1e-9-texel rectangle) still fails: the fixed-point
+/// step 2^-(s+1) for a W x H image of values in [0,1] (s as SPEC.md 3.3 and the fixture
+/// choose it), plus 1e-14 for double rounding (a few dozen operations, 2^-53 relative each,
+/// on values <= 1).
+inline double fixed_point_bound(int w, int h) {
+    return std::ldexp(1.0, -(spec_fraction_bits(w, h, 1.0) + 1)) + 1e-14;
+}
+
 struct Rect {
     double u0, v0, u1, v1;
 };

@@ -43,6 +43,8 @@ TEST_P(WrapVsBruteForce, RandomRectanglesMatchBruteForce) {
         const double err = mean_error(got, ref);
         EXPECT_LE(err, MEAN_TOLERANCE) << wrap_name(wu) << "/" << wrap_name(wv) << " "
                                        << describe(r);
+        EXPECT_LE(err, fixed_point_bound(W, H)) << wrap_name(wu) << "/" << wrap_name(wv) << " "
+                                                << describe(r);
         worst = std::max(worst, err);
     }
     std::printf("[ info ] %s/%s: largest mean-colour error %.3g\n", wrap_name(wu), wrap_name(wv),
