@@ -12,3 +12,6 @@ add_library(areal_format_writer STATIC src/writer.cpp)
 target_include_directories(areal_format_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(areal_format_writer PUBLIC areal_format_reader PRIVATE areal_warnings)
 add_library(areal::format_writer ALIAS areal_format_writer)
+# The writer checksums large sections on several std::threads.
+find_package(Threads REQUIRED)
+target_link_libraries(areal_format_writer PRIVATE Threads::Threads)

@@ -76,3 +76,44 @@ std::uint32_t header_crc32(const void* header, const void* table, std::size_t ta
 }
 
 }  // namespace areal::format
+
+namespace areal::format {
+namespace {
+
+/// Multiplies the 32x32 GF(2) matrix `mat` (column n = image of bit n) by `vec`.
+std::uint32_t gf2_times(const std::uint32_t* mat, std::uint32_t vec) {
+    std::uint32_t sum = 0;
+    for (int i = 0; vec != 0; ++i, vec >>= 1)
+        if (vec & 1u) sum ^= mat[i];
+    return sum;
+}
+
+void gf2_square(std::uint32_t* square, const std::uint32_t* mat) {
+    for (int n = 0; n < 32; ++n) square[n] = gf2_times(mat, mat[n]);
+}
+
+}  // namespace
+
+std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::uint64_t len_b) noexcept {
+    // Appending len_b zero bytes to A advances its (pre- and post-conditioned) CRC register
+    // by a linear map; crc(A+B) = zeros^len_b(crc(A)) ^ crc(B). The map for one zero bit is
+    // the reflected shift-and-reduce; square it up to the bits of len_b (in bytes).
+    if (len_b == 0) return crc_a;
+    std::uint32_t odd[32], even[32];
+    odd[0] = POLYNOMIAL;
+    for (int n = 1; n < 32; ++n) odd[n] = 1u << (n - 1);
+    gf2_square(even, odd);  // two zero bits
+    gf2_square(odd, even);  // four zero bits
+    do {
+        gf2_square(even, odd);  // first pass: one zero byte
+        if (len_b & 1u) crc_a = gf2_times(even, crc_a);
+        len_b >>= 1;
+        if (len_b == 0) break;
+        gf2_square(odd, even);
+        if (len_b & 1u) crc_a = gf2_times(odd, crc_a);
+        len_b >>= 1;
+    } while (len_b != 0);
+    return crc_a ^ crc_b;
+}
+
+}  // namespace areal::format

@@ -3,11 +3,14 @@
 
 #include <areal/format/crc32.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <system_error>
+#include <thread>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -49,7 +52,7 @@ Layout make_layout(const std::vector<SectionSpan>& sections, bool with_crcs) {
         e.tag = sections[i].tag;
         e.offset = at;
         e.size = sections[i].size;
-        e.crc32 = with_crcs ? crc32(sections[i].data, sections[i].size) : 0;
+        e.crc32 = with_crcs ? crc32_parallel(sections[i].data, sections[i].size) : 0;
         l.file_size = at + e.size;
         at = align_up(l.file_size);
     }
@@ -92,6 +95,51 @@ void set_error(std::string* error, std::string message) {
 }
 
 }  // namespace
+
+std::uint32_t crc32_parallel(const void* data, std::size_t size, unsigned threads) {
+    // Lives with the writer, not in crc32.cpp: the reader (compiled into the runtime) starts
+    // no threads.
+    constexpr std::size_t SERIAL_BELOW = std::size_t(8) << 20;
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    if (size < SERIAL_BELOW || threads == 1) return crc32(data, size);
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    const std::size_t pieces = std::min<std::size_t>(threads, size / (SERIAL_BELOW / 2));
+    const std::size_t piece = (size + pieces - 1) / pieces;
+    std::vector<std::uint32_t> crcs(pieces, 0);
+    std::vector<std::thread> workers;
+    workers.reserve(pieces - 1);
+    // Pieces 1.. on their own threads, piece 0 here; a failed thread start falls back to
+    // doing that piece here (the result is the same either way).
+    auto range = [&](std::size_t k, std::size_t* len) {
+        const std::size_t begin = k * piece;
+        *len = std::min(size, begin + piece) - begin;
+        return p + begin;
+    };
+    for (std::size_t k = 1; k < pieces; ++k) {
+        try {
+            workers.emplace_back([&, k] {
+                std::size_t len = 0;
+                const std::uint8_t* at = range(k, &len);
+                crcs[k] = crc32(at, len);
+            });
+        } catch (const std::system_error&) {
+            std::size_t len = 0;
+            const std::uint8_t* at = range(k, &len);
+            crcs[k] = crc32(at, len);
+        }
+    }
+    std::size_t len0 = 0;
+    const std::uint8_t* at0 = range(0, &len0);  // before the call: argument order is unspecified
+    crcs[0] = crc32(at0, len0);
+    for (std::thread& t : workers) t.join();
+    std::uint32_t crc = crcs[0];
+    for (std::size_t k = 1; k < pieces; ++k) {
+        std::size_t len = 0;
+        range(k, &len);
+        crc = crc32_combine(crc, crcs[k], len);
+    }
+    return crc;
+}
 
 std::uint64_t assembled_size(const std::vector<SectionSpan>& sections) {
     return make_layout(sections, false).file_size;

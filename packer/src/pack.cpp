@@ -276,9 +276,11 @@ void convert_row(const SourceLayout& l, const Decoder<T>& dec, const T* raw, int
             double c;
             if (l.alpha == fmt::SourceAlpha::premultiplied && l.srgb) {
                 // Premultiplied sRGB-encoded samples (associated TIFF): the encoding applies
-                // to the straight colour, so divide, decode, and multiply again.
+                // to the straight colour, so divide, decode, and multiply again. Colour above
+                // alpha is not valid premultiplied data; the straight value is clamped to 1,
+                // where the curve ends, rather than extrapolated.
                 const double e = dec.normalised(s);
-                c = a > 0 ? srgb_eotf(e / a) * a : srgb_eotf(e);
+                c = a > 0 ? srgb_eotf(std::min(1.0, e / a)) * a : srgb_eotf(e);
             } else {
                 c = dec.linear(s);  // eotf(c) (sRGB) or c (linear)
                 // Straight alpha is premultiplied after linearising (SPEC.md 1.2).

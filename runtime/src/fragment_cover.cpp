@@ -249,6 +249,9 @@ CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fr
     CoverPlan plan;
     plan.level_eq9 = level_eq9(g.perimeter, g.area, delta);
     int k = std::min(std::max(plan.level_eq9, level_floor(g)), cap);
+    // Errors of the last levels, newest last, and each level's smaller strip count.
+    double history[STALL_REFINEMENTS + 1], strips[STALL_REFINEMENTS + 1];
+    int have = 0;
     for (;;) {
         plan.level = k;
         if (!choose_set(g, k, max_fragments, &plan)) {
@@ -261,6 +264,32 @@ CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fr
         if (plan.area_error <= delta) return plan;
         if (k >= cap) {
             plan.capped = true;
+            return plan;
+        }
+        // A cover that stopped converging (our guard; the article assumes eq. (8) holds):
+        // a strip that meets a concave quad twice has a bounding rectangle spanning the gap
+        // between the two parts at every level, so its error tends to the gap's area, not 0.
+        // Eq. (8) makes the error proportional to l(k); when STALL_REFINEMENTS levels (8x
+        // narrower strips) have not brought it below STALL_RATIO of what it was, no level
+        // will meet delta within any work bound: the exact integral is taken instead.
+        // Measured over 20000 random convex quads, anisotropy up to 1:100: from a level with
+        // >= 8 strips in each set, 3 levels shrink the error to at most 0.47 of what it was
+        // (from coarser levels, with 1 or 2 strips, it may not shrink at all, hence the
+        // minimum); a stalled concave quad keeps >= 0.7.
+        if (have == STALL_REFINEMENTS + 1) {
+            for (int i = 0; i < STALL_REFINEMENTS; ++i) {
+                history[i] = history[i + 1];
+                strips[i] = strips[i + 1];
+            }
+            --have;
+        }
+        history[have] = plan.area_error;
+        strips[have++] = std::min(strip_count(g, k, StripAxis::columns),
+                                  strip_count(g, k, StripAxis::rows));
+        if (have == STALL_REFINEMENTS + 1 && strips[0] >= STALL_MIN_STRIPS &&
+            plan.area_error > STALL_RATIO * history[0]) {
+            plan.build = false;
+            plan.stalled = true;
             return plan;
         }
         // Eq. (8) is an estimate; the achieved error (5) decides: refine to the next level.

@@ -98,6 +98,7 @@ struct CoverPlan {
     bool build = false;         ///< a cover is to be built (false: use the exact integral)
     bool capped = false;        ///< k stopped at the cap (or the work bound) before eq. (5) <= delta
     bool over_budget = false;   ///< no set within max_fragments at the level eq. (5) needs
+    bool stalled = false;       ///< refinement stopped converging (see plan_cover): no cover
     int level_eq9 = 0;
     int level = 0;
     StripAxis axis = StripAxis::columns;
@@ -107,13 +108,20 @@ struct CoverPlan {
     std::uint32_t refinements = 0;
 };
 
+/// Refinements after which a cover whose error has not fallen below STALL_RATIO of what it
+/// was is taken as stalled (plan_cover).
+inline constexpr int STALL_REFINEMENTS = 3;
+inline constexpr double STALL_RATIO = 0.6;
+inline constexpr double STALL_MIN_STRIPS = 8;
+
 /// Steps 2 and 8 with eq. (5) checked: k from eq. (9) clamped into [level_floor, cap]; at each
 /// level the sets within max_fragments are measured (the one with fewer strips first; the
 /// other is abandoned once it cannot be smaller; if the first one's area equals S_PP to the
 /// rounding, no set can be smaller and the other is not measured) and the smaller total
 /// area wins (ties: columns); while its error exceeds delta and k < cap, k+1. When no set is
-/// within max_fragments, build = false and over_budget = true (the caller takes the exact
-/// integral). `g` must not be degenerate.
+/// within max_fragments, build = false and over_budget = true; when the error stops
+/// shrinking with k, build = false and stalled = true (the caller takes the exact integral
+/// either way). `g` must not be degenerate.
 CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fragments);
 
 /// The finest level <= `from` whose smaller set has at most max_fragments strips, with that

@@ -385,14 +385,13 @@ struct AxisMap {
     double offset = 0;     ///< ... and where the band starts
     double tile = 0;
 
-    /// The unit-texture coordinate of plane coordinate x in this tile.
-    double apply(double x) const {
-        double u;
-        if (reflect) u = (tile + 1.0) - x;  // exact: x and tile + 1 are within a factor of 2
-        else u = x - tile;                  // exact likewise (Sterbenz)
-        if (scale != 1.0) u = offset + u * scale;
+    /// The coordinate of plane coordinate x inside this tile, in [0,1] (before a squeeze).
+    double local(double x) const {
+        const double u = reflect ? (tile + 1.0) - x   // exact: x and tile + 1 are within a
+                                 : x - tile;          // factor of 2 (Sterbenz), likewise
         return std::clamp(u, 0.0, 1.0);
     }
+    bool squeezed() const { return scale != 1.0; }
     double lo() const { return offset; }
     double hi() const { return scale == 1.0 ? 1.0 : offset + scale; }
 };
@@ -556,7 +555,23 @@ class PlaneIntegrator {
             return;
         }
         Vec2 mapped[POLYGON_CAPACITY];
-        for (int i = 0; i < t.n; ++i) mapped[i] = {mx.apply(t.v[i].x), my.apply(t.v[i].y)};
+        for (int i = 0; i < t.n; ++i) mapped[i] = {mx.local(t.v[i].x), my.local(t.v[i].y)};
+        // A squeezed (clamp) axis: the band has one colour across its width, so where the
+        // piece sits in it does not matter; squeezing the piece's own offsets from its
+        // smallest coordinate (not the tile's) keeps a small piece's relative precision.
+        if (mx.squeezed() || my.squeezed()) {
+            double lo_x = 1, lo_y = 1;
+            for (int i = 0; i < t.n; ++i) {
+                lo_x = std::min(lo_x, mapped[i].x);
+                lo_y = std::min(lo_y, mapped[i].y);
+            }
+            for (int i = 0; i < t.n; ++i) {
+                if (mx.squeezed())
+                    mapped[i].x = std::min(mx.offset + (mapped[i].x - lo_x) * mx.scale, 1.0);
+                if (my.squeezed())
+                    mapped[i].y = std::min(my.offset + (mapped[i].y - lo_y) * my.scale, 1.0);
+            }
+        }
         const Rgba c = m_content.integrate_polygon(mapped, std::size_t(t.n), &m_visited);
         // A squeezed (clamp) axis integrates over a band `scale` times narrower.
         add_scaled(&m_sum, c, 1.0 / (mx.scale * my.scale));

@@ -213,7 +213,8 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
         detail::CoverPlan plan = detail::plan_cover(g, options.delta, cap, budget);
         r.stats.level_eq9 = plan.level_eq9;
         if (!plan.build) {
-            // Work bound: the cover eq. (5) needs is over max_fragments. The exact integral
+            // Work bound: the cover eq. (5) needs is over max_fragments (or, for a concave
+            // quad whose cover stopped converging, over any bound). The exact integral
             // instead, whose cost is the boundary's, not the cover's.
             if (exact_integral(impl.content, g, options, &r)) {
                 r.stats.flags |= QUAD_FALLBACK_EXACT;

@@ -34,9 +34,10 @@ void add(AxisPieces* out, double lo, double hi, double weight, bool outside = fa
 
 /// Adds [lo, hi] standing for a plane interval of exact length `len` (> 0). Where lo or hi
 /// rounded (tile -1, see split_tile) hi - lo differs from len; the weight restores it, so a
-/// 1e-9-texel interval just left of 0 keeps its length, hence its area and mean colour. The
-/// colour under such a piece is one texel's (it ends on the tile border, a texel line), so
-/// only its length matters. When nothing rounded, hi - lo == len and the weight is exactly 1.
+/// 1e-9-texel interval just left of 0 keeps its length, hence its area. Its position is
+/// still off by up to 2^-54, which matters only where it straddles a texel line; such
+/// pieces are marked shifted and carry their exact plane coordinates (mark_shifted), which
+/// the raster path uses. When nothing rounded, hi - lo == len and the weight is exactly 1.
 void add_exact(AxisPieces* out, double lo, double hi, double len) {
     if (!(len > 0)) return;
     if (!(hi > lo)) {
@@ -97,7 +98,7 @@ AxisPieces mirror(double a, double b) {
     const TileSplit sa = split_tile(a), sb = split_tile(b);
     // [x0, x1] inside tile t (x0 == t or x1 == t + 1 at the ends of a partial tile).
     auto add_in_tile = [&](double t, double x0, double x1, double f0, double f1) {
-        // Clamped into [0,1]: split_tile may have moved a coordinate a rounding below t.
+        // Clamped into [0,1] defensively; for x0, x1 inside tile t both are already.
         if (odd_tile(t))
             add(&out, std::max(0.0, (t + 1.0) - x1), std::min(1.0, (t + 1.0) - x0), 1.0);
         else add(&out, f0, f1, 1.0);

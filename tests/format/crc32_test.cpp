@@ -47,3 +47,31 @@ TEST(Crc32, Chains) {
 }
 
 }  // namespace
+
+#include <areal/format/writer.hpp>
+
+namespace {
+
+TEST(Crc32, CombineEqualsOnePass) {
+    std::mt19937 rng(3);
+    std::vector<std::uint8_t> buf(5000);
+    for (auto& b : buf) b = std::uint8_t(rng());
+    for (std::size_t cut : {0, 1, 7, 64, 2500, 4999, 5000}) {
+        const std::uint32_t a = areal::format::crc32(buf.data(), cut);
+        const std::uint32_t b = areal::format::crc32(buf.data() + cut, buf.size() - cut);
+        EXPECT_EQ(areal::format::crc32_combine(a, b, buf.size() - cut), bitwise_crc(buf.data(), buf.size())) << cut;
+    }
+}
+
+TEST(Crc32, ParallelEqualsSerialAtAnyThreadCount) {
+    // Above the 8 MiB serial threshold, with an odd length so pieces are uneven.
+    std::vector<std::uint8_t> buf((std::size_t(21) << 20) + 12345);
+    std::uint32_t x = 1;
+    for (auto& b : buf) b = std::uint8_t((x = x * 1103515245u + 12345u) >> 24);
+    const std::uint32_t serial = areal::format::crc32(buf.data(), buf.size());
+    for (unsigned threads : {0u, 1u, 2u, 3u, 7u})
+        EXPECT_EQ(areal::format::crc32_parallel(buf.data(), buf.size(), threads), serial) << threads;
+    EXPECT_EQ(areal::format::crc32_parallel(buf.data(), 1000, 4), areal::format::crc32(buf.data(), 1000));
+}
+
+}  // namespace

@@ -198,6 +198,19 @@ TEST(PackSizes, NByOne) { check_size(37, 1); }
 TEST(PackSizes, NonPowerOfTwo) { check_size(300, 200); }
 TEST(PackSizes, PowerOfTwo) { check_size(64, 32); }
 
+TEST(PackSizes, TiledFiles) {
+    // Tiled TIFF and OpenEXR take the whole-image read path; sizes not multiples of the tile.
+    TempDir dir;
+    const RawImage exr = random_raw(53, 37, 4, OIIO::TypeDesc::HALF, 41);
+    write_image(dir / "t.exr", exr, false, "", 16);
+    pack_file(dir / "t.exr", dir / "e.areal");
+    check_table(Packed(dir / "e.areal"), exr, false, Alpha::premultiplied, 1);
+    const RawImage tif = random_raw(53, 37, 3, OIIO::TypeDesc::UINT16, 42);
+    write_image(dir / "t.tif", tif, true, "", 16);
+    pack_file(dir / "t.tif", dir / "t.areal");
+    check_table(Packed(dir / "t.areal"), tif, true, Alpha::none, 2);
+}
+
 TEST(PackUniform, IdenticalTexelsCollapseToOneLeaf) {
     TempDir dir;
     RawImage img = random_raw(64, 48, 4, OIIO::TypeDesc::UINT8, 1);

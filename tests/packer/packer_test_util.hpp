@@ -104,8 +104,9 @@ inline RawImage random_raw(int w, int h, int c, OIIO::TypeDesc type, std::uint32
 /// TIFF this writes unassociated extra samples); without it OIIO's writers treat the data as
 /// associated. Throws on failure (test setup).
 inline void write_image(const std::string& path, const RawImage& img, bool straight = true,
-                        const std::string& colorspace = "") {
+                        const std::string& colorspace = "", int tile = 0) {
     OIIO::ImageSpec spec(img.width, img.height, img.channels, img.type);
+    if (tile > 0) spec.tile_width = spec.tile_height = tile;
     if (img.channels == 2 || img.channels == 4) spec.alpha_channel = img.channels - 1;
     if (img.channels == 2) spec.channelnames = {"Y", "A"};
     if (img.channels == 1) spec.channelnames = {"Y"};
@@ -176,7 +177,9 @@ inline double expected_value(const RawImage& img, int i, int j, int c, bool srgb
     const double e = img.norm(i, j, c);
     if (alpha == Alpha::premultiplied) {
         if (!srgb) return e;
-        return a > 0 ? reference_eotf(e / a) * a : reference_eotf(e);
+        // Encoded premultiplied: decode the straight colour (clamped to the curve's end, 1,
+        // when the file's colour exceeds its alpha) and premultiply again.
+        return a > 0 ? reference_eotf(std::min(1.0, e / a)) * a : reference_eotf(e);
     }
     const double lin = srgb ? reference_eotf(e) : e;
     return alpha == Alpha::straight ? lin * a : lin;

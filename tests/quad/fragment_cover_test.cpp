@@ -65,7 +65,8 @@ TEST(Cover, AxisAlignedRectangleIsExact) {
     const QuadGeometry g = geometry({{{0.1, 0.2}, {0.7, 0.2}, {0.7, 0.3}, {0.1, 0.3}}});
     for (int k = 0; k < 12; ++k)
         for (StripAxis a : {StripAxis::columns, StripAxis::rows})
-            EXPECT_NEAR(cover_area(g, k, a, HUGE_VAL), g.area, 1e-15) << "level " << k;
+            // Up to 2^11 strips whose areas are summed: 1e-13 relative covers the rounding.
+            EXPECT_NEAR(cover_area(g, k, a, HUGE_VAL), g.area, 1e-13 * g.area) << "level " << k;
     const CoverPlan plan = plan_cover(g, 0.05, 40, 1e9);
     EXPECT_TRUE(plan.build);
     EXPECT_EQ(plan.refinements, 0u);
@@ -221,18 +222,23 @@ TEST(Cover, CornersOnGridLinesBelongToBothStrips) {
 }
 
 // Step 8 and eq. (5): for many random quads and each delta, the plan's achieved error is at
-// most delta (the plan refines past eq. (9)'s estimate when it must), and the chosen set's
-// area is no larger than the other set's.
+// most delta, and the chosen set's area is no larger than the other set's. (A concave quad
+// whose cover stalls is left to the exact integral: build = false, stalled.)
 TEST(Plan, AchievedErrorWithinDelta) {
     std::mt19937_64 rng(3);
-    int refined = 0;
+    int stalled = 0, plans = 0;
     for (int n = 0; n < 300; ++n) {
         const Quad q = test::random_quad(rng, 3.0, 1e-3, 2.0);
         const QuadGeometry g = geometry(q, Wrap::periodic);
         if (g.degenerate) continue;
         for (double delta : {0.5, 0.2, 0.1, 0.05, 0.02, 0.01}) {
             const CoverPlan plan = plan_cover(g, delta, level_cap(g, 10, -1), 1e9);
-            ASSERT_TRUE(plan.build);
+            ++plans;
+            if (!plan.build) {
+                EXPECT_TRUE(plan.stalled) << test::describe(q);
+                ++stalled;
+                continue;
+            }
             ASSERT_FALSE(plan.capped) << test::describe(q);
             EXPECT_LE(plan.area_error, delta) << test::describe(q);
             const StripAxis other =
@@ -240,12 +246,47 @@ TEST(Plan, AchievedErrorWithinDelta) {
             EXPECT_LE(plan.cover_area, cover_area(g, plan.level, other, HUGE_VAL) * (1 + 1e-12));
             // Refinement starts from eq. (9) (or the floor) and only goes finer.
             EXPECT_EQ(plan.level, std::max(plan.level_eq9, level_floor(g)) + int(plan.refinements));
-            refined += plan.refinements > 0;
         }
     }
-    // Eq. (8) is only an estimate: some covers must have needed the next level (this is what
-    // makes the refinement loop tested, not dead code).
-    EXPECT_GT(refined, 0);
+    EXPECT_LT(stalled, plans / 20) << "stalls are for gapped concave quads only";
+}
+
+/// A chevron (arrowhead, notch at (0.6, 0.5)) rotated by 45 degrees: every row and column
+/// strip near the notch meets both arms, and its bounding rectangle spans the gap between
+/// them. Measured cover errors (S = 0.2): level 6 (eq. 9 at delta 0.2): 0.209, level 7:
+/// 0.180, level 8: 0.151, ... tending to 0.137 (the gap), never 0.
+Quad chevron45() {
+    const Vec2 c[4] = {{0, 0}, {1, 0.5}, {0, 1}, {0.6, 0.5}};
+    const double a = 0.7853981633974483;
+    Quad q;
+    for (int i = 0; i < 4; ++i)
+        q[i] = {0.3 + c[i].x * std::cos(a) - c[i].y * std::sin(a), 0.1 + c[i].x * std::sin(a) + c[i].y * std::cos(a)};
+    return q;
+}
+
+// Eq. (8) underestimates for the chevron at delta 0.2: eq. (9) gives level 6, whose cover
+// has error 0.209 > 0.2. Expected: one refinement, level 7, error <= 0.2.
+TEST(Plan, RefinesWhenEq8Underestimates) {
+    const QuadGeometry g = geometry(chevron45());
+    const CoverPlan plan = plan_cover(g, 0.2, 40, 1e9);
+    ASSERT_TRUE(plan.build);
+    EXPECT_EQ(plan.level_eq9, 6);
+    EXPECT_EQ(plan.refinements, 1u);
+    EXPECT_EQ(plan.level, 7);
+    EXPECT_LE(plan.area_error, 0.2);
+    EXPECT_GT(plan.area_error, 0.15);
+}
+
+// At delta 0.05 no level of the chevron's cover meets delta (the gap stays). Expected: the
+// plan stops after three refinements that did not shrink the error below 0.6 of what it
+// was (stalled, no cover; the caller takes the exact integral) instead of refining until
+// the work bound.
+TEST(Plan, StallsWhenTheCoverCannotConverge) {
+    const QuadGeometry g = geometry(chevron45());
+    const CoverPlan plan = plan_cover(g, 0.05, 40, 1e9);
+    EXPECT_FALSE(plan.build);
+    EXPECT_TRUE(plan.stalled);
+    EXPECT_EQ(plan.refinements, 3u);
 }
 
 // The work bound: a set over max_fragments is not built; with no set within it, the plan

@@ -196,8 +196,18 @@ TEST(DeltaProperty, AchievedErrorAndColourErrorWithinDelta) {
     std::mt19937_64 rng(99);
     double worst = 0;
     int refined = 0, capped = 0, fallbacks = 0, total = 0;
-    for (int n = 0; n < 240; ++n) {
-        const Quad q = random_quad(rng, 4.0, 1e-3, 3.0);
+    for (int n = 0; n < 260; ++n) {
+        Quad q = random_quad(rng, 4.0, 1e-3, 3.0);
+        if (n >= 240) {
+            // Chevrons rotated by 45 degrees, scaled and moved: eq. (8) underestimates their
+            // cover's error (so some covers refine), and at small delta they stall (so the
+            // exact fallback is exercised).
+            const Vec2 c[4] = {{0, 0}, {1, 0.5}, {0, 1}, {0.6, 0.5}};
+            const double a = 0.7853981633974483 + 0.01 * (n - 240), sc = 0.1 + 0.05 * (n - 240);
+            for (int i = 0; i < 4; ++i)
+                q[i] = {-1.3 + 0.1 * n + sc * (c[i].x * std::cos(a) - c[i].y * std::sin(a)),
+                        0.7 + sc * (c[i].x * std::sin(a) + c[i].y * std::cos(a))};
+        }
         const Wrap w = Wrap(n % 4);
         SampleOptions so;
         so.wrap_u = so.wrap_v = w;
@@ -237,7 +247,8 @@ TEST(DeltaProperty, AchievedErrorAndColourErrorWithinDelta) {
     }
     std::printf("[ delta ] %d covers: worst colour error %.3f of delta * range; %d refined, "
                 "%d capped, %d exact fallbacks\n", total, worst, refined, capped, fallbacks);
-    EXPECT_GT(refined, 0);  // eq. (8) underestimates sometimes: the refinement is exercised
+    EXPECT_GT(refined, 0);    // eq. (8) underestimates sometimes: the refinement is exercised
+    EXPECT_GT(fallbacks, 0);  // ... and stalled covers fall back to the exact integral
 }
 
 }  // namespace

@@ -203,8 +203,9 @@ TEST(Shapes, BothOrientationsAndAnyStartGiveTheSameResult) {
 TEST(Large, AxisAlignedMillionTiles) {
     // [0, 1000]^2 on tile borders, periodic: 10^6 whole tiles. Expected: integral = 10^6 x
     // the unit texture's, colour = the image mean (1e-12: one product per channel), and few
-    // fragments (the level goes below 0: strips of many tiles), so the cost does not grow
-    // with the tile count.
+    // fragments: eq. (9) gives k = ceil(log2(4000 / (0.05 * 10^6)) - 1) = -4, strips of 16
+    // tiles, so 63 fragments for 10^6 tiles (the level goes below 0, so the cost does not
+    // grow with the tile count), with area error 0.
     const Quad q{{{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}}};
     const Rgba mean = image_mean(image16());
     QuadResult x, c;
@@ -214,8 +215,9 @@ TEST(Large, AxisAlignedMillionTiles) {
     expect_near(c.color, mean, 1e-12, "cover");
     EXPECT_NEAR(x.integral.g, 1e6 * mean.g, 1e-6);
     EXPECT_EQ(x.area, 1e6);
-    EXPECT_LE(c.stats.fragments, 4u);
-    EXPECT_LT(c.stats.level, 0);
+    EXPECT_EQ(c.stats.fragments, 63u);
+    EXPECT_EQ(c.stats.level, -4);
+    EXPECT_EQ(c.stats.area_error, 0.0);
     EXPECT_LE(x.stats.child_fragments, 4000u);  // boundary tiles and runs, not 10^6 tiles
 }
 
@@ -255,7 +257,7 @@ TEST(Far, TenMillionPlusFractionEqualsNearOrigin) {
     std::uniform_int_distribution<std::int64_t> frac(0, (std::int64_t(1) << 30) - 1);
     for (int n = 0; n < 25; ++n) {
         Quad near;
-        const double cx = std::ldexp(double(frac(rng)), -29) * 0.5, cy = std::ldexp(double(frac(rng)), -29) * 0.5;
+        const double cx = std::ldexp(double(frac(rng) >> 1), -29), cy = std::ldexp(double(frac(rng) >> 1), -29);
         for (Vec2& p : near)
             p = {cx + std::ldexp(double(frac(rng) >> 8), -29), cy + std::ldexp(double(frac(rng) >> 8), -29)};
         Quad far = near;
@@ -276,8 +278,8 @@ TEST(Far, TenMillionPlusFractionEqualsNearOrigin) {
 TEST(Tiny, InsideOneTexel) {
     // A square of side 2^-34 (~0.93e-9 texel of a 16 x 16 texture) rotated by 0.3 rad, inside
     // texel (4, 11). Expected: the colour is that texel's (1e-12: the integral is the texel
-    // value times the area, computed with full relative precision), area = side^2 to 1e-9
-    // relative; the cover mode gives the same colour (its level is capped well below the
+    // value times the area, computed with full relative precision), area = the corners'
+    // shoelace area (long double, relative to corner a) to 1e-12 relative; the cover mode gives the same colour (its level is capped well below the
     // quad's size, the cap flag may be set, but every fragment lies in the same texel).
     const double s = std::ldexp(1.0, -34), c = std::cos(0.3), sn = std::sin(0.3);
     const Vec2 o{0.3, 0.7};
@@ -287,7 +289,11 @@ TEST(Tiny, InsideOneTexel) {
     QuadResult x;
     exact(tex16(), q, {}, &x);
     expect_near(x.color, t, 1e-12, "exact");
-    EXPECT_NEAR(x.area / (s * s), 1.0, 1e-9);
+    long double ref = 0;
+    for (int k = 1; k < 3; ++k)
+        ref += (static_cast<long double>(q[k].x) - q[0].x) * (static_cast<long double>(q[k + 1].y) - q[0].y) -
+               (static_cast<long double>(q[k + 1].x) - q[0].x) * (static_cast<long double>(q[k].y) - q[0].y);
+    EXPECT_NEAR(x.area / double(0.5L * ref), 1.0, 1e-12);
     for (double delta : {0.5, 0.05, 0.01}) {
         QuadResult cv;
         cover(tex16(), q, with_delta(delta), &cv);
@@ -342,7 +348,9 @@ TEST(Tiny, StraddlingANonRepresentableTexelLine) {
 
 TEST(Lines, WholeTileOnTileBorders) {
     // The unit tile itself and the 2 x 2 tiles [1,3] x [-2,0]: corners on tile borders.
-    // Expected: colour = image mean (1e-12), cover exact (area error 0, one or two fragments).
+    // Expected: colour = image mean (1e-12); the cover is exact (area error 0) at eq. (9)'s
+    // level: k = 8 for the unit tile (P/S = 4, delta 0.01), 256 columns; k = 7 for the 2 x 2
+    // tiles (P/S = 2), 2 * 128 columns.
     const Rgba mean = image_mean(image16());
     for (const Quad& q : {Quad{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, Quad{{{1, -2}, {3, -2}, {3, 0}, {1, 0}}}}) {
         QuadResult x, c;
@@ -351,7 +359,7 @@ TEST(Lines, WholeTileOnTileBorders) {
         expect_near(x.color, mean, 1e-12, describe(q));
         expect_near(c.color, mean, 1e-12, describe(q));
         EXPECT_EQ(c.stats.area_error, 0.0);
-        EXPECT_LE(c.stats.fragments, 2u);
+        EXPECT_EQ(c.stats.fragments, 256u);
     }
 }
 

@@ -12,6 +12,7 @@ namespace {
 struct Shape {
     int w, h;
 };
+void PrintTo(const Shape& s, std::ostream* os) { *os << s.w << "x" << s.h; }
 
 class RectVsBruteForce : public ::testing::TestWithParam<Shape> {};
 

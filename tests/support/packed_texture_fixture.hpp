@@ -114,7 +114,7 @@ inline std::vector<std::uint8_t> pack_bytes(const Image& img, int channels = 4) 
     const std::string name = "fixture", generator = "areal tests";
     std::vector<std::uint8_t> info(sizeof(InfoRecord) + name.size() + generator.size(), 0);
     InfoRecord ir{};
-    ir.kind = std::uint32_t(TextureKind::raster);
+    ir.kind = std::uint32_t(format::TextureKind::raster);
     int depth = 0;
     while ((1 << depth) < std::max(w, h)) ++depth;
     ir.tree_depth = std::uint32_t(depth);

@@ -19,6 +19,11 @@ struct SectionSpan {
     std::size_t size = 0;
 };
 
+/// crc32() of a large buffer computed by up to `threads` standard threads over contiguous
+/// pieces, combined in order (identical result for any thread count; 0 = hardware
+/// concurrency). Buffers under 8 MiB are done in the calling thread.
+std::uint32_t crc32_parallel(const void* data, std::size_t size, unsigned threads = 0);
+
 /// Serialises the whole file into memory, sections in the order given, each 64-aligned
 /// (zero padding; the file ends at the last section's last byte). Throws
 /// std::invalid_argument for 0 or more than MAX_SECTIONS sections or a null span with a
