@@ -83,8 +83,8 @@ EOF
 fi
 
 # --- timing ----------------------------------------------------------------------------
-# measure NAME OUTPUT CMD...: one run under /usr/bin/time -v; appends "wall_s rss_kb" to
-# $WORK/NAME.times.
+# measure NAME OUTPUT CMD...: one run under /usr/bin/time -v; appends "wall_s rss_kb cpu_s"
+# (cpu = user + system, less sensitive than wall time to other load) to $WORK/NAME.times.
 measure() {
     local name="$1" output="$2"; shift 2
     rm -f "$output"
@@ -94,7 +94,8 @@ measure() {
     wall="$(awk -F': ' '/Elapsed \(wall clock\)/ {print $2}' "$WORK/$name.time" |
             awk -F: '{ if (NF == 3) print $1*3600 + $2*60 + $3; else print $1*60 + $2 }')"
     rss="$(awk -F': ' '/Maximum resident set size/ {print $2}' "$WORK/$name.time")"
-    echo "$wall $rss" >>"$WORK/$name.times"
+    cpu="$(awk -F': ' '/User time|System time/ {s += $2} END {print s}' "$WORK/$name.time")"
+    echo "$wall $rss $cpu" >>"$WORK/$name.times"
 }
 
 median() {
@@ -115,6 +116,8 @@ pack_wall="$(cut -d' ' -f1 "$WORK/pack.times" | median)"
 pack_rss="$(cut -d' ' -f2 "$WORK/pack.times" | median)"
 mtx_wall="$(cut -d' ' -f1 "$WORK/maketx.times" | median)"
 mtx_rss="$(cut -d' ' -f2 "$WORK/maketx.times" | median)"
+pack_cpu="$(cut -d' ' -f3 "$WORK/pack.times" | median)"
+mtx_cpu="$(cut -d' ' -f3 "$WORK/maketx.times" | median)"
 big_png="$(stat -c %s "$BIG")"
 big_areal="$(stat -c %s "$WORK/photo4096.areal")"
 big_tx="$(stat -c %s "$WORK/photo4096.tx")"
@@ -156,9 +159,9 @@ cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 pack_runs="$(cut -d' ' -f1 "$WORK/pack.times" | paste -sd' ')"
 mtx_runs="$(cut -d' ' -f1 "$WORK/maketx.times" | paste -sd' ')"
 pack_cmd_text="$(echo areal-pack pack photo4096.png -o photo4096.areal "${PACK_THREADS[@]}")"
-row() {  # row TOOL COMMAND WALL RUNS RSS_KB OUTPUT_BYTES
-    awk -v t="$1" -v c="$2" -v w="$3" -v runs="$4" -v r="$5" -v o="$6" \
-        'BEGIN { printf "| %s | `%s` | %.2f | %s | %.0f | %d |\n", t, c, w, runs, r / 1024, o }'
+row() {  # row TOOL COMMAND WALL RUNS CPU RSS_KB OUTPUT_BYTES
+    awk -v t="$1" -v c="$2" -v w="$3" -v runs="$4" -v u="$5" -v r="$6" -v o="$7" 'BEGIN {
+        printf "| %s | `%s` | %.2f | %s | %.2f | %.0f | %d |\n", t, c, w, runs, u, r / 1024, o }'
 }
 {
     echo "# Packing: speed and size (raw tables from scripts/bench_pack.sh)"
@@ -170,12 +173,13 @@ row() {  # row TOOL COMMAND WALL RUNS RSS_KB OUTPUT_BYTES
     echo
     echo "## 4096 x 4096 RGB8 PNG ($big_png bytes; $RUNS runs each, interleaved; medians)"
     echo
-    echo "| tool | command | wall s (median) | wall s (runs) | peak RSS MiB (median) |" \
-         "output bytes |"
-    echo "|---|---|---:|---|---:|---:|"
-    row areal-pack "$pack_cmd_text" "$pack_wall" "$pack_runs" "$pack_rss" "$big_areal"
+    echo "| tool | command | wall s (median) | wall s (runs) | CPU s, user + sys (median) |" \
+         "peak RSS MiB (median) | output bytes |"
+    echo "|---|---|---:|---|---:|---:|---:|"
+    row areal-pack "$pack_cmd_text" "$pack_wall" "$pack_runs" "$pack_cpu" "$pack_rss" \
+        "$big_areal"
     row maketx "maketx --threads 2 photo4096.png -o photo4096.tx" "$mtx_wall" "$mtx_runs" \
-        "$mtx_rss" "$big_tx"
+        "$mtx_cpu" "$mtx_rss" "$big_tx"
     echo
     awk -v p="$pack_wall" -v m="$mtx_wall" 'BEGIN {
         printf "areal-pack / maketx wall time: %.2f (target: <= 1.00, %s)\n", p / m,

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The main job on a shipped sample, from a clean clone: installs the dependencies (a no-op
 # when present), configures and builds a Release areal-pack, packs a texture from samples/,
-# prints what was packed (areal-pack info), renders the packed texture back to an image
-# (every pixel the exact integral over its square) and says where the files are.
+# prints what was packed (areal-pack info), renders the packed texture back to an image at
+# the source's size (every pixel the exact mean over its square: a round trip) and at half
+# size (an exact box-filtered resize), and says where the files are.
 #
-# Usage: scripts/quickstart.sh [IMAGE]      (default: the first image in samples/)
+# Usage: scripts/quickstart.sh [IMAGE]      (default: samples/sprite_rgba.png, else the first
+#                                            image in samples/)
 # Environment:
 #   AREAL_BUILD_DIR   build directory (default: <repo>/build/quickstart)
 #   AREAL_OUT_DIR     where the packed texture and the render go (default: <repo>/out/quickstart)
@@ -31,9 +33,10 @@ elif [ $# -eq 1 ]; then
     sample="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
 else
     sample=""
-    # Prefer a named showcase sample if the samples/ folder has one; else the first image.
-    for f in "$root"/samples/*.png "$root"/samples/*.exr "$root"/samples/*.tif \
-        "$root"/samples/*.tiff "$root"/samples/*.jpg "$root"/samples/*.jpeg; do
+    # sprite_rgba.png shows the most (a non-power-of-two size, straight alpha, sRGB); any
+    # other image in samples/ will do.
+    for f in "$root"/samples/sprite_rgba.png "$root"/samples/*.png "$root"/samples/*.exr \
+        "$root"/samples/*.tif "$root"/samples/*.tiff "$root"/samples/*.jpg "$root"/samples/*.jpeg; do
         if [ -f "$f" ]; then
             sample="$f"
             break
@@ -62,7 +65,11 @@ pack="$build/packer/areal-pack"
 mkdir -p "$out"
 name="$(basename "${sample%.*}")"
 packed="$out/$name.areal"
-render="$out/$name.render.png"
+# An EXR source renders to EXR (linear, no clipping), anything else to 8-bit sRGB PNG.
+case "${sample,,}" in
+    *.exr) render="$out/$name.render.exr" ;;
+    *) render="$out/$name.render.png" ;;
+esac
 
 step "pack $sample"
 t0=$(date +%s%N)
@@ -73,25 +80,41 @@ printf 'packed in %d ms\n' "$(((t1 - t0) / 1000000))"
 step "info $packed"
 "$pack" info "$packed"
 
-# Render at the source's own size when iinfo can tell it ("file : W x H, ..."), so the render
-# is a texel-for-texel round trip; otherwise 512x512.
+# Render at the source's own size when iinfo can tell it ("file : W x H, 3 channel, uint8
+# png"), so the render is a texel-for-texel round trip; otherwise 512x512.
 size="512x512"
 dims=""
+source_type=""
 if command -v iinfo >/dev/null 2>&1; then
-    dims="$(iinfo "$sample" 2>/dev/null | sed -n 's/.*: *\([0-9]\+\) x *\([0-9]\+\).*/\1x\2/p' |
-        head -n 1)"
+    line="$(iinfo "$sample" 2>/dev/null | head -n 1)"
+    dims="$(printf '%s\n' "$line" | sed -n 's/.*: *\([0-9]\+\) x *\([0-9]\+\).*/\1x\2/p')"
+    source_type="$(printf '%s\n' "$line" | sed -n 's/.*channel, *\([a-z0-9]\+\) .*/\1/p')"
     [ -n "$dims" ] && size="$dims"
 fi
 
 step "render $size"
 "$pack" render "$packed" -o "$render" --size "$size"
 
-# At the source's own size every pixel is the mean over exactly one texel, so an 8-bit sRGB
-# source should come back unchanged: show how close (informational; tests check it strictly).
-if [ "$size" = "${dims:-}" ] && command -v oiiotool >/dev/null 2>&1; then
-    step "compare render with source"
+# At the source's own size every pixel is the mean over exactly one texel, so an 8-bit source
+# rendered to PNG, or an EXR rendered to EXR, comes back unchanged: show it (informational;
+# the tests check it strictly).
+if [ -n "$dims" ] && command -v oiiotool >/dev/null 2>&1 &&
+    { [ "$source_type" = uint8 ] || [ "${render##*.}" = exr ]; }; then
+    step "compare render with source (oiiotool --diff)"
     { oiiotool "$sample" "$render" --diff 2>&1 || true; } | grep -v '^Computing diff' |
         sed 's/^/  /' || true
+fi
+
+# Half the size: every pixel the exact mean over a 2x2-texel square (an exact box resize).
+half=""
+if [ -n "$dims" ]; then
+    w="${dims%x*}"
+    h="${dims#*x}"
+    hw=$(((w + 1) / 2))
+    hh=$(((h + 1) / 2))
+    half="$out/$name.half.${render##*.}"
+    step "render ${hw}x${hh} (exact box-filtered resize)"
+    "$pack" render "$packed" -o "$half" --size "${hw}x${hh}"
 fi
 
 src_bytes=$(stat -c %s "$sample")
@@ -99,5 +122,6 @@ packed_bytes=$(stat -c %s "$packed")
 step "files"
 printf '  source:  %s (%d bytes on disk)\n' "$sample" "$src_bytes"
 printf '  packed:  %s (%d bytes)\n' "$packed" "$packed_bytes"
-printf '  render:  %s (%s, each pixel the exact integral over its square)\n' "$render" "$size"
+printf '  render:  %s (%s, each pixel the exact mean over its square)\n' "$render" "$size"
+[ -z "$half" ] || printf '  resize:  %s (%dx%d)\n' "$half" "$hw" "$hh"
 printf '  tool:    %s (try: %s --help)\n' "$pack" "$pack"

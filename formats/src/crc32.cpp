@@ -24,7 +24,8 @@ constexpr Tables make_tables() {
     }
     // t[k][i] is the CRC of byte i followed by k zero bytes.
     for (std::size_t k = 1; k < 8; ++k)
-        for (std::size_t i = 0; i < 256; ++i) t[k][i] = (t[k - 1][i] >> 8) ^ t[0][t[k - 1][i] & 0xFFu];
+        for (std::size_t i = 0; i < 256; ++i)
+            t[k][i] = (t[k - 1][i] >> 8) ^ t[0][t[k - 1][i] & 0xFFu];
     return t;
 }
 
@@ -94,7 +95,8 @@ void gf2_square(std::uint32_t* square, const std::uint32_t* mat) {
 
 }  // namespace
 
-std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::uint64_t len_b) noexcept {
+std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b,
+                            std::uint64_t len_b) noexcept {
     // Appending len_b zero bytes to A advances its (pre- and post-conditioned) CRC register
     // by a linear map; crc(A+B) = zeros^len_b(crc(A)) ^ crc(B). The map for one zero bit is
     // the reflected shift-and-reduce; square it up to the bits of len_b (in bytes).

@@ -65,39 +65,55 @@ struct Located {
 bool check_info(const Located& s, TextureView* view, std::string* error) {
     const unsigned long long at = s.offset;
     if (s.size < sizeof(InfoRecord))
-        return fail(error, "INFO section (offset %llu): size %llu is smaller than the %zu-byte record",
-                    at, (unsigned long long)s.size, sizeof(InfoRecord));
+        return fail(error,
+                    "INFO section (offset %llu): size %llu is smaller than the %zu-byte record", at,
+                    (unsigned long long)s.size, sizeof(InfoRecord));
     const auto* info = reinterpret_cast<const InfoRecord*>(s.data);
     if (info->kind != std::uint32_t(TextureKind::raster) &&
         info->kind != std::uint32_t(TextureKind::vector))
-        return fail(error, "INFO section (offset %llu): kind %" PRIu32 " at byte %llu is not 1 (raster) or 2 (vector)",
+        return fail(error,
+                    "INFO section (offset %llu): kind %" PRIu32
+                    " at byte %llu is not 1 (raster) or 2 (vector)",
                     at, info->kind, at + offsetof(InfoRecord, kind));
     if (info->tree_depth > MAX_TREE_DEPTH)
-        return fail(error, "INFO section (offset %llu): tree_depth %" PRIu32 " at byte %llu exceeds %" PRIu32,
+        return fail(error,
+                    "INFO section (offset %llu): tree_depth %" PRIu32
+                    " at byte %llu exceeds %" PRIu32,
                     at, info->tree_depth, at + offsetof(InfoRecord, tree_depth), MAX_TREE_DEPTH);
     if (info->source_channels < 1 || info->source_channels > 4)
-        return fail(error, "INFO section (offset %llu): source_channels %" PRIu32 " at byte %llu is not 1..4",
+        return fail(error,
+                    "INFO section (offset %llu): source_channels %" PRIu32
+                    " at byte %llu is not 1..4",
                     at, info->source_channels, at + offsetof(InfoRecord, source_channels));
     if (info->source_format < 1 || info->source_format > 6)
-        return fail(error, "INFO section (offset %llu): source_format %" PRIu32 " at byte %llu is not 1..6",
-                    at, info->source_format, at + offsetof(InfoRecord, source_format));
+        return fail(
+            error, "INFO section (offset %llu): source_format %" PRIu32 " at byte %llu is not 1..6",
+            at, info->source_format, at + offsetof(InfoRecord, source_format));
     if (info->source_transfer < 1 || info->source_transfer > 2)
-        return fail(error, "INFO section (offset %llu): source_transfer %" PRIu32 " at byte %llu is not 1 or 2",
+        return fail(error,
+                    "INFO section (offset %llu): source_transfer %" PRIu32
+                    " at byte %llu is not 1 or 2",
                     at, info->source_transfer, at + offsetof(InfoRecord, source_transfer));
     if (info->source_alpha > 2)
-        return fail(error, "INFO section (offset %llu): source_alpha %" PRIu32 " at byte %llu is not 0..2",
+        return fail(error,
+                    "INFO section (offset %llu): source_alpha %" PRIu32 " at byte %llu is not 0..2",
                     at, info->source_alpha, at + offsetof(InfoRecord, source_alpha));
     if (info->name_length > MAX_NAME_LENGTH)
-        return fail(error, "INFO section (offset %llu): name_length %" PRIu32 " at byte %llu exceeds %" PRIu32,
+        return fail(error,
+                    "INFO section (offset %llu): name_length %" PRIu32
+                    " at byte %llu exceeds %" PRIu32,
                     at, info->name_length, at + offsetof(InfoRecord, name_length), MAX_NAME_LENGTH);
     if (info->generator_length > MAX_GENERATOR_LENGTH)
-        return fail(error, "INFO section (offset %llu): generator_length %" PRIu32 " at byte %llu exceeds %" PRIu32,
+        return fail(error,
+                    "INFO section (offset %llu): generator_length %" PRIu32
+                    " at byte %llu exceeds %" PRIu32,
                     at, info->generator_length, at + offsetof(InfoRecord, generator_length),
                     MAX_GENERATOR_LENGTH);
     const std::uint64_t expected =
         sizeof(InfoRecord) + std::uint64_t(info->name_length) + info->generator_length;
     if (s.size != expected)
-        return fail(error, "INFO section (offset %llu): size %llu, but 128 + name_length %" PRIu32
+        return fail(error,
+                    "INFO section (offset %llu): size %llu, but 128 + name_length %" PRIu32
                     " + generator_length %" PRIu32 " = %llu",
                     at, (unsigned long long)s.size, info->name_length, info->generator_length,
                     (unsigned long long)expected);
@@ -111,18 +127,23 @@ bool check_info(const Located& s, TextureView* view, std::string* error) {
 bool check_tree(const Located& s, TextureView* view, bool* has_raster, std::string* error) {
     const unsigned long long at = s.offset;
     if (s.size < sizeof(TreeRecord))
-        return fail(error, "TREE section (offset %llu): size %llu is smaller than the %zu-byte record",
-                    at, (unsigned long long)s.size, sizeof(TreeRecord));
+        return fail(error,
+                    "TREE section (offset %llu): size %llu is smaller than the %zu-byte record", at,
+                    (unsigned long long)s.size, sizeof(TreeRecord));
     const auto* rec = reinterpret_cast<const TreeRecord*>(s.data);
     const std::uint32_t n = rec->node_count;
     if (n < 1) return fail(error, "TREE section (offset %llu): node_count is 0", at);
     const std::uint64_t expected = sizeof(TreeRecord) + std::uint64_t(sizeof(Node)) * n;
     if (s.size != expected)
-        return fail(error, "TREE section (offset %llu): size %llu, but 16 + 24 * node_count %" PRIu32 " = %llu",
+        return fail(error,
+                    "TREE section (offset %llu): size %llu, but 16 + 24 * node_count %" PRIu32
+                    " = %llu",
                     at, (unsigned long long)s.size, n, (unsigned long long)expected);
     const std::uint32_t tree_depth = view->info->tree_depth;
     if (view->info->node_count != n)
-        return fail(error, "INFO section: node_count %" PRIu32 " does not match the TREE section's %" PRIu32,
+        return fail(error,
+                    "INFO section: node_count %" PRIu32
+                    " does not match the TREE section's %" PRIu32,
                     view->info->node_count, n);
     const auto* nodes = reinterpret_cast<const Node*>(s.data + sizeof(TreeRecord));
     const std::uint32_t max_level = tree_depth < MAX_TREE_DEPTH ? tree_depth : MAX_TREE_DEPTH;
@@ -131,8 +152,8 @@ bool check_tree(const Located& s, TextureView* view, bool* has_raster, std::stri
     // internal node are nodes 1+4m .. 4+4m, so after all internal nodes of levels < L are
     // counted (m of them), the nodes of levels <= L are exactly [0, 1+4m). A node at or past
     // that bound when its level starts has no parent.
-    std::uint64_t internal = 0;    // internal nodes seen so far (m)
-    std::uint64_t level_end = 1;   // one past the last node of the current level
+    std::uint64_t internal = 0;   // internal nodes seen so far (m)
+    std::uint64_t level_end = 1;  // one past the last node of the current level
     std::uint32_t level = 0;
     std::uint32_t leaves = 0;
     *has_raster = false;
@@ -143,30 +164,44 @@ bool check_tree(const Located& s, TextureView* view, bool* has_raster, std::stri
             ++level;
             level_end = 1 + 4 * internal;
             if (level_end <= i)
-                return fail(error, "TREE section (offset %llu): node %" PRIu32 " (byte %llu) has no parent: the tree is not in breadth-first order",
+                return fail(error,
+                            "TREE section (offset %llu): node %" PRIu32
+                            " (byte %llu) has no parent: the tree is not in breadth-first order",
                             at, i, node_at);
             if (level > max_level)
-                return fail(error, "TREE section (offset %llu): node %" PRIu32 " is at level %" PRIu32 ", deeper than %s %" PRIu32,
+                return fail(error,
+                            "TREE section (offset %llu): node %" PRIu32 " is at level %" PRIu32
+                            ", deeper than %s %" PRIu32,
                             at, i, level, tree_depth < MAX_TREE_DEPTH ? "tree_depth" : "the limit",
                             max_level);
         }
         for (int c = 0; c < 4; ++c)
             if (!std::isfinite(node.mean[c]))
-                return fail(error, "TREE section (offset %llu): node %" PRIu32 ": mean[%d] at byte %llu is not finite",
+                return fail(error,
+                            "TREE section (offset %llu): node %" PRIu32
+                            ": mean[%d] at byte %llu is not finite",
                             at, i, c, node_at + 4ull * unsigned(c));
         if (node.first_child != 0) {
             const std::uint32_t fc = node.first_child;
             if (fc <= i)
-                return fail(error, "TREE section (offset %llu): node %" PRIu32 ": first_child %" PRIu32 " is not after the node",
+                return fail(error,
+                            "TREE section (offset %llu): node %" PRIu32 ": first_child %" PRIu32
+                            " is not after the node",
                             at, i, fc);
             if (std::uint64_t(fc) + 3 >= n)
-                return fail(error, "TREE section (offset %llu): node %" PRIu32 ": first_child %" PRIu32 " + 3 is outside node_count %" PRIu32,
+                return fail(error,
+                            "TREE section (offset %llu): node %" PRIu32 ": first_child %" PRIu32
+                            " + 3 is outside node_count %" PRIu32,
                             at, i, fc, n);
             if (fc != 1 + 4 * internal)
-                return fail(error, "TREE section (offset %llu): node %" PRIu32 ": first_child %" PRIu32 ", breadth-first order requires %llu",
+                return fail(error,
+                            "TREE section (offset %llu): node %" PRIu32 ": first_child %" PRIu32
+                            ", breadth-first order requires %llu",
                             at, i, fc, (unsigned long long)(1 + 4 * internal));
             if (node.payload != 0)
-                return fail(error, "TREE section (offset %llu): node %" PRIu32 ": an internal node carries payload 0x%08" PRIX32 " (only leaves may)",
+                return fail(error,
+                            "TREE section (offset %llu): node %" PRIu32
+                            ": an internal node carries payload 0x%08" PRIX32 " (only leaves may)",
                             at, i, node.payload);
             ++internal;
         } else {
@@ -176,24 +211,35 @@ bool check_tree(const Located& s, TextureView* view, bool* has_raster, std::stri
                 const std::uint32_t index = payload_index(node.payload);
                 if (kind == PayloadKind::raster) {
                     if (index != 0)
-                        return fail(error, "TREE section (offset %llu): node %" PRIu32 ": raster payload index %" PRIu32 " (must be 0)",
+                        return fail(error,
+                                    "TREE section (offset %llu): node %" PRIu32
+                                    ": raster payload index %" PRIu32 " (must be 0)",
                                     at, i, index);
                     *has_raster = true;
                 } else if (kind == PayloadKind::vector) {
-                    return fail(error, "TREE section (offset %llu): node %" PRIu32 ": unsupported: vector payload (VGEO, format 1.1) in a format 1.0 reader",
-                                at, i);
+                    return fail(
+                        error,
+                        "TREE section (offset %llu): node %" PRIu32
+                        ": unsupported: vector payload (VGEO, format 1.1) in a format 1.0 reader",
+                        at, i);
                 } else {
-                    return fail(error, "TREE section (offset %llu): node %" PRIu32 ": unknown payload kind %" PRIu32,
+                    return fail(error,
+                                "TREE section (offset %llu): node %" PRIu32
+                                ": unknown payload kind %" PRIu32,
                                 at, i, std::uint32_t(kind));
                 }
             }
         }
     }
     if (std::uint64_t(n) != 1 + 4 * internal)
-        return fail(error, "TREE section (offset %llu): node_count %" PRIu32 " but %llu internal nodes imply %llu",
+        return fail(error,
+                    "TREE section (offset %llu): node_count %" PRIu32
+                    " but %llu internal nodes imply %llu",
                     at, n, (unsigned long long)internal, (unsigned long long)(1 + 4 * internal));
     if (view->info->leaf_count != leaves)
-        return fail(error, "INFO section: leaf_count %" PRIu32 " does not match the %" PRIu32 " leaves of the TREE section",
+        return fail(error,
+                    "INFO section: leaf_count %" PRIu32 " does not match the %" PRIu32
+                    " leaves of the TREE section",
                     view->info->leaf_count, leaves);
     view->nodes = nodes;
     view->node_count = n;
@@ -205,26 +251,33 @@ bool check_tree(const Located& s, TextureView* view, bool* has_raster, std::stri
 bool check_rsat(const Located& s, std::string* error, const RasterSatRecord** out) {
     const unsigned long long at = s.offset;
     if (s.size < sizeof(RasterSatRecord))
-        return fail(error, "RSAT section (offset %llu): size %llu is smaller than the %zu-byte record",
-                    at, (unsigned long long)s.size, sizeof(RasterSatRecord));
+        return fail(error,
+                    "RSAT section (offset %llu): size %llu is smaller than the %zu-byte record", at,
+                    (unsigned long long)s.size, sizeof(RasterSatRecord));
     const auto* r = reinterpret_cast<const RasterSatRecord*>(s.data);
     if (r->width < 1 || r->width > MAX_RASTER_SIDE)
-        return fail(error, "RSAT section (offset %llu): width %" PRIu32 " at byte %llu is not 1..%" PRIu32,
+        return fail(error,
+                    "RSAT section (offset %llu): width %" PRIu32 " at byte %llu is not 1..%" PRIu32,
                     at, r->width, at + offsetof(RasterSatRecord, width), MAX_RASTER_SIDE);
     if (r->height < 1 || r->height > MAX_RASTER_SIDE)
-        return fail(error, "RSAT section (offset %llu): height %" PRIu32 " at byte %llu is not 1..%" PRIu32,
-                    at, r->height, at + offsetof(RasterSatRecord, height), MAX_RASTER_SIDE);
+        return fail(
+            error, "RSAT section (offset %llu): height %" PRIu32 " at byte %llu is not 1..%" PRIu32,
+            at, r->height, at + offsetof(RasterSatRecord, height), MAX_RASTER_SIDE);
     if (r->channels < 1 || r->channels > 4)
-        return fail(error, "RSAT section (offset %llu): channels %" PRIu32 " at byte %llu is not 1..4",
-                    at, r->channels, at + offsetof(RasterSatRecord, channels));
+        return fail(error,
+                    "RSAT section (offset %llu): channels %" PRIu32 " at byte %llu is not 1..4", at,
+                    r->channels, at + offsetof(RasterSatRecord, channels));
     if (r->fraction_bits < 0 || r->fraction_bits > MAX_FRACTION_BITS)
-        return fail(error, "RSAT section (offset %llu): fraction_bits %" PRId32 " at byte %llu is not 0..%" PRId32,
-                    at, r->fraction_bits, at + offsetof(RasterSatRecord, fraction_bits),
-                    MAX_FRACTION_BITS);
+        return fail(
+            error,
+            "RSAT section (offset %llu): fraction_bits %" PRId32 " at byte %llu is not 0..%" PRId32,
+            at, r->fraction_bits, at + offsetof(RasterSatRecord, fraction_bits), MAX_FRACTION_BITS);
     // No overflow: (65537^2 * 4 * 8) < 2^38.
     const std::uint64_t expected = raster_sat_section_size(r->width, r->height, r->channels);
     if (s.size != expected)
-        return fail(error, "RSAT section (offset %llu): size %llu, but a %" PRIu32 "x%" PRIu32 "x%" PRIu32 " table needs %llu",
+        return fail(error,
+                    "RSAT section (offset %llu): size %llu, but a %" PRIu32 "x%" PRIu32 "x%" PRIu32
+                    " table needs %llu",
                     at, (unsigned long long)s.size, r->width, r->height, r->channels,
                     (unsigned long long)expected);
     *out = r;
@@ -240,8 +293,8 @@ bool is_unsupported_version(const void* data, std::size_t size) {
     return std::memcmp(h.magic, MAGIC, sizeof MAGIC) == 0 && h.version_major != VERSION_MAJOR;
 }
 
-bool read_texture(const void* data, std::size_t size, const ReadOptions& options,
-                  TextureView* out, std::string* error) {
+bool read_texture(const void* data, std::size_t size, const ReadOptions& options, TextureView* out,
+                  std::string* error) {
     if (out == nullptr) return fail(error, "read_texture: null output view");
     if (data == nullptr) return fail(error, "read_texture: null data");
     if ((reinterpret_cast<std::uintptr_t>(data) & 7u) != 0)
@@ -257,9 +310,11 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
         return fail(error, "not an areal packed texture: bad magic at offset 0");
     if (h->version_major != VERSION_MAJOR)
         return fail(error, "unsupported format version %u.%u at offset 8 (this reader reads %u.x)",
-                    unsigned(h->version_major), unsigned(h->version_minor), unsigned(VERSION_MAJOR));
+                    unsigned(h->version_major), unsigned(h->version_minor),
+                    unsigned(VERSION_MAJOR));
     if (h->header_size != HEADER_SIZE)
-        return fail(error, "header: header_size %" PRIu32 " at offset 12, expected 64", h->header_size);
+        return fail(error, "header: header_size %" PRIu32 " at offset 12, expected 64",
+                    h->header_size);
     if (h->flags != 0)
         return fail(error, "header: unknown flags 0x%08" PRIX32 " at offset 24", h->flags);
 
@@ -282,14 +337,20 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
                     h->section_entry_size);
     const std::uint64_t table_end = HEADER_SIZE + ENTRY_SIZE * n;
     if (table_end > size)
-        return fail(error, "header: section table (offset 64, %" PRIu32 " entries) ends at byte %llu, past the end of the %llu-byte file",
+        return fail(error,
+                    "header: section table (offset 64, %" PRIu32
+                    " entries) ends at byte %llu, past the end of the %llu-byte file",
                     n, (unsigned long long)table_end, file_bytes);
     const auto* table = reinterpret_cast<const SectionEntry*>(bytes + HEADER_SIZE);
     if (options.verify_checksums) {
         const std::uint32_t crc = header_crc32(bytes, table, std::size_t(ENTRY_SIZE * n));
         if (crc != h->header_crc32)
-            return fail(error, "header: header_crc32 0x%08" PRIX32 " at offset 44 does not match the header and section table (computed 0x%08" PRIX32 ")",
-                        h->header_crc32, crc);
+            return fail(
+                error,
+                "header: header_crc32 0x%08" PRIX32
+                " at offset 44 does not match the header and section table (computed 0x%08" PRIX32
+                ")",
+                h->header_crc32, crc);
     }
 
     // 4. Each section: alignment, bounds, overlap, unique tags, CRC.
@@ -301,38 +362,54 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
         const TagText tag(e.tag);
         const unsigned long long entry_at = HEADER_SIZE + ENTRY_SIZE * i;
         if (e.flags != 0)
-            return fail(error, "section %" PRIu32 " '%s' (table entry at offset %llu): unknown flags 0x%08" PRIX32,
+            return fail(error,
+                        "section %" PRIu32
+                        " '%s' (table entry at offset %llu): unknown flags 0x%08" PRIX32,
                         i, tag.text, entry_at, e.flags);
         if (e.offset % SECTION_ALIGNMENT != 0)
-            return fail(error, "section %" PRIu32 " '%s' (table entry at offset %llu): offset %llu is not a multiple of 64",
+            return fail(error,
+                        "section %" PRIu32
+                        " '%s' (table entry at offset %llu): offset %llu is not a multiple of 64",
                         i, tag.text, entry_at, (unsigned long long)e.offset);
         if (e.offset < table_end)
-            return fail(error, "section %" PRIu32 " '%s' (table entry at offset %llu): offset %llu lies inside the header or section table (ends at %llu)",
+            return fail(error,
+                        "section %" PRIu32
+                        " '%s' (table entry at offset %llu): offset %llu lies inside the header or "
+                        "section table (ends at %llu)",
                         i, tag.text, entry_at, (unsigned long long)e.offset,
                         (unsigned long long)table_end);
         if (e.size > size || e.offset > size - e.size)
-            return fail(error, "section %" PRIu32 " '%s' (table entry at offset %llu): offset %llu + size %llu is past the end of the %llu-byte file",
+            return fail(error,
+                        "section %" PRIu32
+                        " '%s' (table entry at offset %llu): offset %llu + size %llu is past the "
+                        "end of the %llu-byte file",
                         i, tag.text, entry_at, (unsigned long long)e.offset,
                         (unsigned long long)e.size, file_bytes);
         for (std::uint32_t k = 0; k < i; ++k) {
             const SectionEntry& o = table[k];
             if (o.tag == e.tag)
-                return fail(error, "section %" PRIu32 " '%s' (table entry at offset %llu): tag repeats section %" PRIu32,
+                return fail(error,
+                            "section %" PRIu32
+                            " '%s' (table entry at offset %llu): tag repeats section %" PRIu32,
                             i, tag.text, entry_at, k);
             // Both extents are inside the file (checked above), so the ends cannot overflow.
             if (e.size != 0 && o.size != 0 && e.offset < o.offset + o.size &&
                 o.offset < e.offset + e.size)
-                return fail(error, "section %" PRIu32 " '%s' (offset %llu, size %llu) overlaps section %" PRIu32 " '%s' (offset %llu, size %llu)",
-                            i, tag.text, (unsigned long long)e.offset, (unsigned long long)e.size,
-                            k, TagText(o.tag).text, (unsigned long long)o.offset,
-                            (unsigned long long)o.size);
+                return fail(
+                    error,
+                    "section %" PRIu32 " '%s' (offset %llu, size %llu) overlaps section %" PRIu32
+                    " '%s' (offset %llu, size %llu)",
+                    i, tag.text, (unsigned long long)e.offset, (unsigned long long)e.size, k,
+                    TagText(o.tag).text, (unsigned long long)o.offset, (unsigned long long)o.size);
         }
         if (options.verify_checksums) {
             const std::uint32_t crc = crc32(bytes + e.offset, std::size_t(e.size));
             if (crc != e.crc32)
-                return fail(error, "%s section (offset %llu, size %llu): CRC-32 0x%08" PRIX32 " does not match the stored 0x%08" PRIX32,
-                            tag.text, (unsigned long long)e.offset, (unsigned long long)e.size,
-                            crc, e.crc32);
+                return fail(error,
+                            "%s section (offset %llu, size %llu): CRC-32 0x%08" PRIX32
+                            " does not match the stored 0x%08" PRIX32,
+                            tag.text, (unsigned long long)e.offset, (unsigned long long)e.size, crc,
+                            e.crc32);
         }
         Located loc{bytes + e.offset, e.offset, e.size, true};
         if (e.tag == TAG_INFO) info = loc;
@@ -356,8 +433,10 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
         }
         for (std::uint64_t p = cursor; p < next; ++p)
             if (bytes[p] != 0)
-                return fail(error, "padding byte at offset %llu is 0x%02X, not zero (outside every section)",
-                            (unsigned long long)p, unsigned(bytes[p]));
+                return fail(
+                    error,
+                    "padding byte at offset %llu is 0x%02X, not zero (outside every section)",
+                    (unsigned long long)p, unsigned(bytes[p]));
         cursor = next_end;
     }
 
@@ -371,15 +450,21 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     if (rsat.present && !check_rsat(rsat, error, &raster)) return false;
     if (has_raster) {
         if (!raster)
-            return fail(error, "TREE section (offset %llu): a node carries a raster payload but the file has no RSAT section",
+            return fail(error,
+                        "TREE section (offset %llu): a node carries a raster payload but the file "
+                        "has no RSAT section",
                         (unsigned long long)tree.offset);
         if (view.info->kind == std::uint32_t(TextureKind::raster) &&
-            (view.info->source_width != raster->width || view.info->source_height != raster->height))
-            return fail(error, "INFO section (offset %llu): source size %" PRIu32 "x%" PRIu32 " does not match the RSAT table's %" PRIu32 "x%" PRIu32,
+            (view.info->source_width != raster->width ||
+             view.info->source_height != raster->height))
+            return fail(error,
+                        "INFO section (offset %llu): source size %" PRIu32 "x%" PRIu32
+                        " does not match the RSAT table's %" PRIu32 "x%" PRIu32,
                         (unsigned long long)info.offset, view.info->source_width,
                         view.info->source_height, raster->width, raster->height);
         view.raster = raster;
-        view.raster_table = reinterpret_cast<const std::int64_t*>(rsat.data + sizeof(RasterSatRecord));
+        view.raster_table =
+            reinterpret_cast<const std::int64_t*>(rsat.data + sizeof(RasterSatRecord));
     }
     *out = view;
     return true;

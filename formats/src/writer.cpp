@@ -149,9 +149,11 @@ std::vector<std::uint8_t> assemble_file(const std::vector<SectionSpan>& sections
     const Layout l = make_layout(sections, true);
     std::vector<std::uint8_t> out(l.file_size, 0);
     std::memcpy(out.data(), &l.header, sizeof l.header);
-    std::memcpy(out.data() + sizeof l.header, l.table.data(), l.table.size() * sizeof(SectionEntry));
+    std::memcpy(out.data() + sizeof l.header, l.table.data(),
+                l.table.size() * sizeof(SectionEntry));
     for (std::size_t i = 0; i < sections.size(); ++i)
-        if (sections[i].size) std::memcpy(out.data() + l.table[i].offset, sections[i].data, sections[i].size);
+        if (sections[i].size)
+            std::memcpy(out.data() + l.table[i].offset, sections[i].data, sections[i].size);
     return out;
 }
 
@@ -173,8 +175,8 @@ void refresh_checksums(std::vector<std::uint8_t>& bytes) {
             std::memcpy(ep, &e, sizeof e);
         }
     }
-    h.header_crc32 = header_crc32(bytes.data(), bytes.data() + table_at,
-                                  std::size_t(n * sizeof(SectionEntry)));
+    h.header_crc32 =
+        header_crc32(bytes.data(), bytes.data() + table_at, std::size_t(n * sizeof(SectionEntry)));
     std::memcpy(bytes.data() + offsetof(FileHeader, header_crc32), &h.header_crc32, 4);
 }
 
@@ -237,7 +239,8 @@ bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& 
     // Make the rename itself durable (best effort: some file systems refuse to fsync a
     // directory, and the file is complete either way).
     const std::size_t slash = path.find_last_of('/');
-    const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+    const std::string dir =
+        slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
     const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dfd >= 0) {
         ::fsync(dfd);

@@ -49,7 +49,8 @@ std::vector<std::uint64_t> read_whole(const std::string& path, std::size_t* size
         if (r <= 0) {
             const int err = errno;
             ::close(fd);
-            throw PackError("cannot read '" + path + "': " + (r < 0 ? std::strerror(err) : "file shrank"));
+            throw PackError("cannot read '" + path +
+                            "': " + (r < 0 ? std::strerror(err) : "file shrank"));
         }
         done += std::size_t(r);
     }
@@ -115,9 +116,9 @@ std::string describe_file(const std::string& path) {
           : root.payload   ? "payload leaf (raster summed-area table, RSAT)"
                            : "uniform leaf (one colour throughout)")
       << "\n";
-    std::snprintf(buf, sizeof buf, "root mean:    %.9g %.9g %.9g %.9g (linear premultiplied RGBA)\n",
-                  double(root.mean[0]), double(root.mean[1]), double(root.mean[2]),
-                  double(root.mean[3]));
+    std::snprintf(
+        buf, sizeof buf, "root mean:    %.9g %.9g %.9g %.9g (linear premultiplied RGBA)\n",
+        double(root.mean[0]), double(root.mean[1]), double(root.mean[2]), double(root.mean[3]));
     o << buf;
     if (v.raster) {
         o << "raster table: " << v.raster->width << "x" << v.raster->height << ", "
@@ -125,11 +126,13 @@ std::string describe_file(const std::string& path) {
           << channel_names(v.raster->channels) << "), fraction bits " << v.raster->fraction_bits
           << " (texel values within 2^-" << v.raster->fraction_bits + 1 << ")\n";
     }
-    o << "source:       " << (v.source_name.empty() ? std::string("(unnamed)") : std::string(v.source_name))
-      << ": " << info.source_width << "x" << info.source_height << ", " << info.source_channels
+    o << "source:       "
+      << (v.source_name.empty() ? std::string("(unnamed)") : std::string(v.source_name)) << ": "
+      << info.source_width << "x" << info.source_height << ", " << info.source_channels
       << " channel" << (info.source_channels == 1 ? "" : "s") << ", "
-      << source_format_name(info.source_format) << ", " << source_transfer_name(info.source_transfer)
-      << ", " << source_alpha_name(info.source_alpha) << "\n";
+      << source_format_name(info.source_format) << ", "
+      << source_transfer_name(info.source_transfer) << ", " << source_alpha_name(info.source_alpha)
+      << "\n";
     o << "source size:  " << info.source_bytes << " bytes uncompressed\n";
     std::snprintf(buf, sizeof buf, "%.2f",
                   info.source_bytes ? double(size) / double(info.source_bytes) : 0.0);

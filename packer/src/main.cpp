@@ -107,7 +107,8 @@ int main(int argc, char** argv) {
             PackOptions options;
             options.color_space = parse_color_space(colour);
             options.threads = threads;
-            options.max_output_bytes = std::uint64_t(max_output_gib * double(std::uint64_t(1) << 30));
+            options.max_output_bytes =
+                std::uint64_t(max_output_gib * double(std::uint64_t(1) << 30));
             PackSummary summary;
             {
                 QuietStderr quiet;

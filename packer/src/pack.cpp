@@ -98,11 +98,11 @@ std::string one_line(std::string s) {
 struct SourceLayout {
     int width = 0, height = 0, x0 = 0, y0 = 0;
     int file_channels = 0;
-    int colour_channels = 0;      ///< 1 (Y) or 3 (RGB)
+    int colour_channels = 0;  ///< 1 (Y) or 3 (RGB)
     int colour_index[3] = {0, 0, 0};
-    int alpha_index = -1;         ///< file channel of alpha, -1 if none
-    int stored = 0;               ///< colour_channels + (alpha ? 1 : 0)
-    OIIO::TypeDesc read_type;     ///< what we ask OIIO for: UINT8, UINT16, FLOAT or DOUBLE
+    int alpha_index = -1;      ///< file channel of alpha, -1 if none
+    int stored = 0;            ///< colour_channels + (alpha ? 1 : 0)
+    OIIO::TypeDesc read_type;  ///< what we ask OIIO for: UINT8, UINT16, FLOAT or DOUBLE
     fmt::SourceFormat format = fmt::SourceFormat::u8;
     bool srgb = true;
     fmt::SourceAlpha alpha = fmt::SourceAlpha::none;
@@ -193,13 +193,10 @@ SourceLayout layout_of(const OIIO::ImageSpec& spec, const PackOptions& options,
         case ColorSpace::linear: l.srgb = false; break;
         case ColorSpace::automatic: {
             const std::string cs = lower(spec.get_string_attribute("oiio:ColorSpace"));
-            if (cs.find("linear") != std::string::npos || cs.rfind("lin_", 0) == 0 ||
-                cs == "raw")
+            if (cs.find("linear") != std::string::npos || cs.rfind("lin_", 0) == 0 || cs == "raw")
                 l.srgb = false;
-            else if (cs.find("srgb") != std::string::npos)
-                l.srgb = true;
-            else
-                l.srgb = !is_float;
+            else if (cs.find("srgb") != std::string::npos) l.srgb = true;
+            else l.srgb = !is_float;
             break;
         }
     }
@@ -208,18 +205,17 @@ SourceLayout layout_of(const OIIO::ImageSpec& spec, const PackOptions& options,
     // straight alpha (PNG, TIFF with unassociated extra samples, TGA) hand it over raw and
     // say so with the same attribute; everything else with alpha (OpenEXR, associated TIFF)
     // is already premultiplied.
-    if (l.alpha_index < 0)
-        l.alpha = fmt::SourceAlpha::none;
+    if (l.alpha_index < 0) l.alpha = fmt::SourceAlpha::none;
     else if (spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 1)
         l.alpha = fmt::SourceAlpha::straight;
-    else
-        l.alpha = fmt::SourceAlpha::premultiplied;
+    else l.alpha = fmt::SourceAlpha::premultiplied;
     return l;
 }
 
 /// Decodes raw samples of type T to normalised doubles (integers: v / max) and, for sRGB
 /// integer sources, to linear light through a table built from the exact curve.
-template <class T> struct Decoder {
+template <class T>
+struct Decoder {
     std::vector<double> norm, lin;  // tables for 8/16-bit; empty for float/double
     bool srgb = true;
     explicit Decoder(bool is_srgb) : srgb(is_srgb) {
@@ -247,9 +243,9 @@ template <class T> struct Decoder {
 /// Per-row results of pass 1, combined in row order afterwards.
 struct RowStats {
     double max_abs = 0;
-    int first_bad = -1;     ///< column of the first non-finite sample, -1 if none
+    int first_bad = -1;  ///< column of the first non-finite sample, -1 if none
     int bad_channel = 0;
-    bool uniform = true;    ///< every texel equals texel (0, 0)
+    bool uniform = true;  ///< every texel equals texel (0, 0)
 };
 
 void store_double(std::int64_t* slot, double v) { std::memcpy(slot, &v, sizeof v); }
@@ -339,9 +335,10 @@ void read_and_convert(OIIO::ImageInput& in, const SourceLayout& l, const std::st
     const Decoder<T> dec(l.srgb);
     const std::size_t row_samples = std::size_t(l.width) * std::size_t(l.file_channels);
     // Strips of about 16 MiB of source samples (at least one row).
-    const int strip = l.tiled ? l.height
-                              : int(std::max<std::size_t>(
-                                    1, (std::size_t(16) << 20) / (row_samples * sizeof(T))));
+    const int strip =
+        l.tiled
+            ? l.height
+            : int(std::max<std::size_t>(1, (std::size_t(16) << 20) / (row_samples * sizeof(T))));
     std::vector<T> raw;
     double reference[4] = {0, 0, 0, 0};
     bool have_reference = false;
@@ -353,9 +350,8 @@ void read_and_convert(OIIO::ImageInput& in, const SourceLayout& l, const std::st
                                 : in.read_scanlines(0, 0, l.y0 + y, l.y0 + y + rows, 0, 0,
                                                     l.file_channels, type, raw.data());
         if (!ok) {
-            throw PackError("cannot read image '" + input + "' (rows " + std::to_string(y) +
-                            ".." + std::to_string(y + rows - 1) +
-                            "): " + one_line(in.geterror()));
+            throw PackError("cannot read image '" + input + "' (rows " + std::to_string(y) + ".." +
+                            std::to_string(y + rows - 1) + "): " + one_line(in.geterror()));
         }
         if (!have_reference) {
             // Texel (0, 0) decides uniformity; convert it alone first.
@@ -379,15 +375,13 @@ void read_and_convert(OIIO::ImageInput& in, const SourceLayout& l, const std::st
 
 Built build(const std::string& input, const PackOptions& options) {
     std::error_code ec;
-    if (!fs::exists(input, ec))
-        throw PackError("input '" + input + "' does not exist");
+    if (!fs::exists(input, ec)) throw PackError("input '" + input + "' does not exist");
     if (fs::is_directory(input, ec)) throw PackError("input '" + input + "' is a directory");
 
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);  // raw straight values (see layout_of)
     auto in = OIIO::ImageInput::open(input, &config);
-    if (!in)
-        throw PackError("cannot read image '" + input + "': " + one_line(OIIO::geterror()));
+    if (!in) throw PackError("cannot read image '" + input + "': " + one_line(OIIO::geterror()));
     const OIIO::ImageSpec spec = in->spec();
     const SourceLayout l = layout_of(spec, options, input);
 
@@ -400,9 +394,8 @@ Built build(const std::string& input, const PackOptions& options) {
     if (texels > options.max_texels)
         throw PackError("'" + input + "': image has " + std::to_string(texels) +
                         " texels, more than the limit of " + std::to_string(options.max_texels));
-    const std::uint64_t rsat_bytes =
-        fmt::raster_sat_section_size(std::uint64_t(l.width), std::uint64_t(l.height),
-                                     std::uint64_t(l.stored));
+    const std::uint64_t rsat_bytes = fmt::raster_sat_section_size(
+        std::uint64_t(l.width), std::uint64_t(l.height), std::uint64_t(l.stored));
     if (rsat_bytes > options.max_output_bytes)
         throw PackError("'" + input + "': the packed file would be " + std::to_string(rsat_bytes) +
                         " bytes, more than the limit of " +
@@ -446,7 +439,8 @@ Built build(const std::string& input, const PackOptions& options) {
         if (C == 1) rgba[0] = rgba[1] = rgba[2] = v[0], rgba[3] = 1;
         else if (C == 2) rgba[0] = rgba[1] = rgba[2] = v[0], rgba[3] = v[1];
         else if (C == 3) rgba[0] = v[0], rgba[1] = v[1], rgba[2] = v[2], rgba[3] = 1;
-        else for (int c = 0; c < 4; ++c) rgba[c] = v[c];
+        else
+            for (int c = 0; c < 4; ++c) rgba[c] = v[c];
     };
     double mean[4];
     PackSummary& sum = b.summary;
@@ -454,7 +448,8 @@ Built build(const std::string& input, const PackOptions& options) {
         // SPEC.md 3.2: every texel the same colour -> one uniform leaf, no RSAT. Its mean is
         // the texel's colour, exactly as decoded (no quantisation).
         double v[4];
-        for (int c = 0; c < C; ++c) v[c] = load_double(table + row + std::size_t(C) + std::size_t(c));
+        for (int c = 0; c < C; ++c)
+            v[c] = load_double(table + row + std::size_t(C) + std::size_t(c));
         to_rgba(v, mean);
         b.rsat.clear();
         b.rsat.shrink_to_fit();
@@ -468,18 +463,20 @@ Built build(const std::string& input, const PackOptions& options) {
         const double scale = std::ldexp(1.0, s);
         // Pass 2a, parallel over rows: quantise (q = round(v * 2^s), SPEC.md 3.3) and turn
         // each row into its running sum along x.
-        tbb::parallel_for(tbb::blocked_range<int>(1, l.height + 1), [&](const tbb::blocked_range<int>& r) {
-            for (int j = r.begin(); j < r.end(); ++j) {
-                std::int64_t* p = table + std::size_t(j) * row;
-                std::int64_t run[4] = {0, 0, 0, 0};
-                for (int i = 1; i <= l.width; ++i)
-                    for (int c = 0; c < C; ++c) {
-                        std::int64_t& slot = p[std::size_t(i) * std::size_t(C) + std::size_t(c)];
-                        run[c] += std::llround(load_double(&slot) * scale);
-                        slot = run[c];
-                    }
-            }
-        });
+        tbb::parallel_for(tbb::blocked_range<int>(1, l.height + 1),
+                          [&](const tbb::blocked_range<int>& r) {
+                              for (int j = r.begin(); j < r.end(); ++j) {
+                                  std::int64_t* p = table + std::size_t(j) * row;
+                                  std::int64_t run[4] = {0, 0, 0, 0};
+                                  for (int i = 1; i <= l.width; ++i)
+                                      for (int c = 0; c < C; ++c) {
+                                          std::int64_t& slot =
+                                              p[std::size_t(i) * std::size_t(C) + std::size_t(c)];
+                                          run[c] += std::llround(load_double(&slot) * scale);
+                                          slot = run[c];
+                                      }
+                              }
+                          });
         // Pass 2b, parallel over column blocks: accumulate down y. F[j][x] += F[j-1][x].
         const std::size_t BLOCK = 512;
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (row + BLOCK - 1) / BLOCK),
@@ -495,7 +492,8 @@ Built build(const std::string& input, const PackOptions& options) {
                               }
                           });
         double v[4];
-        const std::int64_t* total = table + std::size_t(l.height) * row + std::size_t(l.width) * std::size_t(C);
+        const std::int64_t* total =
+            table + std::size_t(l.height) * row + std::size_t(l.width) * std::size_t(C);
         for (int c = 0; c < C; ++c) v[c] = double(total[c]) / scale / double(texels);
         to_rgba(v, mean);
         fmt::RasterSatRecord rec{};
@@ -522,7 +520,8 @@ Built build(const std::string& input, const PackOptions& options) {
     ir.source_height = std::uint32_t(l.height);
     ir.source_channels = std::uint32_t(std::min(l.file_channels, 4));
     ir.source_format = std::uint32_t(l.format);
-    ir.source_transfer = std::uint32_t(l.srgb ? fmt::SourceTransfer::srgb : fmt::SourceTransfer::linear);
+    ir.source_transfer =
+        std::uint32_t(l.srgb ? fmt::SourceTransfer::srgb : fmt::SourceTransfer::linear);
     ir.source_alpha = std::uint32_t(l.alpha);
     ir.source_bytes = texels * std::uint64_t(l.file_channels) * spec.format.size();
     ir.source_extent[0] = double(l.width);
@@ -560,7 +559,8 @@ PackSummary pack_file(const std::string& input, const std::string& output,
     if (!fs::is_directory(parent, ec))
         throw PackError("cannot write '" + output + "': directory '" + parent.string() +
                         "' does not exist");
-    if (fs::is_directory(out, ec)) throw PackError("cannot write '" + output + "': it is a directory");
+    if (fs::is_directory(out, ec))
+        throw PackError("cannot write '" + output + "': it is a directory");
     if (fs::exists(out, ec) && fs::equivalent(out, fs::path(input), ec))
         throw PackError("output '" + output + "' is the input file");
 
@@ -575,7 +575,8 @@ PackSummary pack_file(const std::string& input, const std::string& output,
     std::vector<std::uint8_t> info(sizeof(fmt::InfoRecord) + b.name.size() + b.generator.size());
     std::memcpy(info.data(), &b.info, sizeof b.info);
     std::memcpy(info.data() + sizeof b.info, b.name.data(), b.name.size());
-    std::memcpy(info.data() + sizeof b.info + b.name.size(), b.generator.data(), b.generator.size());
+    std::memcpy(info.data() + sizeof b.info + b.name.size(), b.generator.data(),
+                b.generator.size());
     std::vector<std::uint8_t> tree(sizeof(fmt::TreeRecord) + sizeof(fmt::Node), 0);
     fmt::TreeRecord tr{};
     tr.node_count = 1;

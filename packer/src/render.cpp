@@ -121,9 +121,9 @@ void render_file(const std::string& input, const std::string& output,
                             std::to_string(errors[std::size_t(y)].x) + ", " + std::to_string(y) +
                             ") failed: " + errors[std::size_t(y)].message);
 
-    OIIO::ImageSpec spec(W, H, C, png ? OIIO::TypeDesc::UINT8
-                                      : (options.exr_float ? OIIO::TypeDesc::FLOAT
-                                                           : OIIO::TypeDesc::HALF));
+    OIIO::ImageSpec spec(W, H, C,
+                         png ? OIIO::TypeDesc::UINT8
+                             : (options.exr_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF));
     static const char* NAMES[4][4] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
     spec.channelnames.clear();
     for (int c = 0; c < C; ++c) spec.channelnames.push_back(NAMES[C - 1][c]);
@@ -169,8 +169,8 @@ void render_file(const std::string& input, const std::string& output,
 
     // Written beside the output under a hidden temporary name (keeping the extension, which
     // is how OIIO picks the format) and renamed into place.
-    const fs::path tmp = parent / ("." + out.filename().string() + ".tmp-" +
-                                   std::to_string(::getpid()) + ext);
+    const fs::path tmp =
+        parent / ("." + out.filename().string() + ".tmp-" + std::to_string(::getpid()) + ext);
     auto fail = [&](const std::string& what) {
         std::error_code ignored;
         fs::remove(tmp, ignored);

@@ -181,26 +181,13 @@ double strip_count(const QuadGeometry& g, int k, StripAxis axis) {
 }
 
 double cover_area(const QuadGeometry& g, int k, StripAxis axis, double give_up_above) {
-    // The same strips as for_each_fragment, summed, with an early exit.
-    using namespace cover_internal;
+    // The same strips as for_each_fragment, summed in the same order (so the cover
+    // integrated later has exactly this area), with an early exit.
     double sum = 0;
-    bool gave_up = false;
-    Side sides[4];
-    sweep_sides(g, axis, sides);
-    const bool cols = axis == StripAxis::columns;
-    const double smin = cols ? g.x_min : g.y_min, smax = cols ? g.x_max : g.y_max;
-    if (!(smax > smin)) return 0;
-    double i0, i1;
-    strip_range(smin, smax, k, &i0, &i1);
-    for (double i = i0; i <= i1 && !gave_up; i += 1.0) {
-        const double a = std::max(smin, std::ldexp(i, -k));
-        const double b = std::min(smax, std::ldexp(i + 1.0, -k));
-        if (!(b > a)) continue;
-        double lo, hi;
-        if (!strip_extent(sides, a, b, &lo, &hi) || !(hi > lo)) continue;
+    cover_internal::sweep(g, k, axis, [&](double a, double b, double lo, double hi) {
         sum += (b - a) * (hi - lo);
-        gave_up = sum > give_up_above;
-    }
+        return !(sum > give_up_above);
+    });
     return sum;
 }
 

@@ -130,9 +130,10 @@ CoverPlan plan_affordable_cover(const QuadGeometry& g, int from, double max_frag
 
 namespace cover_internal {
 
-/// A side in sweep coordinates: s along the strip axis, t across; s0 <= s1.
+/// A side in sweep coordinates: s along the strip axis, t across; s0 <= s1. `slope` is
+/// dt/ds (0 for a side across the strips, s0 == s1).
 struct Side {
-    double s0, t0, s1, t1;
+    double s0, t0, s1, t1, slope;
 };
 
 /// The four sides of g in sweep coordinates (columns: s = x; rows: s = y), oriented by s.
@@ -149,7 +150,7 @@ inline void sweep_sides(const QuadGeometry& g, StripAxis axis, Side out[4]) {
             std::swap(ps, qs);
             std::swap(pt, qt);
         }
-        out[e] = {ps, pt, qs, qt};
+        out[e] = {ps, pt, qs, qt, qs > ps ? (qt - pt) / (qs - ps) : 0.0};
     }
 }
 
@@ -158,27 +159,8 @@ inline void sweep_sides(const QuadGeometry& g, StripAxis axis, Side out[4]) {
 inline double side_t(const Side& d, double s) {
     if (s <= d.s0) return d.t0;
     if (s >= d.s1) return d.t1;
-    const double t = d.t0 + (s - d.s0) * ((d.t1 - d.t0) / (d.s1 - d.s0));
+    const double t = d.t0 + (s - d.s0) * d.slope;
     return std::clamp(t, std::min(d.t0, d.t1), std::max(d.t0, d.t1));
-}
-
-/// Extent across (t) of the quad inside the closed strip s in [a, b]: the article's group
-/// of strip i (corners inside, crossings with its two lines), as the clipped sides' ends.
-/// Returns false when no side reaches the strip.
-inline bool strip_extent(const Side sides[4], double a, double b, double* lo, double* hi) {
-    double tlo = HUGE_VAL, thi = -HUGE_VAL;
-    for (int e = 0; e < 4; ++e) {
-        const Side& d = sides[e];
-        if (d.s1 < a || d.s0 > b) continue;
-        const double ta = side_t(d, std::max(a, d.s0));
-        const double tb = side_t(d, std::min(b, d.s1));
-        tlo = std::min(tlo, std::min(ta, tb));
-        thi = std::max(thi, std::max(ta, tb));
-    }
-    if (!(thi >= tlo)) return false;
-    *lo = tlo;
-    *hi = thi;
-    return true;
 }
 
 /// Strip index range [i0, i1] at level k over [lo, hi] (hi > lo): strips whose interior
@@ -190,14 +172,15 @@ inline void strip_range(double lo, double hi, int k, double* i0, double* i1) {
     if (*i1 < *i0) *i1 = *i0;
 }
 
-}  // namespace cover_internal
-
-/// Calls f(x0, y0, x1, y1) for each fragment of the set at level k, in strip order, with
-/// positive area: the bounding rectangle of (quad n strip). Coordinates are reduced (add
-/// g.shift for the plane). No allocation.
+/// The strips of level k in order, as (a, b, lo, hi): strip s in [a, b] (clipped to the
+/// quad's extent) and the extent across it, [lo, hi], of the quad inside the closed strip:
+/// the article's group of strip i (the corners inside it and the crossings with its two
+/// lines) is exactly the set of the ends of the sides clipped to the strip, t(max(a, s0))
+/// and t(min(b, s1)); side_t's clamping to the side's ends gives both at once. The t of each
+/// side on a line is computed once and serves both strips that share the line. f returns
+/// false to stop. Strips of zero width or zero extent are skipped.
 template <class F>
-void for_each_fragment(const QuadGeometry& g, int k, StripAxis axis, F&& f) {
-    using namespace cover_internal;
+void sweep(const QuadGeometry& g, int k, StripAxis axis, F&& f) {
     Side sides[4];
     sweep_sides(g, axis, sides);
     const bool cols = axis == StripAxis::columns;
@@ -205,16 +188,44 @@ void for_each_fragment(const QuadGeometry& g, int k, StripAxis axis, F&& f) {
     if (!(smax > smin)) return;
     double i0, i1;
     strip_range(smin, smax, k, &i0, &i1);
+    const double h = std::ldexp(1.0, -k);  // i * h is exact: h is a power of two
+    double a = smin;
+    double ta[4];
+    for (int e = 0; e < 4; ++e) ta[e] = side_t(sides[e], a);
     for (double i = i0; i <= i1; i += 1.0) {
-        // The strip's lines i * 2^-k are exact; the fragment is clipped to the quad's extent.
-        const double a = std::max(smin, std::ldexp(i, -k));
-        const double b = std::min(smax, std::ldexp(i + 1.0, -k));
+        // The strip's lines i * 2^-k are exact; the strip is clipped to the quad's extent.
+        const double b = std::min(smax, (i + 1.0) * h);
         if (!(b > a)) continue;
-        double lo, hi;
-        if (!strip_extent(sides, a, b, &lo, &hi) || !(hi > lo)) continue;
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        for (int e = 0; e < 4; ++e) {
+            const Side& d = sides[e];
+            const double tb = side_t(d, b);
+            if (d.s1 >= a && d.s0 <= b) {  // the side reaches the closed strip
+                lo = std::min(lo, std::min(ta[e], tb));
+                hi = std::max(hi, std::max(ta[e], tb));
+            }
+            ta[e] = tb;
+        }
+        const double a_strip = a;
+        a = b;
+        if (!(hi > lo)) continue;
+        if (!f(a_strip, b, lo, hi)) return;
+    }
+}
+
+}  // namespace cover_internal
+
+/// Calls f(x0, y0, x1, y1) for each fragment of the set at level k, in strip order, with
+/// positive area: the bounding rectangle of (quad n strip). Coordinates are reduced (add
+/// g.shift for the plane). No allocation.
+template <class F>
+void for_each_fragment(const QuadGeometry& g, int k, StripAxis axis, F&& f) {
+    const bool cols = axis == StripAxis::columns;
+    cover_internal::sweep(g, k, axis, [&](double a, double b, double lo, double hi) {
         if (cols) f(a, lo, b, hi);
         else f(lo, a, hi, b);
-    }
+        return true;
+    });
 }
 
 }  // namespace areal::detail

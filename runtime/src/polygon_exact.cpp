@@ -213,15 +213,28 @@ class GreenRaster {
     double line_x(int i) const { return std::fma(-m_uo, m_wd, double(i)); }
     double line_y(int j) const { return std::fma(-m_vo, m_hd, double(j)); }
 
+    /// Row prefix sums S(i) = sum of texels [0, i) of row j (exact integers, one per
+    /// channel); every quantity below is a difference of them.
+    void prefix(int i, int j, std::int64_t* out) const {
+        for (int c = 0; c < m_c; ++c) out[c] = m_sat.block_sum(0, j, i, j + 1, c);
+    }
+    static double diff(std::int64_t a, std::int64_t b) {
+        return double(std::int64_t(std::uint64_t(a) - std::uint64_t(b)));  // wraps, no UB
+    }
+
     /// R in cell (i, j) is m_a + m_f * (d - m_li): m_a the row integral from x_o to the cell's
     /// left line m_li; in the polygon's first column (i == i_o) R = f * d (m_a = 0, m_li = 0).
+    /// Walking an edge moves one cell at a time, so the prefix sums of the previous cell's
+    /// lines are reused when the row stays the same.
     void set_cell(int i, int j) {
         if (i == m_cell_i && j == m_cell_j) return;
         if (j != m_row) {
-            for (int c = 0; c < m_c; ++c)
-                m_f0[c] = double(m_sat.block_sum(m_io, j, m_io + 1, j + 1, c)) * m_unit;
+            prefix(m_io, j, m_s_io);
+            prefix(m_io + 1, j, m_s_io1);
+            for (int c = 0; c < m_c; ++c) m_f0[c] = diff(m_s_io1[c], m_s_io[c]) * m_unit;
             m_l1 = line_x(m_io + 1);
             m_row = j;
+            m_cell_i = INT_MIN;
         }
         if (i <= m_io) {
             for (int c = 0; c < m_c; ++c) {
@@ -230,15 +243,29 @@ class GreenRaster {
             }
             m_li = 0;
         } else {
+            std::int64_t lo[4], hi[4];
+            if (m_cell_i != INT_MIN && i == m_cell_i + 1) {
+                std::copy(m_s_hi, m_s_hi + 4, lo);
+                prefix(i + 1, j, hi);
+            } else if (m_cell_i != INT_MIN && i + 1 == m_cell_i) {
+                std::copy(m_s_lo, m_s_lo + 4, hi);
+                prefix(i, j, lo);
+            } else {
+                if (i == m_io + 1) std::copy(m_s_io1, m_s_io1 + 4, lo);
+                else prefix(i, j, lo);
+                prefix(i + 1, j, hi);
+            }
             m_li = line_x(i);
             for (int c = 0; c < m_c; ++c) {
-                m_f[c] = double(m_sat.block_sum(i, j, i + 1, j + 1, c)) * m_unit;
-                m_a[c] = m_f0[c] * m_l1 +
-                         double(m_sat.block_sum(m_io + 1, j, i, j + 1, c)) * m_unit;
+                m_f[c] = diff(hi[c], lo[c]) * m_unit;
+                m_a[c] = m_f0[c] * m_l1 + diff(lo[c], m_s_io1[c]) * m_unit;
             }
+            std::copy(lo, lo + 4, m_s_lo);
+            std::copy(hi, hi + 4, m_s_hi);
         }
         m_cell_i = i;
         m_cell_j = j;
+        if (i <= m_io) m_cell_i = INT_MIN + 1;  // prefix pair not held: do not reuse
     }
 
     /// One straight piece inside cell (i, j): trapezoid rule, exact because R is linear.
@@ -261,6 +288,8 @@ class GreenRaster {
     int m_row = INT_MIN, m_cell_i = INT_MIN, m_cell_j = INT_MIN;
     double m_f0[4] = {0, 0, 0, 0}, m_l1 = 0;
     double m_a[4] = {0, 0, 0, 0}, m_f[4] = {0, 0, 0, 0}, m_li = 0;
+    std::int64_t m_s_io[4] = {0, 0, 0, 0}, m_s_io1[4] = {0, 0, 0, 0};  // S(i_o), S(i_o + 1)
+    std::int64_t m_s_lo[4] = {0, 0, 0, 0}, m_s_hi[4] = {0, 0, 0, 0};   // S(i), S(i + 1)
 };
 
 Rgba green_raster(const RasterSat& sat, const Poly& p) {
@@ -385,10 +414,13 @@ struct AxisMap {
     double offset = 0;     ///< ... and where the band starts
     double tile = 0;
 
-    /// The coordinate of plane coordinate x inside this tile, in [0,1] (before a squeeze).
+    /// The coordinate of plane coordinate x inside this tile, in [0,1]. Exact (Sterbenz) for
+    /// every tile the periodic and mirror wraps meet (reduced coordinates are >= 0; (t+1) - x
+    /// in an odd tile t has x and t + 1 within a factor of 2), and for tile 0. Only x - t in
+    /// tile -1 rounds; that is clamp's outside band (squeezed_piece keeps plane coordinates)
+    /// or border's (whose area is taken from plane coordinates).
     double local(double x) const {
-        const double u = reflect ? (tile + 1.0) - x   // exact: x and tile + 1 are within a
-                                 : x - tile;          // factor of 2 (Sterbenz), likewise
+        const double u = reflect ? (tile + 1.0) - x : x - tile;
         return std::clamp(u, 0.0, 1.0);
     }
     bool squeezed() const { return scale != 1.0; }
@@ -415,6 +447,72 @@ AxisMap axis_map(double tile, Wrap wrap, double edge_width) {
         case Wrap::border: m.outside = tile != 0.0; break;
     }
     return m;
+}
+
+/// The integral over a polygon (tile-local coordinates) of the edge column `edge` of the
+/// raster extended along x (x_squeezed; else the edge row extended along y): f depends on
+/// the other axis t only, so by Green's theorem the integral is the closed line integral of
+/// (s - s_o) f(t) dt, s the squeezed axis; each edge is split at texel lines of t, and per
+/// piece the trapezoid rule is exact. s is taken relative to the polygon's smallest s and t
+/// lines are placed relative to its smallest t (fma), so a small piece keeps its relative
+/// precision. Alpha, where the raster has none, is the area.
+Rgba band_integral(const RasterSat& sat, const Vec2* v, int n, bool x_squeezed, int edge) {
+    const int nt = x_squeezed ? sat.height() : sat.width();
+    const double ntd = double(nt);
+    const int C = sat.channels();
+    auto s_of = [&](const Vec2& p) { return x_squeezed ? p.x : p.y; };
+    auto t_of = [&](const Vec2& p) { return x_squeezed ? p.y : p.x; };
+    double so = s_of(v[0]), to = t_of(v[0]);
+    for (int i = 1; i < n; ++i) so = std::min(so, s_of(v[i])), to = std::min(to, t_of(v[i]));
+    double sum[4] = {0, 0, 0, 0}, area = 0;
+    int row = INT_MIN;
+    double f[4] = {0, 0, 0, 0};
+    auto piece = [&](double s0, double e0, double s1, double e1, int j) {
+        const double de = e1 - e0;
+        if (de == 0.0) return;
+        if (j != row) {
+            for (int c = 0; c < C; ++c) {
+                const std::int64_t q = x_squeezed ? sat.block_sum(edge, j, edge + 1, j + 1, c)
+                                                  : sat.block_sum(j, edge, j + 1, edge + 1, c);
+                f[c] = double(q) * sat.unit();
+            }
+            row = j;
+        }
+        const double mid = 0.5 * (s0 + s1);
+        for (int c = 0; c < C; ++c) sum[c] += de * mid * f[c];
+        area += de * mid;
+    };
+    for (int k = 0; k < n; ++k) {
+        const Vec2& a = v[k];
+        const Vec2& b = v[(k + 1) % n];
+        const double ta = t_of(a), tb = t_of(b);
+        if (ta == tb) continue;
+        const double sa = s_of(a) - so, sb = s_of(b) - so;
+        const double ea = (ta - to) * ntd, eb = (tb - to) * ntd;
+        const int dir = tb > ta ? 1 : -1;
+        int ja = texel_index(ta, ntd, nt), jb = texel_index(tb, ntd, nt);
+        if (dir < 0 && on_line(ta, ntd, ja)) --ja;
+        if (dir > 0 && on_line(tb, ntd, jb)) --jb;
+        ja = std::clamp(ja, 0, nt - 1), jb = std::clamp(jb, 0, nt - 1);
+        if ((dir > 0 && jb < ja) || (dir < 0 && jb > ja)) jb = ja;
+        double s0 = sa, e0 = ea;
+        for (int j = ja; j != jb; j += dir) {
+            const double line = std::fma(-to, ntd, double(dir > 0 ? j + 1 : j));
+            const double tau = std::clamp((line - ea) / (eb - ea), 0.0, 1.0);
+            const double s1 = std::clamp(sa + tau * (sb - sa), std::min(sa, sb), std::max(sa, sb));
+            piece(s0, e0, s1, line, j);
+            s0 = s1;
+            e0 = line;
+        }
+        piece(s0, e0, sb, eb, jb);
+    }
+    // Units: s in unit-texture lengths, e in texels of t (1/nt each).
+    double out[4] = {0, 0, 0, 0};
+    // Sum and area have the orientation's sign (in the (s, t) frame): the region's integral
+    // is positive.
+    const double sign = area < 0 ? -1.0 : 1.0;
+    for (int c = 0; c < C; ++c) out[c] = sign * sum[c] / ntd;
+    return sat.expand(out, std::fabs(area) / ntd);
 }
 
 class PlaneIntegrator {
@@ -546,35 +644,66 @@ class PlaneIntegrator {
     void piece(const Poly& t, const AxisMap& mx, const AxisMap& my) {
         ++m_pieces;
         if (mx.outside || my.outside) {
-            // Wrap::border: the border colour over the piece's area (local coordinates keep
-            // the precision of a small piece far out).
-            Poly local;
-            for (int i = 0; i < t.n; ++i) local.v[i] = {t.v[i].x - mx.tile, t.v[i].y - my.tile};
-            local.n = t.n;
-            add_scaled(&m_sum, m_options.border, std::fabs(signed_area(local.v, local.n)));
+            // Wrap::border: the border colour over the piece's area (the shoelace works on
+            // differences of the plane coordinates, which keep a small piece's precision).
+            add_scaled(&m_sum, m_options.border, std::fabs(signed_area(t.v, t.n)));
             return;
         }
         Vec2 mapped[POLYGON_CAPACITY];
         for (int i = 0; i < t.n; ++i) mapped[i] = {mx.local(t.v[i].x), my.local(t.v[i].y)};
-        // A squeezed (clamp) axis: the band has one colour across its width, so where the
-        // piece sits in it does not matter; squeezing the piece's own offsets from its
-        // smallest coordinate (not the tile's) keeps a small piece's relative precision.
         if (mx.squeezed() || my.squeezed()) {
-            double lo_x = 1, lo_y = 1;
+            // Along a squeezed axis only differences matter: keep the plane coordinate (x + 1
+            // in tile -1 would round; differences of nearby plane coordinates do not).
             for (int i = 0; i < t.n; ++i) {
-                lo_x = std::min(lo_x, mapped[i].x);
-                lo_y = std::min(lo_y, mapped[i].y);
+                if (mx.squeezed()) mapped[i].x = t.v[i].x;
+                if (my.squeezed()) mapped[i].y = t.v[i].y;
             }
-            for (int i = 0; i < t.n; ++i) {
-                if (mx.squeezed())
-                    mapped[i].x = std::min(mx.offset + (mapped[i].x - lo_x) * mx.scale, 1.0);
-                if (my.squeezed())
-                    mapped[i].y = std::min(my.offset + (mapped[i].y - lo_y) * my.scale, 1.0);
-            }
+            squeezed_piece(mapped, t.n, mx, my);
+            return;
         }
-        const Rgba c = m_content.integrate_polygon(mapped, std::size_t(t.n), &m_visited);
-        // A squeezed (clamp) axis integrates over a band `scale` times narrower.
-        add_scaled(&m_sum, c, 1.0 / (mx.scale * my.scale));
+        add_scaled(&m_sum, m_content.integrate_polygon(mapped, std::size_t(t.n), &m_visited), 1.0);
+    }
+
+    /// Wrap::clamp outside [0,1] on one axis or both (mapped: tile-local coordinates, plane
+    /// coordinates along the squeezed axes). The
+    /// texture there is the edge band extended: constant along the squeezed axis. Squeezing
+    /// the piece into the band and integrating it there would put a small piece at
+    /// coordinates near 1 - band (for the right or bottom band), where the ulp is large
+    /// against the piece: instead the raster case integrates the band's profile directly.
+    void squeezed_piece(const Vec2* mapped, int n, const AxisMap& mx, const AxisMap& my) {
+        const RasterSat& sat = m_content.raster();
+        const double area = std::fabs(signed_area(mapped, n));
+        const bool sx = mx.squeezed(), sy = my.squeezed();
+        if (sat.valid()) {
+            const int ei = mx.offset > 0 ? sat.width() - 1 : 0;   // edge column (if sx)
+            const int ej = my.offset > 0 ? sat.height() - 1 : 0;  // edge row (if sy)
+            if (sx && sy) {
+                add_scaled(&m_sum, sat.texel(ei, ej), area);  // a corner: one texel's colour
+            } else {
+                add_scaled(&m_sum, band_integral(sat, mapped, n, sx, sx ? ei : ej), 1.0);
+            }
+            ++m_visited;
+            return;
+        }
+        const format::Node* nodes = m_content.nodes();
+        if (nodes != nullptr && nodes[0].first_child == 0) {
+            add_scaled(&m_sum, node_mean(nodes[0]), area);  // one uniform leaf
+            ++m_visited;
+            return;
+        }
+        // Tree content: squeeze the piece's own offsets (from its smallest coordinate, not the
+        // tile's) into the band and integrate it there (approximate for a tiny piece in the
+        // right or bottom band: see above; raster and uniform content are exact).
+        Vec2 band[POLYGON_CAPACITY];
+        double lo_x = 1, lo_y = 1;
+        for (int i = 0; i < n; ++i) lo_x = std::min(lo_x, mapped[i].x), lo_y = std::min(lo_y, mapped[i].y);
+        for (int i = 0; i < n; ++i) {
+            band[i] = mapped[i];
+            if (sx) band[i].x = std::min(mx.offset + (mapped[i].x - lo_x) * mx.scale, 1.0);
+            if (sy) band[i].y = std::min(my.offset + (mapped[i].y - lo_y) * my.scale, 1.0);
+        }
+        const Rgba c = m_content.integrate_polygon(band, std::size_t(n), &m_visited);
+        add_scaled(&m_sum, c, 1.0 / (mx.scale * my.scale));  // the band is `scale` narrower
     }
 
     /// Whole tiles [a, b] of the current row.

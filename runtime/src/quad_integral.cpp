@@ -19,9 +19,16 @@
 //      so a naive walk costs its height in level-k cells) does not arise: the format avoids
 //      it. Tree content (vector art) uses the same walk, whose covered nodes contribute
 //      mean * area without descending.
+//      A fragment inside one tile is its own single child fragment and goes straight to the
+//      content (for a raster root, the summed-area table); only fragments that cross a tile
+//      border go through integrate_plane_rect's split.
 //   (4) colour = (sum of weighted colours) / (sum of fragment areas).
+// Where the article is silent we add: the level may go below 0 (squares of many tiles) and
+// past the tree depth (see level_cap); a cover whose error stops shrinking with k (a concave
+// quad whose strips meet it twice) is abandoned for the exact integral (plan_cover).
 //
-// Nothing here allocates: a quad costs O(fragments) time and O(1) memory.
+// Nothing here allocates (messages are built only on failure): a quad costs O(fragments)
+// time and O(1) memory.
 #include "fragment_cover.hpp"
 #include "quad_exact.hpp"
 #include "rect_integral.hpp"
@@ -42,10 +49,10 @@ namespace {
 using detail::QuadGeometry;
 
 /// Sets *error (when given) and returns the status. The message is built only on failure.
-Status fail(Error* error, Status status, const std::string& where, const std::string& what) {
+Status fail(Error* error, Status status, const char* where, const std::string& what) {
     if (error != nullptr) {
         error->status = status;
-        error->message = where + ": " + what;
+        error->message = std::string(where) + ": " + what;
     }
     return status;
 }
@@ -64,7 +71,7 @@ bool finite_rgba(const Rgba& c) {
 
 /// Checks pointers, corners and the shared options; returns ok or invalid_argument.
 Status check_common(const Vec2* corners, const SampleOptions& options, const void* out,
-                    const std::string& where, Error* error) {
+                    const char* where, Error* error) {
     if (corners == nullptr) return fail(error, Status::invalid_argument, where, "corners is null");
     if (out == nullptr) return fail(error, Status::invalid_argument, where, "out is null");
     static const char NAMES[4] = {'a', 'b', 'c', 'd'};
@@ -157,6 +164,29 @@ bool exact_integral(const detail::Content& content, const QuadGeometry& g,
     return true;
 }
 
+/// [a, b] (a < b) inside one tile whose mapping into the unit texture is a translation or
+/// a reflection: its normalised interval. Periodic and mirror coordinates are reduced (>= 0),
+/// so x - t and (t + 1) - x are exact; clamp and border only map tile 0 as it is.
+bool in_one_tile(double a, double b, Wrap wrap, double* lo, double* hi) {
+    const double t = std::floor(a);
+    if (!(b <= t + 1.0)) return false;
+    switch (wrap) {
+        case Wrap::periodic:
+            *lo = a - t, *hi = b - t;
+            return true;
+        case Wrap::mirror:
+            if (std::fabs(std::fmod(t, 2.0)) == 1.0) *lo = (t + 1.0) - b, *hi = (t + 1.0) - a;
+            else *lo = a - t, *hi = b - t;
+            return true;
+        case Wrap::clamp:
+        case Wrap::border:
+            if (t != 0.0) return false;
+            *lo = a, *hi = b;
+            return true;
+    }
+    return false;
+}
+
 /// Integrates the planned cover: eq. (3) per child fragment, eq. (4) for the colour.
 void cover_integral(const detail::Content& content, const QuadGeometry& g,
                     const detail::CoverPlan& plan, const SampleOptions& options, QuadResult* r) {
@@ -164,13 +194,33 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
     Rgba sum;
     double cover_area = 0;
     std::uint64_t fragments = 0;
-    detail::for_each_fragment(g, plan.level, plan.axis,
-                              [&](double x0, double y0, double x1, double y1) {
-                                  ++fragments;
-                                  cover_area += (x1 - x0) * (y1 - y0);
-                                  add(&sum, detail::integrate_plane_rect(content, x0, y0, x1,
-                                                                         y1, options, &counters));
-                              });
+    // A raster file is a single root node, a payload leaf (SPEC.md 3.2): the walk of a child
+    // fragment visits that one node and asks the summed-area table, O(1) for any size.
+    const format::Node* root = content.nodes();
+    const bool raster_root = root != nullptr && root->first_child == 0 &&
+                             format::payload_kind(root->payload) == format::PayloadKind::raster &&
+                             content.raster().valid();
+    detail::for_each_fragment(g, plan.level, plan.axis, [&](double x0, double y0, double x1,
+                                                            double y1) {
+        ++fragments;
+        cover_area += (x1 - x0) * (y1 - y0);
+        // A fragment inside one tile is its own single child fragment (Fig. 2d): its
+        // normalised coordinates are exact (x - t, Sterbenz) and it goes straight to the
+        // content walk; others are split at the tile borders by integrate_plane_rect.
+        detail::UnitRect local;
+        if (in_one_tile(x0, x1, options.wrap_u, &local.u0, &local.u1) &&
+            in_one_tile(y0, y1, options.wrap_v, &local.v0, &local.v1)) {
+            ++counters.child_fragments;
+            if (raster_root) {
+                ++counters.nodes_visited;
+                add(&sum, content.raster().integrate(local));
+            } else {
+                add(&sum, content.integrate_rect(local, &counters.nodes_visited));
+            }
+            return;
+        }
+        add(&sum, detail::integrate_plane_rect(content, x0, y0, x1, y1, options, &counters));
+    });
     r->integral = sum;
     r->area = g.area;
     r->cover_area = cover_area;
@@ -185,7 +235,7 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
     if (plan.capped) r->stats.flags |= QUAD_LEVEL_CAPPED;
 }
 
-Status too_much_work(Error* error, const std::string& where, const QuadGeometry& g) {
+Status too_much_work(Error* error, const char* where, const QuadGeometry& g) {
     return fail(error, Status::unsupported, where,
                 "the exact integral of this quad (extent " + number(g.x_max - g.x_min) + " x " +
                     number(g.y_max - g.y_min) +
@@ -195,7 +245,7 @@ Status too_much_work(Error* error, const std::string& where, const QuadGeometry&
 
 /// Both entry points: exact (delta == 0 or integrate_quad_exact) or the article's cover.
 Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOptions& options,
-                 bool exact, QuadResult* out, const std::string& where, Error* error) {
+                 bool exact, QuadResult* out, const char* where, Error* error) {
     const QuadGeometry g = detail::make_quad_geometry(corners, options.wrap_u, options.wrap_v);
     if (!std::isfinite(g.area) || !std::isfinite(g.perimeter))
         return fail(error, Status::invalid_argument, where,

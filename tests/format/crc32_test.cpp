@@ -32,7 +32,8 @@ TEST(Crc32, MatchesBitwiseAtEveryAlignmentAndLength) {
     for (auto& b : buf) b = std::uint8_t(rng());
     for (std::size_t start = 0; start < 16; ++start)
         for (std::size_t len = 0; len + start <= buf.size(); len += 7)
-            ASSERT_EQ(areal::format::crc32(buf.data() + start, len), bitwise_crc(buf.data() + start, len))
+            ASSERT_EQ(areal::format::crc32(buf.data() + start, len),
+                      bitwise_crc(buf.data() + start, len))
                 << "start " << start << " len " << len;
 }
 
@@ -59,7 +60,9 @@ TEST(Crc32, CombineEqualsOnePass) {
     for (std::size_t cut : {0, 1, 7, 64, 2500, 4999, 5000}) {
         const std::uint32_t a = areal::format::crc32(buf.data(), cut);
         const std::uint32_t b = areal::format::crc32(buf.data() + cut, buf.size() - cut);
-        EXPECT_EQ(areal::format::crc32_combine(a, b, buf.size() - cut), bitwise_crc(buf.data(), buf.size())) << cut;
+        EXPECT_EQ(areal::format::crc32_combine(a, b, buf.size() - cut),
+                  bitwise_crc(buf.data(), buf.size()))
+            << cut;
     }
 }
 
@@ -70,8 +73,10 @@ TEST(Crc32, ParallelEqualsSerialAtAnyThreadCount) {
     for (auto& b : buf) b = std::uint8_t((x = x * 1103515245u + 12345u) >> 24);
     const std::uint32_t serial = areal::format::crc32(buf.data(), buf.size());
     for (unsigned threads : {0u, 1u, 2u, 3u, 7u})
-        EXPECT_EQ(areal::format::crc32_parallel(buf.data(), buf.size(), threads), serial) << threads;
-    EXPECT_EQ(areal::format::crc32_parallel(buf.data(), 1000, 4), areal::format::crc32(buf.data(), 1000));
+        EXPECT_EQ(areal::format::crc32_parallel(buf.data(), buf.size(), threads), serial)
+            << threads;
+    EXPECT_EQ(areal::format::crc32_parallel(buf.data(), 1000, 4),
+              areal::format::crc32(buf.data(), 1000));
 }
 
 }  // namespace

@@ -25,17 +25,22 @@ using Bytes = std::vector<std::uint8_t>;
 struct AlignedCopy {
     std::vector<std::uint64_t> words;
     std::size_t size = 0;
+    AlignedCopy() = default;
     explicit AlignedCopy(const Bytes& b) : words((b.size() + 7) / 8 + 1, 0), size(b.size()) {
         if (!b.empty()) std::memcpy(words.data(), b.data(), b.size());
     }
     const void* data() const { return words.data(); }
 };
 
+/// Reads `b`; a returned view points into the copy, so pass `keep` to keep the copy alive
+/// while the view's pointers and strings are used.
 inline bool read_bytes(const Bytes& b, std::string* error, TextureView* view = nullptr,
-                       ReadOptions options = {}) {
-    AlignedCopy copy(b);
-    TextureView local;
-    return read_texture(copy.data(), copy.size, options, view ? view : &local, error);
+                       ReadOptions options = {}, AlignedCopy* keep = nullptr) {
+    AlignedCopy local;
+    AlignedCopy& copy = keep ? *keep : local;
+    copy = AlignedCopy(b);
+    TextureView unused;
+    return read_texture(copy.data(), copy.size, options, view ? view : &unused, error);
 }
 
 /// The reader's error for `b`, which must be rejected; also checks the message is one
@@ -78,12 +83,16 @@ inline std::string tag_text(std::uint32_t tag) {
     return s;
 }
 
-template <class T> T load(const Bytes& b, std::size_t at) {
+template <class T>
+T load(const Bytes& b, std::size_t at) {
     T v;
     std::memcpy(&v, b.data() + at, sizeof v);
     return v;
 }
-template <class T> void store(Bytes& b, std::size_t at, T v) { std::memcpy(b.data() + at, &v, sizeof v); }
+template <class T>
+void store(Bytes& b, std::size_t at, T v) {
+    std::memcpy(b.data() + at, &v, sizeof v);
+}
 
 /// A hand-built file: nodes, the INFO record (counts filled from the nodes unless told not
 /// to) and an optional RSAT section. build() assembles it with correct CRCs.
@@ -92,7 +101,7 @@ struct TreeFile {
     InfoRecord info{};
     bool fill_counts = true;
     std::string name = "hand-built", generator = "format_test";
-    Bytes rsat;  // empty: no RSAT section
+    Bytes rsat;                                          // empty: no RSAT section
     std::vector<std::pair<std::uint32_t, Bytes>> extra;  // more sections, appended
 
     TreeFile() {
@@ -146,12 +155,14 @@ struct TreeFile {
         Bytes info_bytes(sizeof ir + name.size() + generator.size());
         std::memcpy(info_bytes.data(), &ir, sizeof ir);
         std::memcpy(info_bytes.data() + sizeof ir, name.data(), name.size());
-        std::memcpy(info_bytes.data() + sizeof ir + name.size(), generator.data(), generator.size());
+        std::memcpy(info_bytes.data() + sizeof ir + name.size(), generator.data(),
+                    generator.size());
         Bytes tree(sizeof(TreeRecord) + sizeof(Node) * nodes.size(), 0);
         TreeRecord tr{};
         tr.node_count = std::uint32_t(nodes.size());
         std::memcpy(tree.data(), &tr, sizeof tr);
-        if (!nodes.empty()) std::memcpy(tree.data() + sizeof tr, nodes.data(), sizeof(Node) * nodes.size());
+        if (!nodes.empty())
+            std::memcpy(tree.data() + sizeof tr, nodes.data(), sizeof(Node) * nodes.size());
         std::vector<SectionSpan> spans{{TAG_INFO, info_bytes.data(), info_bytes.size()},
                                        {TAG_TREE, tree.data(), tree.size()}};
         if (!rsat.empty()) spans.push_back({TAG_RSAT, rsat.data(), rsat.size()});
@@ -187,7 +198,8 @@ inline Bytes raster_file(std::uint32_t w, std::uint32_t h, std::uint32_t c, std:
     t.info.source_height = h;
     t.info.source_channels = c;
     t.info.source_format = std::uint32_t(SourceFormat::f32);
-    t.info.source_alpha = std::uint32_t(c % 2 == 0 ? SourceAlpha::premultiplied : SourceAlpha::none);
+    t.info.source_alpha =
+        std::uint32_t(c % 2 == 0 ? SourceAlpha::premultiplied : SourceAlpha::none);
     t.info.source_bytes = std::uint64_t(w) * h * c * 4;
     t.rsat = zero_rsat(w, h, c, 30);
     auto* F = reinterpret_cast<std::int64_t*>(t.rsat.data() + sizeof(RasterSatRecord));

@@ -3,7 +3,6 @@
 // block) or accept a file whose view it cannot back up.
 #include "format_test_util.hpp"
 
-
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -32,7 +31,8 @@ std::uint64_t touch(const TextureView& v) {
     std::uint64_t sum = 0;
     for (char ch : v.source_name) sum += std::uint8_t(ch);
     for (char ch : v.generator) sum += std::uint8_t(ch);
-    for (std::uint32_t i = 0; i < v.node_count; ++i) sum += v.nodes[i].first_child + v.nodes[i].payload;
+    for (std::uint32_t i = 0; i < v.node_count; ++i)
+        sum += v.nodes[i].first_child + v.nodes[i].payload;
     if (v.raster) {
         const std::uint64_t count =
             std::uint64_t(v.raster->width + 1) * (v.raster->height + 1) * v.raster->channels;
@@ -61,8 +61,22 @@ TEST(Fuzz, RandomMutationsNeverCrash) {
         ASSERT_TRUE(read_bytes(b, &error)) << error;
     }
     std::mt19937_64 rng(20240601);
-    const std::uint64_t interesting[] = {0, 1, 2, 3, 4, 16, 24, 48, 63, 64, 65, 0x7FFFFFFF, 0x80000000,
-                                         0xFFFFFFFF, 0xFFFFFFFFFFFFFFC0ull, 0xFFFFFFFFFFFFFFFFull};
+    const std::uint64_t interesting[] = {0,
+                                         1,
+                                         2,
+                                         3,
+                                         4,
+                                         16,
+                                         24,
+                                         48,
+                                         63,
+                                         64,
+                                         65,
+                                         0x7FFFFFFF,
+                                         0x80000000,
+                                         0xFFFFFFFF,
+                                         0xFFFFFFFFFFFFFFC0ull,
+                                         0xFFFFFFFFFFFFFFFFull};
     int accepted = 0, rejected = 0;
     std::uint64_t sink = 0;
     const int ITERATIONS = 100000;  // ~0.1 s in a RelWithDebInfo build, about 1 s under ASan
@@ -79,10 +93,13 @@ TEST(Fuzz, RandomMutationsNeverCrash) {
                 case 0: f[at] ^= std::uint8_t(1u << (rng() % 8)); break;
                 case 1: f[at] = std::uint8_t(rng()); break;
                 case 2:
-                    if (at + 4 <= f.size()) store<std::uint32_t>(f, at & ~std::size_t(3), std::uint32_t(interesting[rng() % 16]));
+                    if (at + 4 <= f.size())
+                        store<std::uint32_t>(f, at & ~std::size_t(3),
+                                             std::uint32_t(interesting[rng() % 16]));
                     break;
                 case 3:
-                    if ((at & ~std::size_t(7)) + 8 <= f.size()) store<std::uint64_t>(f, at & ~std::size_t(7), interesting[rng() % 16]);
+                    if ((at & ~std::size_t(7)) + 8 <= f.size())
+                        store<std::uint64_t>(f, at & ~std::size_t(7), interesting[rng() % 16]);
                     break;
                 default: f.resize(std::size_t(rng() % (f.size() + 64)), 0); break;
             }

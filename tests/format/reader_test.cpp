@@ -10,7 +10,9 @@
 namespace areal::format::test {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
 Bytes sample_file(int w = 5, int h = 3, int channels = 4) {
     return raster_file(std::uint32_t(w), std::uint32_t(h), std::uint32_t(channels), 1234);
@@ -19,7 +21,8 @@ Bytes sample_file(int w = 5, int h = 3, int channels = 4) {
 TEST(Reader, AcceptsFixtureFilesAndFillsTheView) {
     for (int channels = 1; channels <= 4; ++channels)
         for (auto [w, h] : {std::pair{1, 1}, std::pair{1, 9}, std::pair{9, 1}, std::pair{17, 5}}) {
-            const Bytes f = raster_file(std::uint32_t(w), std::uint32_t(h), std::uint32_t(channels), 99);
+            const Bytes f =
+                raster_file(std::uint32_t(w), std::uint32_t(h), std::uint32_t(channels), 99);
             AlignedCopy copy(f);
             TextureView v;
             std::string error;
@@ -38,12 +41,14 @@ TEST(Reader, AcceptsFixtureFilesAndFillsTheView) {
             EXPECT_EQ(v.raster->height, std::uint32_t(h));
             EXPECT_EQ(v.raster->channels, std::uint32_t(channels));
             const SectionEntry rs = entry(f, *find_section(f, TAG_RSAT));
-            EXPECT_EQ(reinterpret_cast<const std::uint8_t*>(v.raster) - base, std::ptrdiff_t(rs.offset));
+            EXPECT_EQ(reinterpret_cast<const std::uint8_t*>(v.raster) - base,
+                      std::ptrdiff_t(rs.offset));
             EXPECT_EQ(reinterpret_cast<const std::uint8_t*>(v.raster_table) - base,
                       std::ptrdiff_t(rs.offset + 64));
             EXPECT_EQ(v.raster_table[0], 0);
             const SectionEntry tr = entry(f, *find_section(f, TAG_TREE));
-            EXPECT_EQ(reinterpret_cast<const std::uint8_t*>(v.nodes) - base, std::ptrdiff_t(tr.offset + 16));
+            EXPECT_EQ(reinterpret_cast<const std::uint8_t*>(v.nodes) - base,
+                      std::ptrdiff_t(tr.offset + 16));
         }
 }
 
@@ -67,12 +72,13 @@ TEST(Reader, RejectsNullAndMisaligned) {
 TEST(Reader, TruncationInsideTheHeaderAndTable) {
     const Bytes f = sample_file();
     const std::size_t table_end = 64 + 32 * section_count(f);
-    for (std::size_t cut : {std::size_t(0), std::size_t(1), std::size_t(7), std::size_t(8), std::size_t(16),
-                            std::size_t(44), std::size_t(63), std::size_t(64), std::size_t(65),
-                            std::size_t(96), table_end - 1, table_end}) {
+    for (std::size_t cut : {std::size_t(0), std::size_t(1), std::size_t(7), std::size_t(8),
+                            std::size_t(16), std::size_t(44), std::size_t(63), std::size_t(64),
+                            std::size_t(65), std::size_t(96), table_end - 1, table_end}) {
         const Bytes t(f.begin(), f.begin() + std::ptrdiff_t(cut));
         const std::string e = read_error(t);
-        if (cut < 64) EXPECT_TRUE(contains(e, "shorter than the 64-byte header")) << cut << ": " << e;
+        if (cut < 64)
+            EXPECT_TRUE(contains(e, "shorter than the 64-byte header")) << cut << ": " << e;
         else EXPECT_TRUE(contains(e, "truncated")) << cut << ": " << e;
     }
 }
@@ -81,12 +87,13 @@ TEST(Reader, TruncationAtEverySectionBoundary) {
     const Bytes f = sample_file();
     for (std::size_t i = 0; i < section_count(f); ++i) {
         const SectionEntry e = entry(f, i);
-        for (std::uint64_t cut : {e.offset, e.offset + 1, e.offset + e.size / 2, e.offset + e.size - 1,
-                                  e.offset + e.size}) {
+        for (std::uint64_t cut : {e.offset, e.offset + 1, e.offset + e.size / 2,
+                                  e.offset + e.size - 1, e.offset + e.size}) {
             if (cut >= f.size()) continue;
             const Bytes t(f.begin(), f.begin() + std::ptrdiff_t(cut));
             const std::string err = read_error(t);
-            EXPECT_TRUE(contains(err, "truncated")) << tag_text(e.tag) << " cut " << cut << ": " << err;
+            EXPECT_TRUE(contains(err, "truncated"))
+                << tag_text(e.tag) << " cut " << cut << ": " << err;
             EXPECT_TRUE(contains(err, "offset 16")) << err;
             // A truncated file whose header was rewritten to the new size (and re-sealed) is
             // still caught, by the section bounds check, naming the section.
@@ -111,7 +118,8 @@ TEST(Reader, FlippedByteInEverySectionIsCaughtByItsCrc) {
     const Bytes f = sample_file(6, 4, 3);
     for (std::size_t i = 0; i < section_count(f); ++i) {
         const SectionEntry e = entry(f, i);
-        for (std::uint64_t at : {e.offset, e.offset + e.size / 3, e.offset + e.size / 2, e.offset + e.size - 1}) {
+        for (std::uint64_t at :
+             {e.offset, e.offset + e.size / 3, e.offset + e.size / 2, e.offset + e.size - 1}) {
             for (std::uint8_t mask : {std::uint8_t(0x01), std::uint8_t(0x80), std::uint8_t(0xFF)}) {
                 Bytes g = f;
                 g[at] ^= mask;
@@ -164,7 +172,8 @@ TEST(Reader, WrongMagic) {
         EXPECT_TRUE(contains(read_error(g), "bad magic")) << i;
         EXPECT_FALSE(is_unsupported_version(g.data(), g.size()));
     }
-    const std::string text = "this is a text file, not a texture.....................................";
+    const std::string text =
+        "this is a text file, not a texture.....................................";
     EXPECT_TRUE(contains(read_error(Bytes(text.begin(), text.end())), "bad magic"));
 }
 
@@ -176,7 +185,8 @@ TEST(Reader, UnsupportedMajorVersionAcceptedMinor) {
         Bytes g = f;
         store<std::uint16_t>(g, 8, major);
         refresh_checksums(g);
-        EXPECT_TRUE(contains(read_error(g), "unsupported format version " + std::to_string(major) + ".0"));
+        EXPECT_TRUE(
+            contains(read_error(g), "unsupported format version " + std::to_string(major) + ".0"));
         EXPECT_TRUE(is_unsupported_version(g.data(), g.size()));
     }
     Bytes g = f;
@@ -193,10 +203,11 @@ TEST(Reader, HeaderFieldErrors) {
         std::uint32_t value;
         const char* expect;
     };
-    for (const Case& c : {Case{12, 128, "header_size 128 at offset 12"}, Case{24, 1, "unknown flags"},
-                          Case{28, 0, "section_count 0"}, Case{28, 17, "section_count 17"},
-                          Case{40, 48, "section_entry_size 48"}, Case{32, 128, "section_table_offset 128"},
-                          Case{44, 0x12345678, "header_crc32"}}) {
+    for (const Case& c :
+         {Case{12, 128, "header_size 128 at offset 12"}, Case{24, 1, "unknown flags"},
+          Case{28, 0, "section_count 0"}, Case{28, 17, "section_count 17"},
+          Case{40, 48, "section_entry_size 48"}, Case{32, 128, "section_table_offset 128"},
+          Case{44, 0x12345678, "header_crc32"}}) {
         Bytes g = f;
         store<std::uint32_t>(g, c.at, c.value);
         if (c.at != 44) refresh_checksums(g);
@@ -218,8 +229,8 @@ TEST(Reader, SectionOffsetsOutsideTheFile) {
             std::uint64_t offset, size;
         };
         const SectionEntry e0 = entry(f, i);
-        for (Mut m : {Mut{64 * ((f.size() + 63) / 64), e0.size}, Mut{huge, e0.size}, Mut{e0.offset, huge},
-                      Mut{huge, huge}, Mut{64 * ((f.size() + 63) / 64), 1},
+        for (Mut m : {Mut{64 * ((f.size() + 63) / 64), e0.size}, Mut{huge, e0.size},
+                      Mut{e0.offset, huge}, Mut{huge, huge}, Mut{64 * ((f.size() + 63) / 64), 1},
                       Mut{e0.offset, f.size() - e0.offset + 1}}) {
             Bytes g = f;
             SectionEntry e = e0;

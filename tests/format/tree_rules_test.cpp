@@ -2,7 +2,6 @@
 // check cannot be what rejects them.
 #include "format_test_util.hpp"
 
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +10,9 @@
 namespace areal::format::test {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
 std::string error_of(const TreeFile& t) {
     const Bytes f = t.build();
@@ -23,10 +24,10 @@ std::string error_of(const TreeFile& t) {
     return e;
 }
 
-void expect_ok(const TreeFile& t, TextureView* view = nullptr) {
+void expect_ok(const TreeFile& t, TextureView* view = nullptr, AlignedCopy* keep = nullptr) {
     std::string error;
     TextureView local;
-    EXPECT_TRUE(read_bytes(t.build(), &error, view ? view : &local)) << error;
+    EXPECT_TRUE(read_bytes(t.build(), &error, view ? view : &local, {}, keep)) << error;
 }
 
 TEST(TreeRules, ValidTreesOfSeveralShapes) {
@@ -64,7 +65,7 @@ TEST(TreeRules, NodeCountAndSize) {
 TEST(TreeRules, ChildReferencesOnlyPointForward) {
     TreeFile t;
     t.nodes = TreeFile::bfs_tree({0, 1});  // 9 nodes: 0 -> 1..4, 1 -> 5..8
-    t.nodes[1].first_child = 1;             // self
+    t.nodes[1].first_child = 1;            // self
     std::string e = error_of(t);
     EXPECT_TRUE(contains(e, "node 1: first_child 1 is not after the node")) << e;
     EXPECT_TRUE(contains(e, "TREE section (offset ")) << e;
@@ -83,7 +84,8 @@ TEST(TreeRules, ChildReferencesOnlyPointForward) {
 TEST(TreeRules, BreadthFirstOrder) {
     TreeFile t;
     t.nodes = TreeFile::bfs_tree({0, 1, 2});  // 13 nodes: 1 -> 5..8, 2 -> 9..12
-    std::swap(t.nodes[1].first_child, t.nodes[2].first_child);  // 1 -> 9, 2 -> 5: shares nothing, but not BFS
+    std::swap(t.nodes[1].first_child,
+              t.nodes[2].first_child);  // 1 -> 9, 2 -> 5: shares nothing, but not BFS
     EXPECT_TRUE(contains(error_of(t), "node 1: first_child 9, breadth-first order requires 5"));
 
     // Orphans: the root is a leaf but more nodes follow.
@@ -111,7 +113,8 @@ TEST(TreeRules, Depth) {
     // A chain 49 levels deep with tree_depth 48 (the maximum).
     t.info.tree_depth = 48;
     std::vector<std::uint32_t> split;
-    for (std::uint32_t level = 0; level < 49; ++level) split.push_back(level == 0 ? 0 : 1 + 4 * (level - 1));
+    for (std::uint32_t level = 0; level < 49; ++level)
+        split.push_back(level == 0 ? 0 : 1 + 4 * (level - 1));
     t.nodes = TreeFile::bfs_tree(split);
     ASSERT_EQ(t.nodes.size(), 1u + 4 * 49);
     e = error_of(t);
@@ -127,8 +130,9 @@ TEST(TreeRules, Depth) {
 }
 
 TEST(TreeRules, MeansAreFinite) {
-    for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
-                      -std::numeric_limits<float>::infinity()}) {
+    for (float bad :
+         {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+          -std::numeric_limits<float>::infinity()}) {
         TreeFile t;
         t.nodes = TreeFile::bfs_tree({0});
         t.nodes[3].mean[2] = bad;
@@ -250,7 +254,8 @@ TEST(TreeRules, InfoRecord) {
     t.name = "brick.png";
     t.generator = "areal-pack 0.1.0";
     TextureView v;
-    expect_ok(t, &v);
+    AlignedCopy keep;
+    expect_ok(t, &v, &keep);
     EXPECT_EQ(v.source_name, "brick.png");
     EXPECT_EQ(v.generator, "areal-pack 0.1.0");
 }

@@ -37,7 +37,8 @@ struct TempDir {
     }
     std::vector<std::string> entries() const {
         std::vector<std::string> out;
-        for (const auto& e : fs::directory_iterator(path)) out.push_back(e.path().filename().string());
+        for (const auto& e : fs::directory_iterator(path))
+            out.push_back(e.path().filename().string());
         std::sort(out.begin(), out.end());
         return out;
     }
@@ -63,7 +64,8 @@ TEST(Writer, LayoutFollowsSpec) {
     EXPECT_EQ(entry(f, 2).offset, 384u);
     EXPECT_EQ(h.file_size, 448u);
     EXPECT_EQ(f.size(), 448u);
-    EXPECT_EQ(assembled_size({{TAG_INFO, a.data(), a.size()}, {TAG_TREE, b.data(), b.size()},
+    EXPECT_EQ(assembled_size({{TAG_INFO, a.data(), a.size()},
+                              {TAG_TREE, b.data(), b.size()},
                               {TAG_VGEO, c.data(), c.size()}}),
               448u);
     for (std::size_t i = 0; i < 3; ++i) {
@@ -109,7 +111,8 @@ TEST(Writer, AtomicWriteMatchesAssembleAndReplaces) {
         f << "old contents";
     }
     const Bytes a(1000, 0x11), b(77, 0x22);
-    const std::vector<SectionSpan> spans{{TAG_INFO, a.data(), a.size()}, {TAG_TREE, b.data(), b.size()}};
+    const std::vector<SectionSpan> spans{{TAG_INFO, a.data(), a.size()},
+                                         {TAG_TREE, b.data(), b.size()}};
     std::string error;
     ASSERT_TRUE(write_file_atomic(out.string(), spans, &error)) << error;
     EXPECT_EQ(slurp(out), assemble_file(spans));

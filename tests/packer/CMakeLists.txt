@@ -13,4 +13,8 @@ target_link_libraries(packer_test PRIVATE areal_packer areal_packer_render areal
   OpenImageIO::OpenImageIO GTest::gtest_main areal_warnings)
 target_compile_definitions(packer_test PRIVATE AREAL_PACK_EXE="$<TARGET_FILE:areal-pack>")
 add_dependencies(packer_test areal-pack)
-gtest_discover_tests(packer_test DISCOVERY_TIMEOUT 60)
+# The environment reaches the areal-pack child processes of the CLI tests too. Full unwinding
+# (fast_unwind_on_malloc=0) is what lets the suppression see the OpenImageIO frame.
+gtest_discover_tests(packer_test DISCOVERY_TIMEOUT 60 PROPERTIES
+  ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0:fast_unwind_on_malloc=0")

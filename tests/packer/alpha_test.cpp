@@ -41,7 +41,8 @@ TEST(Alpha, StraightPngIsLinearisedThenPremultiplied) {
     EXPECT_NEAR(packed_texel0(dir / "a.areal", 3), a, TOL);  // alpha is not decoded
     // The wrong orders give clearly different numbers (so the checks above can fail):
     // premultiply-then-decode would be eotf(200/255 * a) = 0.0746...; ours is 0.2265...
-    EXPECT_GT(std::fabs(reference_eotf(200.0 / 255.0 * a) - reference_eotf(200.0 / 255.0) * a), 0.1);
+    EXPECT_GT(std::fabs(reference_eotf(200.0 / 255.0 * a) - reference_eotf(200.0 / 255.0) * a),
+              0.1);
 }
 
 TEST(Alpha, Straight16BitGreyAlpha) {
@@ -58,7 +59,8 @@ TEST(Alpha, StraightTiff) {
     write_image(dir / "t.tif", two_texels(OIIO::TypeDesc::UINT8, {200, 60, 255, 100}), true);
     const PackSummary s = pack_file(dir / "t.tif", dir / "t.areal");
     EXPECT_EQ(s.source_alpha, 1u);
-    EXPECT_NEAR(packed_texel0(dir / "t.areal", 0), reference_eotf(200.0 / 255.0) * (100.0 / 255.0), TOL);
+    EXPECT_NEAR(packed_texel0(dir / "t.areal", 0), reference_eotf(200.0 / 255.0) * (100.0 / 255.0),
+                TOL);
 }
 
 TEST(Alpha, AssociatedSrgbTiffIsDecodedStraight) {
@@ -110,7 +112,8 @@ TEST(ColourSpace, AutoFollowsTheFilesTag) {
     // (OIIO's TIFF writer records sRGB but not Linear, and its EXR reader always says
     // Linear, so these are the combinations a file can actually carry.)
     TempDir dir;
-    write_image(dir / "l.png", two_texels(OIIO::TypeDesc::UINT16, {30000, 0, 65535}), true, "Linear");
+    write_image(dir / "l.png", two_texels(OIIO::TypeDesc::UINT16, {30000, 0, 65535}), true,
+                "Linear");
     EXPECT_EQ(pack_file(dir / "l.png", dir / "l.areal").source_transfer, 2u);
     EXPECT_NEAR(packed_texel0(dir / "l.areal", 0), 30000.0 / 65535.0, TOL);
     write_image(dir / "s.tif", two_texels(OIIO::TypeDesc::FLOAT, {0.5, 0, 1}), false, "sRGB");

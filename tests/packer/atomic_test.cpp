@@ -19,7 +19,9 @@ std::string pack_error(const std::string& in, const std::string& out) {
     return {};
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
 TEST(Atomic, MalformedInputsLeaveNoOutput) {
     TempDir dir;
@@ -33,9 +35,7 @@ TEST(Atomic, MalformedInputsLeaveNoOutput) {
         std::ofstream f(dir / "truncated.png", std::ios::binary);
         f.write(reinterpret_cast<const char*>(good.data()), std::streamsize(good.size() / 2));
     }
-    {
-        std::ofstream f(dir / "empty.exr", std::ios::binary);
-    }
+    { std::ofstream f(dir / "empty.exr", std::ios::binary); }
     std::string e = pack_error(dir / "garbage.png", dir / "out.areal");
     EXPECT_TRUE(contains(e, "cannot read image")) << e;
     EXPECT_TRUE(contains(e, "garbage.png")) << e;
@@ -47,7 +47,8 @@ TEST(Atomic, MalformedInputsLeaveNoOutput) {
     EXPECT_TRUE(contains(e, "does not exist")) << e;
     e = pack_error(dir.path.string(), dir / "out.areal");
     EXPECT_TRUE(contains(e, "is a directory")) << e;
-    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"empty.exr", "garbage.png", "good.png", "truncated.png"}));
+    EXPECT_EQ(dir.entries(),
+              (std::vector<std::string>{"empty.exr", "garbage.png", "good.png", "truncated.png"}));
 }
 
 TEST(Atomic, ExistingOutputUntouchedOnFailure) {

@@ -15,7 +15,8 @@ struct CliRun {
 /// Runs areal-pack with `args` (already shell-quoted by the caller where needed).
 CliRun run(const TempDir& dir, const std::string& args) {
     const std::string out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string cmd = std::string("'") + AREAL_PACK_EXE + "' " + args + " >'" + out + "' 2>'" + err + "'";
+    const std::string cmd =
+        std::string("'") + AREAL_PACK_EXE + "' " + args + " >'" + out + "' 2>'" + err + "'";
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -27,7 +28,9 @@ CliRun run(const TempDir& dir, const std::string& args) {
     return r;
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
 /// One line, ending in a newline, starting "areal-pack: error: ".
 void expect_one_error_line(const CliRun& r) {
@@ -53,7 +56,8 @@ TEST(Cli, PackInfoRenderSucceed) {
     r = run(dir, "render " + q(dir / "t.areal") + " -o " + q(dir / "r.png") + " --size 7x3");
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(fs::exists(dir / "r.png"));
-    r = run(dir, "pack " + q(dir / "in.png") + " -o " + q(dir / "l.areal") + " --colorspace linear --threads 1");
+    r = run(dir, "pack " + q(dir / "in.png") + " -o " + q(dir / "l.areal") +
+                     " --colorspace linear --threads 1");
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "linear")) << r.out;
 }
@@ -122,7 +126,8 @@ TEST(Cli, FailuresExit1WithOneLine) {
 
     ASSERT_EQ(run(dir, "pack " + q(dir / "in.png") + " -o " + q(dir / "t.areal")).code, 0);
     for (const char* size : {"0x4", "abc", "70000x2", "4x"}) {
-        r = run(dir, "render " + q(dir / "t.areal") + " -o " + q(dir / "r.png") + " --size " + q(size));
+        r = run(dir,
+                "render " + q(dir / "t.areal") + " -o " + q(dir / "r.png") + " --size " + q(size));
         EXPECT_EQ(r.code, 2) << size;
         expect_one_error_line(r);
         EXPECT_TRUE(contains(r.err, "bad --size")) << r.err;

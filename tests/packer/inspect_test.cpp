@@ -10,7 +10,9 @@
 namespace areal::packer::test {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
 TEST(Inspect, ReportsHeaderSectionsTreeAndSource) {
     TempDir dir;
@@ -22,7 +24,8 @@ TEST(Inspect, ReportsHeaderSectionsTreeAndSource) {
     // Every section with its offset, size and CRC as the table holds them.
     for (std::uint32_t i = 0; i < p.view.header->section_count; ++i) {
         areal::format::SectionEntry e;
-        std::memcpy(&e, reinterpret_cast<const std::uint8_t*>(p.words.data()) + 64 + 32 * i, sizeof e);
+        std::memcpy(&e, reinterpret_cast<const std::uint8_t*>(p.words.data()) + 64 + 32 * i,
+                    sizeof e);
         char line[128];
         std::snprintf(line, sizeof line, "offset %12llu  size %12llu  crc32 0x%08X",
                       (unsigned long long)e.offset, (unsigned long long)e.size, e.crc32);

@@ -23,8 +23,8 @@ void check_table(const Packed& p, const RawImage& img, bool srgb, Alpha alpha, s
     for (int j = 0; j < H; ++j)
         for (int i = 0; i < W; ++i)
             for (int c = 0; c < C; ++c)
-                ASSERT_NEAR(p.block_sum(i, j, i + 1, j + 1, c), expected_value(img, i, j, c, srgb, alpha),
-                            per_texel)
+                ASSERT_NEAR(p.block_sum(i, j, i + 1, j + 1, c),
+                            expected_value(img, i, j, c, srgb, alpha), per_texel)
                     << "texel (" << i << ", " << j << ") channel " << c;
     std::mt19937 rng(seed);
     for (int k = 0; k < 40; ++k) {
@@ -46,7 +46,8 @@ void check_table(const Packed& p, const RawImage& img, bool srgb, Alpha alpha, s
     const std::size_t row = std::size_t(W + 1) * std::size_t(C);
     for (std::size_t x = 0; x < row; ++x) ASSERT_EQ(p.view.raster_table[x], 0);
     for (int y = 0; y <= H; ++y)
-        for (int c = 0; c < C; ++c) ASSERT_EQ(p.view.raster_table[std::size_t(y) * row + std::size_t(c)], 0);
+        for (int c = 0; c < C; ++c)
+            ASSERT_EQ(p.view.raster_table[std::size_t(y) * row + std::size_t(c)], 0);
 }
 
 /// Root mean = the exact mean of the reference texels, as RGBA. Tolerance: the table's
@@ -63,10 +64,12 @@ void check_root_mean(const Packed& p, const RawImage& img, bool srgb, Alpha alph
     if (stored == 1) rgba[0] = rgba[1] = rgba[2] = m[0], rgba[3] = 1;
     else if (stored == 2) rgba[0] = rgba[1] = rgba[2] = m[0], rgba[3] = m[1];
     else if (stored == 3) rgba[0] = m[0], rgba[1] = m[1], rgba[2] = m[2], rgba[3] = 1;
-    else for (int c = 0; c < 4; ++c) rgba[c] = m[c];
+    else
+        for (int c = 0; c < 4; ++c) rgba[c] = m[c];
     const double q = p.view.raster ? std::ldexp(1.0, -(p.fraction_bits() + 1)) : 0.0;
     for (int c = 0; c < 4; ++c)
-        EXPECT_NEAR(double(p.view.nodes[0].mean[c]), rgba[c], q + 1e-7 * std::fabs(rgba[c]) + 1e-30) << c;
+        EXPECT_NEAR(double(p.view.nodes[0].mean[c]), rgba[c], q + 1e-7 * std::fabs(rgba[c]) + 1e-30)
+            << c;
 }
 
 struct FormatCase {
@@ -75,15 +78,15 @@ struct FormatCase {
     int channels;
     bool straight;  ///< how the test writes alpha (PNG is always straight)
     fmt::SourceFormat format;
-    bool srgb;      ///< what auto detection must conclude
+    bool srgb;  ///< what auto detection must conclude
     Alpha alpha;
     bool lossy;
 };
 
 std::string case_name(const testing::TestParamInfo<FormatCase>& info) {
     const FormatCase& c = info.param;
-    return std::string(c.ext) + "_" + OIIO::TypeDesc(c.type).c_str() + "_" + std::to_string(c.channels) +
-           (c.straight ? "" : "_assoc");
+    return std::string(c.ext) + "_" + OIIO::TypeDesc(c.type).c_str() + "_" +
+           std::to_string(c.channels) + (c.straight ? "" : "_assoc");
 }
 
 class PackFormats : public testing::TestWithParam<FormatCase> {};
@@ -98,12 +101,14 @@ TEST_P(PackFormats, ValuesInfoAndMean) {
     write_image(src, img, fc.straight);
     if (fc.lossy) img = read_back(src, type);  // JPEG: the decoded samples are the truth
     else {
-        const RawImage back = read_back(src, type == OIIO::TypeDesc::UINT8 ? type : OIIO::TypeDesc::FLOAT);
+        const RawImage back =
+            read_back(src, type == OIIO::TypeDesc::UINT8 ? type : OIIO::TypeDesc::FLOAT);
         for (std::size_t k = 0; k < img.samples.size(); ++k) {
             const double scale = type == OIIO::TypeDesc::UINT16 ? 65535.0 : 1.0;
             // Read back through float: a 24-bit significand holds a 16-bit code / 65535 to
             // within 0.004 of a code.
-            ASSERT_NEAR(back.samples[k] * scale, img.samples[k], 0.01) << "test image did not round-trip";
+            ASSERT_NEAR(back.samples[k] * scale, img.samples[k], 0.01)
+                << "test image did not round-trip";
         }
     }
 
@@ -116,7 +121,9 @@ TEST_P(PackFormats, ValuesInfoAndMean) {
     EXPECT_EQ(info.source_channels, std::uint32_t(fc.channels));
     EXPECT_EQ(info.source_format, std::uint32_t(fc.format));
     EXPECT_EQ(info.source_transfer, fc.srgb ? 1u : 2u);
-    const std::uint32_t alpha_code = fc.alpha == Alpha::none ? 0u : fc.alpha == Alpha::straight ? 1u : 2u;
+    const std::uint32_t alpha_code = fc.alpha == Alpha::none       ? 0u
+                                     : fc.alpha == Alpha::straight ? 1u
+                                                                   : 2u;
     EXPECT_EQ(info.source_alpha, alpha_code);
     EXPECT_EQ(info.source_bytes, 13u * 7u * std::uint64_t(fc.channels) * type.size());
     EXPECT_EQ(info.tree_depth, 4u);  // ceil(log2(13))
@@ -143,33 +150,32 @@ constexpr auto F32 = OIIO::TypeDesc::FLOAT;
 
 INSTANTIATE_TEST_SUITE_P(
     AllFormats, PackFormats,
-    testing::Values(
-        FormatCase{"png", U8, 1, true, SF::u8, true, Alpha::none, false},
-        FormatCase{"png", U8, 2, true, SF::u8, true, Alpha::straight, false},
-        FormatCase{"png", U8, 3, true, SF::u8, true, Alpha::none, false},
-        FormatCase{"png", U8, 4, true, SF::u8, true, Alpha::straight, false},
-        FormatCase{"png", U16, 1, true, SF::u16, true, Alpha::none, false},
-        FormatCase{"png", U16, 2, true, SF::u16, true, Alpha::straight, false},
-        FormatCase{"png", U16, 3, true, SF::u16, true, Alpha::none, false},
-        FormatCase{"png", U16, 4, true, SF::u16, true, Alpha::straight, false},
-        FormatCase{"tif", U8, 1, true, SF::u8, true, Alpha::none, false},
-        FormatCase{"tif", U8, 3, true, SF::u8, true, Alpha::none, false},
-        FormatCase{"tif", U8, 4, true, SF::u8, true, Alpha::straight, false},
-        FormatCase{"tif", U8, 4, false, SF::u8, true, Alpha::premultiplied, false},
-        FormatCase{"tif", U16, 2, true, SF::u16, true, Alpha::straight, false},
-        FormatCase{"tif", U16, 3, true, SF::u16, true, Alpha::none, false},
-        FormatCase{"tif", U16, 4, true, SF::u16, true, Alpha::straight, false},
-        FormatCase{"tif", F32, 3, true, SF::f32, false, Alpha::none, false},
-        FormatCase{"tif", F32, 4, false, SF::f32, false, Alpha::premultiplied, false},
-        FormatCase{"exr", HALF, 1, false, SF::half, false, Alpha::none, false},
-        FormatCase{"exr", HALF, 2, false, SF::half, false, Alpha::premultiplied, false},
-        FormatCase{"exr", HALF, 3, false, SF::half, false, Alpha::none, false},
-        FormatCase{"exr", HALF, 4, false, SF::half, false, Alpha::premultiplied, false},
-        FormatCase{"exr", F32, 1, false, SF::f32, false, Alpha::none, false},
-        FormatCase{"exr", F32, 3, false, SF::f32, false, Alpha::none, false},
-        FormatCase{"exr", F32, 4, false, SF::f32, false, Alpha::premultiplied, false},
-        FormatCase{"jpg", U8, 1, true, SF::u8, true, Alpha::none, true},
-        FormatCase{"jpg", U8, 3, true, SF::u8, true, Alpha::none, true}),
+    testing::Values(FormatCase{"png", U8, 1, true, SF::u8, true, Alpha::none, false},
+                    FormatCase{"png", U8, 2, true, SF::u8, true, Alpha::straight, false},
+                    FormatCase{"png", U8, 3, true, SF::u8, true, Alpha::none, false},
+                    FormatCase{"png", U8, 4, true, SF::u8, true, Alpha::straight, false},
+                    FormatCase{"png", U16, 1, true, SF::u16, true, Alpha::none, false},
+                    FormatCase{"png", U16, 2, true, SF::u16, true, Alpha::straight, false},
+                    FormatCase{"png", U16, 3, true, SF::u16, true, Alpha::none, false},
+                    FormatCase{"png", U16, 4, true, SF::u16, true, Alpha::straight, false},
+                    FormatCase{"tif", U8, 1, true, SF::u8, true, Alpha::none, false},
+                    FormatCase{"tif", U8, 3, true, SF::u8, true, Alpha::none, false},
+                    FormatCase{"tif", U8, 4, true, SF::u8, true, Alpha::straight, false},
+                    FormatCase{"tif", U8, 4, false, SF::u8, true, Alpha::premultiplied, false},
+                    FormatCase{"tif", U16, 2, true, SF::u16, true, Alpha::straight, false},
+                    FormatCase{"tif", U16, 3, true, SF::u16, true, Alpha::none, false},
+                    FormatCase{"tif", U16, 4, true, SF::u16, true, Alpha::straight, false},
+                    FormatCase{"tif", F32, 3, true, SF::f32, false, Alpha::none, false},
+                    FormatCase{"tif", F32, 4, false, SF::f32, false, Alpha::premultiplied, false},
+                    FormatCase{"exr", HALF, 1, false, SF::half, false, Alpha::none, false},
+                    FormatCase{"exr", HALF, 2, false, SF::half, false, Alpha::premultiplied, false},
+                    FormatCase{"exr", HALF, 3, false, SF::half, false, Alpha::none, false},
+                    FormatCase{"exr", HALF, 4, false, SF::half, false, Alpha::premultiplied, false},
+                    FormatCase{"exr", F32, 1, false, SF::f32, false, Alpha::none, false},
+                    FormatCase{"exr", F32, 3, false, SF::f32, false, Alpha::none, false},
+                    FormatCase{"exr", F32, 4, false, SF::f32, false, Alpha::premultiplied, false},
+                    FormatCase{"jpg", U8, 1, true, SF::u8, true, Alpha::none, true},
+                    FormatCase{"jpg", U8, 3, true, SF::u8, true, Alpha::none, true}),
     case_name);
 
 /// Packs a random RGBA PNG of the given size and checks it like the format cases.
@@ -216,7 +222,8 @@ TEST(PackUniform, IdenticalTexelsCollapseToOneLeaf) {
     RawImage img = random_raw(64, 48, 4, OIIO::TypeDesc::UINT8, 1);
     for (int j = 0; j < 48; ++j)
         for (int i = 0; i < 64; ++i) {
-            img.at(i, j, 0) = 200, img.at(i, j, 1) = 10, img.at(i, j, 2) = 128, img.at(i, j, 3) = 100;
+            img.at(i, j, 0) = 200, img.at(i, j, 1) = 10, img.at(i, j, 2) = 128,
+                         img.at(i, j, 3) = 100;
         }
     write_image(dir / "u.png", img);
     const PackSummary s = pack_file(dir / "u.png", dir / "u.areal");
@@ -230,7 +237,8 @@ TEST(PackUniform, IdenticalTexelsCollapseToOneLeaf) {
     const double a = 100.0 / 255.0;
     const double expect[4] = {reference_eotf(200.0 / 255.0) * a, reference_eotf(10.0 / 255.0) * a,
                               reference_eotf(128.0 / 255.0) * a, a};
-    for (int c = 0; c < 4; ++c) EXPECT_NEAR(double(p.view.nodes[0].mean[c]), expect[c], 6e-8 * expect[c]);
+    for (int c = 0; c < 4; ++c)
+        EXPECT_NEAR(double(p.view.nodes[0].mean[c]), expect[c], 6e-8 * expect[c]);
     EXPECT_LT(p.size, 512u);  // header, table, INFO, TREE: no per-texel data at all
 }
 
@@ -276,7 +284,8 @@ TEST(PackFixedPoint, FractionBitsFollowTheSpecRule) {
         const double bound = 256.0 * std::round(std::ldexp(max_abs, p.fraction_bits()));
         EXPECT_LT(bound, std::ldexp(1.0, 62));
         if (p.fraction_bits() < 40) {
-            EXPECT_GE(256.0 * std::round(std::ldexp(max_abs, p.fraction_bits() + 1)), std::ldexp(1.0, 62));
+            EXPECT_GE(256.0 * std::round(std::ldexp(max_abs, p.fraction_bits() + 1)),
+                      std::ldexp(1.0, 62));
         }
         check_table(p, img, false, Alpha::none, 8);
     }
@@ -304,7 +313,8 @@ TEST(PackFixedPoint, LargeImageBelowTheCap) {
     const double per_texel = std::ldexp(1.0, -40) + 1e-15;
     std::mt19937 rng(11);
     for (int k = 0; k < 20; ++k) {
-        int x0 = int(rng() % 2049u), x1 = int(rng() % 2049u), y0 = int(rng() % 2050u), y1 = int(rng() % 2050u);
+        int x0 = int(rng() % 2049u), x1 = int(rng() % 2049u), y0 = int(rng() % 2050u),
+            y1 = int(rng() % 2050u);
         if (x0 > x1) std::swap(x0, x1);
         if (y0 > y1) std::swap(y0, y1);
         if (k == 0) x0 = 0, y0 = 0, x1 = 2048, y1 = 2049;
@@ -318,7 +328,8 @@ TEST(PackFixedPoint, LargeImageBelowTheCap) {
                 expect = t;
             }
         expect += comp;
-        EXPECT_NEAR(p.block_sum(x0, y0, x1, y1, 0), expect, double(x1 - x0) * (y1 - y0) * per_texel);
+        EXPECT_NEAR(p.block_sum(x0, y0, x1, y1, 0), expect,
+                    double(x1 - x0) * (y1 - y0) * per_texel);
     }
 }
 
@@ -352,7 +363,8 @@ TEST(PackErrors, ValuesTooLargeOrNotFinite) {
         ADD_FAILURE() << "accepted";
     } catch (const PackError& e) {
         // The first bad texel in row order is reported, with its position and channel.
-        EXPECT_NE(std::string(e.what()).find("texel (2, 1) channel 1 is not finite"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("texel (2, 1) channel 1 is not finite"),
+                  std::string::npos)
             << e.what();
     }
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"big.exr", "nan.exr"}));
@@ -367,7 +379,8 @@ TEST(PackErrors, SizeLimitsRefusedBeforeWork) {
         pack_file(dir / "s.png", dir / "s.areal", o);
         ADD_FAILURE();
     } catch (const PackError& e) {
-        EXPECT_NE(std::string(e.what()).find("400 texels, more than the limit of 399"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("400 texels, more than the limit of 399"),
+                  std::string::npos)
             << e.what();
     }
     o = PackOptions();
@@ -376,7 +389,8 @@ TEST(PackErrors, SizeLimitsRefusedBeforeWork) {
         pack_file(dir / "s.png", dir / "s.areal", o);
         ADD_FAILURE();
     } catch (const PackError& e) {
-        EXPECT_NE(std::string(e.what()).find("more than the limit of 10000"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("more than the limit of 10000"), std::string::npos)
+            << e.what();
     }
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"s.png"});
 }

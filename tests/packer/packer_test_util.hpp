@@ -44,7 +44,8 @@ struct TempDir {
     std::string operator/(const std::string& name) const { return (path / name).string(); }
     std::vector<std::string> entries() const {
         std::vector<std::string> out;
-        for (const auto& e : fs::directory_iterator(path)) out.push_back(e.path().filename().string());
+        for (const auto& e : fs::directory_iterator(path))
+            out.push_back(e.path().filename().string());
         std::sort(out.begin(), out.end());
         return out;
     }
@@ -52,7 +53,8 @@ struct TempDir {
 
 inline std::vector<std::uint8_t> slurp(const std::string& p) {
     std::ifstream f(p, std::ios::binary);
-    return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(f),
+                                     std::istreambuf_iterator<char>());
 }
 
 /// A source image as the test wrote it: raw samples as doubles in the file's own scale
@@ -62,10 +64,14 @@ struct RawImage {
     OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
     std::vector<double> samples;
     double& at(int i, int j, int c) {
-        return samples[(std::size_t(j) * std::size_t(width) + std::size_t(i)) * std::size_t(channels) + std::size_t(c)];
+        return samples[(std::size_t(j) * std::size_t(width) + std::size_t(i)) *
+                           std::size_t(channels) +
+                       std::size_t(c)];
     }
     double at(int i, int j, int c) const {
-        return samples[(std::size_t(j) * std::size_t(width) + std::size_t(i)) * std::size_t(channels) + std::size_t(c)];
+        return samples[(std::size_t(j) * std::size_t(width) + std::size_t(i)) *
+                           std::size_t(channels) +
+                       std::size_t(c)];
     }
     /// Normalised value: integer codes / (2^n - 1).
     double norm(int i, int j, int c) const {
@@ -114,7 +120,8 @@ inline void write_image(const std::string& path, const RawImage& img, bool strai
     if (!colorspace.empty()) spec.attribute("oiio:ColorSpace", colorspace);
     auto out = OIIO::ImageOutput::create(path);
     if (!out) throw std::runtime_error("cannot create " + path + ": " + OIIO::geterror());
-    if (!out->open(path, spec)) throw std::runtime_error("cannot open " + path + ": " + out->geterror());
+    if (!out->open(path, spec))
+        throw std::runtime_error("cannot open " + path + ": " + out->geterror());
     bool ok;
     if (img.type == OIIO::TypeDesc::UINT8) {
         std::vector<std::uint8_t> d(img.samples.size());
@@ -129,7 +136,8 @@ inline void write_image(const std::string& path, const RawImage& img, bool strai
         for (std::size_t k = 0; k < d.size(); ++k) d[k] = float(img.samples[k]);
         ok = out->write_image(OIIO::TypeDesc::FLOAT, d.data());
     }
-    if (!ok || !out->close()) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+    if (!ok || !out->close())
+        throw std::runtime_error("cannot write " + path + ": " + out->geterror());
 }
 
 /// Reads an image back as it is stored (straight alpha kept), for lossy formats (JPEG)
@@ -144,7 +152,8 @@ inline RawImage read_back(const std::string& path, OIIO::TypeDesc type) {
     img.height = in->spec().height;
     img.channels = in->spec().nchannels;
     img.type = type;
-    std::vector<float> f(std::size_t(img.width) * std::size_t(img.height) * std::size_t(img.channels));
+    std::vector<float> f(std::size_t(img.width) * std::size_t(img.height) *
+                         std::size_t(img.channels));
     if (type == OIIO::TypeDesc::UINT8) {
         std::vector<std::uint8_t> d(f.size());
         in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::UINT8, d.data());
@@ -204,7 +213,8 @@ struct Packed {
     bool has_section(std::uint32_t tag) const {
         for (std::uint32_t i = 0; i < view.header->section_count; ++i) {
             areal::format::SectionEntry e;
-            std::memcpy(&e, reinterpret_cast<const std::uint8_t*>(words.data()) + 64 + 32 * i, sizeof e);
+            std::memcpy(&e, reinterpret_cast<const std::uint8_t*>(words.data()) + 64 + 32 * i,
+                        sizeof e);
             if (e.tag == tag) return true;
         }
         return false;
@@ -215,7 +225,9 @@ struct Packed {
     double block_sum(int x0, int y0, int x1, int y1, int c) const {
         const std::int64_t* F = view.raster_table;
         const std::size_t C = view.raster->channels, row = (view.raster->width + 1) * C;
-        auto f = [&](int x, int y) { return F[std::size_t(y) * row + std::size_t(x) * C + std::size_t(c)]; };
+        auto f = [&](int x, int y) {
+            return F[std::size_t(y) * row + std::size_t(x) * C + std::size_t(c)];
+        };
         const std::int64_t s = f(x1, y1) - f(x0, y1) - f(x1, y0) + f(x0, y0);
         return std::ldexp(double(s), -view.raster->fraction_bits);
     }

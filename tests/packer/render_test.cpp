@@ -9,7 +9,9 @@
 namespace areal::packer::test {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
 /// Reads an image as floats (no alpha conversion).
 RawImage read_float(const std::string& path) { return read_back(path, OIIO::TypeDesc::FLOAT); }
@@ -33,8 +35,8 @@ std::vector<double> box_filter(const RawImage& img, int OW, int OH, bool srgb, A
                     const double w = overlap(u0, u1, i, i + 1) * overlap(v0, v1, j, j + 1);
                     if (w == 0) continue;
                     for (int c = 0; c < C; ++c)
-                        out[(std::size_t(y) * std::size_t(OW) + std::size_t(x)) * std::size_t(C) + std::size_t(c)] +=
-                            w / area * expected_value(img, i, j, c, srgb, alpha);
+                        out[(std::size_t(y) * std::size_t(OW) + std::size_t(x)) * std::size_t(C) +
+                            std::size_t(c)] += w / area * expected_value(img, i, j, c, srgb, alpha);
                 }
         }
     return out;
@@ -75,7 +77,8 @@ TEST(Render, ExrUpscaleNonPowerOfTwoHalf) {
     ASSERT_EQ(r.channels, 3);
     const std::vector<double> ref = box_filter(img, 7, 5, false, Alpha::none);
     // Half output: 11-bit significand, relative error <= 2^-11 = 4.9e-4 for values <= 1.
-    for (std::size_t k = 0; k < ref.size(); ++k) EXPECT_NEAR(r.samples[k], ref[k], 4.9e-4 * ref[k] + 1e-6) << k;
+    for (std::size_t k = 0; k < ref.size(); ++k)
+        EXPECT_NEAR(r.samples[k], ref[k], 4.9e-4 * ref[k] + 1e-6) << k;
 }
 
 TEST(Render, PngAtSourceSizeRoundTripsTheSource) {
@@ -121,8 +124,9 @@ TEST(Render, PngDownscaleAveragesInLinearLight) {
 TEST(Render, UniformTextureRendersItsColour) {
     TempDir dir;
     RawImage img = random_raw(6, 6, 3, OIIO::TypeDesc::UINT8, 1);
-    for (int k = 0; k < 36; ++k) img.samples[std::size_t(3 * k)] = 10, img.samples[std::size_t(3 * k + 1)] = 128,
-                                 img.samples[std::size_t(3 * k + 2)] = 250;
+    for (int k = 0; k < 36; ++k)
+        img.samples[std::size_t(3 * k)] = 10, img.samples[std::size_t(3 * k + 1)] = 128,
+                                    img.samples[std::size_t(3 * k + 2)] = 250;
     write_image(dir / "u.png", img);
     pack_file(dir / "u.png", dir / "u.areal");
     render_file(dir / "u.areal", dir / "r.png", size(4, 9));
@@ -148,7 +152,8 @@ TEST(Render, DeterministicAtAnyThreadCount) {
     render_file(dir / "s.areal", dir / "a.png", one);
     render_file(dir / "s.areal", dir / "b.png", two);
     EXPECT_EQ(slurp(dir / "a.png"), slurp(dir / "b.png"));
-    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.exr", "a.png", "b.exr", "b.png", "s.areal", "s.png"}));
+    EXPECT_EQ(dir.entries(),
+              (std::vector<std::string>{"a.exr", "a.png", "b.exr", "b.png", "s.areal", "s.png"}));
 }
 
 TEST(Render, SizeParsing) {
@@ -158,8 +163,8 @@ TEST(Render, SizeParsing) {
     EXPECT_EQ(o.height, 256);
     parse_size("1X65536", &o);
     EXPECT_EQ(o.height, 65536);
-    for (const char* bad : {"", "0x5", "5x0", "abc", "5x", "x5", "-3x4", "65537x1", "3x4x5", "100000x100000",
-                            "16385x16385", " 5x5"}) {
+    for (const char* bad : {"", "0x5", "5x0", "abc", "5x", "x5", "-3x4", "65537x1", "3x4x5",
+                            "100000x100000", "16385x16385", " 5x5"}) {
         try {
             parse_size(bad, &o);
             ADD_FAILURE() << "accepted '" << bad << "'";

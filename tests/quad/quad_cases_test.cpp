@@ -198,6 +198,22 @@ TEST(Shapes, BothOrientationsAndAnyStartGiveTheSameResult) {
     }
 }
 
+TEST(Shapes, SpikeFoldedAlongATileBorder) {
+    // (3,2) (3,5.5) (1.5,2) (4,2): the triangle (3,2), (3,5.5), (1.5,2) and a zero-width
+    // spike folded back along the tile border y = 2 out to (4,2). Expected: area 2.625 (the
+    // spike has none) and the triangle's integral to 1e-12: in tile row 2 the spike makes the
+    // row reach tile column 3, which lies outside; the vertical side on the tile border x = 3
+    // separates it from the whole tile to its left, which lies inside.
+    const Quad spike{{{3, 2}, {3, 5.5}, {1.5, 2}, {4, 2}}};
+    const Quad triangle{{{3, 2}, {3, 5.5}, {1.5, 2}, {1.5, 2}}};
+    QuadResult a, b;
+    exact(tex16(), spike, {}, &a);
+    exact(tex16(), triangle, {}, &b);
+    EXPECT_EQ(a.area, 2.625);
+    expect_near(a.integral, b.integral, 1e-12, "spike");
+    expect_matches_supersampling(image16(), tex16(), spike, {}, "spike");
+}
+
 // ---- Quads over 10^6 tiles -----------------------------------------------------------------
 
 TEST(Large, AxisAlignedMillionTiles) {

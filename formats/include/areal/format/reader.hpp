@@ -37,8 +37,8 @@ struct ReadOptions {
 /// On success fills *out and returns true. On failure returns false and sets *error to one
 /// line naming what was wrong and where, e.g. "TREE section (offset 192): node 5:
 /// first_child 3 is not after the node". Never reads outside [data, data + size).
-bool read_texture(const void* data, std::size_t size, const ReadOptions& options,
-                  TextureView* out, std::string* error);
+bool read_texture(const void* data, std::size_t size, const ReadOptions& options, TextureView* out,
+                  std::string* error);
 
 /// True when `data` starts with the format's magic but carries a major version this reader
 /// does not understand, so callers can tell "unsupported" (Status::unsupported) from

@@ -45,7 +45,7 @@ struct PackOptions {
 
 /// What pack_file did.
 struct PackSummary {
-    std::string source_name;      ///< the input's base name, as stored in INFO
+    std::string source_name;  ///< the input's base name, as stored in INFO
     std::uint32_t width = 0, height = 0;
     std::uint32_t source_channels = 0;  ///< channels in the source file (as INFO records)
     std::uint32_t stored_channels = 0;  ///< channels of the table (1 Y, 2 YA, 3 RGB, 4 RGBA)
@@ -55,11 +55,11 @@ struct PackSummary {
     std::uint32_t tree_depth = 0;
     std::uint32_t node_count = 0;
     std::uint32_t leaf_count = 0;
-    bool uniform = false;               ///< all texels equal: a single uniform leaf, no RSAT
-    std::int32_t fraction_bits = -1;    ///< -1 when uniform
-    double mean[4] = {0, 0, 0, 0};      ///< root mean, linear premultiplied RGBA
-    std::uint64_t source_bytes = 0;     ///< W*H*channels*bytes per channel
-    std::uint64_t packed_bytes = 0;     ///< size of the written file
+    bool uniform = false;             ///< all texels equal: a single uniform leaf, no RSAT
+    std::int32_t fraction_bits = -1;  ///< -1 when uniform
+    double mean[4] = {0, 0, 0, 0};    ///< root mean, linear premultiplied RGBA
+    std::uint64_t source_bytes = 0;   ///< W*H*channels*bytes per channel
+    std::uint64_t packed_bytes = 0;   ///< size of the written file
 };
 
 /// Reads `input` through OpenImageIO (PNG, JPEG, TIFF, OpenEXR, ...), converts it to linear

@@ -7,10 +7,10 @@
 namespace areal::packer {
 
 struct RenderOptions {
-    int width = 0;        ///< output pixels, 1..65536
+    int width = 0;  ///< output pixels, 1..65536
     int height = 0;
     bool exr_float = false;  ///< EXR: 32-bit float channels instead of half
-    int threads = 0;      ///< 0: all cores; the image does not depend on it
+    int threads = 0;         ///< 0: all cores; the image does not depend on it
 };
 
 /// Parses "WxH" (1 <= W, H <= 65536, W*H <= 2^28) into options; throws PackError naming
@@ -22,7 +22,6 @@ void parse_size(const std::string& text, RenderOptions* options);
 /// over [x/W, (x+1)/W) x [y/H, (y+1)/H) of the unit texture, row 0 at the top (v = 0).
 /// Channels follow the source: Y, YA, RGB or RGBA. Written to a temporary file beside the
 /// output and renamed into place. Throws PackError on any failure.
-void render_file(const std::string& input, const std::string& output,
-                 const RenderOptions& options);
+void render_file(const std::string& input, const std::string& output, const RenderOptions& options);
 
 }  // namespace areal::packer
