@@ -500,6 +500,54 @@ TEST(Levels, MagnifiedQuadRefinesPastTheTreeDepth) {
     }
 }
 
+TEST(Levels, UserCapBinds) {
+    // max_level = 3 on a quad whose cover needs level ~8 at delta 0.01. Expected: level 3,
+    // QUAD_LEVEL_CAPPED, the achieved error reported (> delta), and the colour still within
+    // that achieved error times the range of the exact mode (the bound of expect_within_delta
+    // holds for any achieved error).
+    const Quad q{{{0.1, 0.2}, {0.8, 0.3}, {0.7, 0.9}, {0.2, 0.7}}};
+    QuadOptions o = with_delta(0.01);
+    o.max_level = 3;
+    QuadResult c, x;
+    cover(tex16(), q, o, &c);
+    exact(tex16(), q, {}, &x);
+    EXPECT_EQ(c.stats.level, 3);
+    EXPECT_TRUE(c.stats.flags & QUAD_LEVEL_CAPPED);
+    EXPECT_GT(c.stats.area_error, 0.01);
+    EXPECT_GT(c.stats.level_eq9, 3);
+    expect_within_delta(c, x, c.stats.area_error, value_range(image16()), "capped");
+}
+
+TEST(Levels, ChildFragmentsAtTileBorders) {
+    // A quad across the tile corner (1, 1): fragments crossing the tile borders split into
+    // child fragments (Fig. 2d), so there are more child fragments than fragments, and the
+    // raster root is visited once per child fragment that is not a whole tile.
+    const Quad q{{{0.7, 0.8}, {1.4, 0.7}, {1.3, 1.3}, {0.8, 1.2}}};
+    QuadResult c;
+    cover(tex16(), q, with_delta(0.05), &c);
+    EXPECT_GT(c.stats.child_fragments, c.stats.fragments);
+    EXPECT_EQ(c.stats.nodes_visited, c.stats.child_fragments);
+    EXPECT_EQ(c.stats.set == FragmentSet::columns || c.stats.set == FragmentSet::rows, true);
+}
+
+TEST(Far, ClampFarOutside) {
+    // Clamp wrap, a quad 10^12 tiles to the right inside texel row 5 (v in [5/16, 6/16)):
+    // there the texture is the last column extended. Expected: exact colour = texel (15, 5)
+    // (1e-12; the band's profile is integrated from differences of the plane coordinates,
+    // which keep the quad's precision); the cover within its achieved error of it.
+    const double x0 = 1e12 + 0.25;
+    const Quad q{{{x0, 0.32}, {x0 + 1e-3, 0.321}, {x0 + 0.5e-3, 0.33}, {x0 - 1e-4, 0.325}}};
+    SampleOptions so;
+    so.wrap_u = so.wrap_v = Wrap::clamp;
+    QuadResult x;
+    exact(tex16(), q, so, &x);
+    expect_near(x.color, texel(image16(), 15, 5), 1e-12, "exact");
+    QuadOptions o = with_delta(0.05, Wrap::clamp);
+    QuadResult c;
+    cover(tex16(), q, o, &c);
+    expect_within_delta(c, x, std::max(0.05, c.stats.area_error), value_range(image16()), "cover");
+}
+
 // ---- Bad input -----------------------------------------------------------------------------
 
 TEST(BadInput, NonFiniteCorners) {

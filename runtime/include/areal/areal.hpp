@@ -112,12 +112,17 @@ enum QuadFlags : std::uint32_t {
     QUAD_DEGENERATE = 1u << 0,        ///< zero area: the colour is a point sample (see integrate_quad)
     QUAD_SELF_INTERSECTING = 1u << 1, ///< bow-tie: integrated over both lobes
     QUAD_LEVEL_CAPPED = 1u << 2,      ///< k hit max_level before the area error met delta
-    QUAD_FALLBACK_EXACT = 1u << 3,    ///< the cover would exceed max_fragments; the exact integral was used
+    /// The cover would exceed max_fragments, or would not converge to delta (a concave quad
+    /// whose strips cross it twice); the exact integral was used instead.
+    QUAD_FALLBACK_EXACT = 1u << 3,
 };
 
 /// What a quad query did.
 struct QuadStats {
-    int level = -1;                     ///< level k the cover was built at (-1: none)
+    /// Level k the cover was built at. May be negative: a level below 0 has squares of
+    /// 2^-k tiles, so a quad over thousands of tiles still gets a few dozen fragments.
+    /// Meaningless when set == FragmentSet::none (no cover was built).
+    int level = -1;
     int level_eq9 = -1;                 ///< k as eq. (9) gave it, before clamping and refinement
     FragmentSet set = FragmentSet::none;
     std::uint64_t fragments = 0;        ///< fragments in the chosen set
