@@ -181,7 +181,7 @@ void refresh_checksums(std::vector<std::uint8_t>& bytes) {
 }
 
 bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& sections,
-                       std::string* error) {
+                       std::string* error, bool sync) {
     Layout l;
     try {
         l = make_layout(sections, true);
@@ -223,7 +223,7 @@ bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& 
         if (!write_all(fd, sections[i].data, sections[i].size)) return fail("cannot write");
         at = l.table[i].offset + sections[i].size;
     }
-    if (::fsync(fd) != 0) return fail("cannot flush");
+    if (sync && ::fsync(fd) != 0) return fail("cannot flush");
     if (::close(fd) != 0) {
         const int err = errno;
         ::unlink(tmp.c_str());
@@ -241,7 +241,7 @@ bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& 
     const std::size_t slash = path.find_last_of('/');
     const std::string dir =
         slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-    const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    const int dfd = sync ? ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC) : -1;
     if (dfd >= 0) {
         ::fsync(dfd);
         ::close(dfd);

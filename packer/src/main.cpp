@@ -77,6 +77,11 @@ int main(int argc, char** argv) {
                      "refuse to write a packed file larger than this (GiB, default 4)")
         ->check(CLI::PositiveNumber);
 
+    bool no_sync = false;
+    pack->add_flag("--no-sync", no_sync,
+                   "do not fsync before renaming into place (faster; still atomic for a failed "
+                   "or killed run, but not durable across a power loss)");
+
     CLI::App* info = app.add_subcommand("info", "describe a packed texture");
     info->add_option("FILE", input, "packed texture")->required();
 
@@ -107,6 +112,7 @@ int main(int argc, char** argv) {
             PackOptions options;
             options.color_space = parse_color_space(colour);
             options.threads = threads;
+            options.sync = !no_sync;
             options.max_output_bytes =
                 std::uint64_t(max_output_gib * double(std::uint64_t(1) << 30));
             PackSummary summary;

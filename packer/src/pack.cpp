@@ -593,7 +593,7 @@ PackSummary pack_file(const std::string& input, const std::string& output,
                         std::to_string(b.summary.packed_bytes) + " bytes, more than the limit of " +
                         std::to_string(options.max_output_bytes));
     std::string error;
-    if (!fmt::write_file_atomic(output, sections, &error))
+    if (!fmt::write_file_atomic(output, sections, &error, options.sync))
         throw PackError("cannot write '" + output + "': " + error);
     return b.summary;
 }

@@ -117,6 +117,10 @@ TEST(Writer, AtomicWriteMatchesAssembleAndReplaces) {
     ASSERT_TRUE(write_file_atomic(out.string(), spans, &error)) << error;
     EXPECT_EQ(slurp(out), assemble_file(spans));
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"t.areal"});  // no temporary left
+    // Without the fsync: the same bytes, the same atomic replacement.
+    ASSERT_TRUE(write_file_atomic(out.string(), spans, &error, false)) << error;
+    EXPECT_EQ(slurp(out), assemble_file(spans));
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"t.areal"});
 }
 
 TEST(Writer, FailedRenameLeavesNothing) {

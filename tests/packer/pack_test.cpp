@@ -404,6 +404,7 @@ TEST(PackDeterminism, SameBytesTwiceAndAtAnyThreadCount) {
     pack_file(dir / "d.png", dir / "a.areal", one);
     pack_file(dir / "d.png", dir / "b.areal", two);
     pack_file(dir / "d.png", dir / "c.areal", all);
+    all.sync = false;  // skipping the fsync changes nothing in the bytes
     pack_file(dir / "d.png", dir / "d.areal", all);
     const auto a = slurp(dir / "a.areal");
     EXPECT_EQ(a, slurp(dir / "b.areal"));

@@ -40,9 +40,12 @@ std::uint64_t assembled_size(const std::vector<SectionSpan>& sections);
 void refresh_checksums(std::vector<std::uint8_t>& bytes);
 
 /// Writes the same bytes assemble_file would, streaming, to a temporary file beside `path`,
-/// flushes it and renames it over `path`. On any failure removes the temporary file, leaves
-/// `path` untouched, sets *error to one line and returns false.
+/// flushes it (fsync, unless `sync` is false) and renames it over `path`. On any failure
+/// removes the temporary file, leaves `path` untouched, sets *error to one line and returns
+/// false. The rename makes the replacement atomic either way (a killed run leaves the old
+/// file or none); `sync` additionally makes it durable across an OS crash or power loss, at
+/// the price of waiting for the disk.
 bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& sections,
-                       std::string* error);
+                       std::string* error, bool sync = true);
 
 }  // namespace areal::format

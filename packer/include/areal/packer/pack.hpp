@@ -41,6 +41,10 @@ struct PackOptions {
     std::uint64_t max_output_bytes = std::uint64_t(4) << 30;
     /// Worker threads (0: all cores). The output does not depend on it.
     int threads = 0;
+    /// fsync the file before renaming it into place, so the new output survives a power loss
+    /// or OS crash. Without it the replacement is still atomic for a killed or failed run;
+    /// a 400 MB table then costs no wait for the disk.
+    bool sync = true;
 };
 
 /// What pack_file did.

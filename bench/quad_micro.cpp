@@ -1,0 +1,293 @@
+// areal_quad_micro: a micro-benchmark of integrate_quad's cost per footprint class, for the
+// performance work of issue 3 (targets: median <= 1 us at delta = 0.05, exact mode <= 5 us).
+//
+// Unlike bench/quad_bench.cpp (realistic camera footprints, supersampling and OpenImageIO
+// side by side), this program times the quad integral alone on three synthetic, fixed-seed
+// footprint classes that stress its parts separately, on a 1024^2 RGB uniform-noise texture
+// (each texel's channels independent in [0,1]: the worst case for colour error):
+//   mag      magnified: convex quads of side 0.5..2 texels (anisotropy <= 1:2), the cover's
+//            fragments mostly inside one texel or one texel row;
+//   min      minified: convex quads of area 10..100 texels (anisotropy <= 1:4);
+//   horizon  long thin trapezoids, 0.05..50 tiles long, anisotropy 1:50..1:5000, any angle:
+//            many tiles, fragments crossing tile borders.
+// For each class and each delta (and exact mode): median and p99 ns per quad, mean
+// fragments, RMSE and maximum absolute error (over R, G, B) against the exact mode. Each
+// quad is timed on its own with steady_clock (timer overhead subtracted), REPS times in
+// rounds; the per-quad minimum over the rounds is kept (it discards preemptions on a shared
+// machine) and the median and p99 are over quads.
+//
+// Baselines: built with -DQUAD_MICRO_BASELINES="X(name) ...", the program also times the
+// engines micro_engine_<name>() (defined elsewhere, e.g. an older copy of the runtime compiled
+// in a renamed namespace) in the same rounds, interleaved quad by quad, on the same texture
+// bytes and quads, so that before/after numbers share the machine's state.
+//
+// Usage: areal_quad_micro [--quads N] [--reps R] [--class mag|min|horizon]
+#include <areal/areal.hpp>
+
+#include "packed_texture_fixture.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+/// One implementation of the quad integral, behind plain function pointers (the baselines
+/// live in other translation units, in other namespaces).
+struct MicroEngine {
+    const char* name;
+    /// Opens a packed texture held by the caller; null on failure.
+    void* (*open)(const void* data, std::size_t size);
+    /// delta > 0: integrate_quad; delta == 0: integrate_quad_exact. corners: 4 (x, y) pairs.
+    /// rgba: the colour; fragments: stats.fragments. Returns false on failure.
+    bool (*quad)(const void* texture, const double* corners, double delta, double* rgba,
+                 std::uint64_t* fragments);
+};
+
+#ifdef QUAD_MICRO_BASELINES
+#define X(name) extern "C" const MicroEngine* micro_engine_##name();
+QUAD_MICRO_BASELINES
+#undef X
+#endif
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct CurrentTexture {
+    std::shared_ptr<const areal::Texture> texture;
+};
+
+void* current_open(const void* data, std::size_t size) {
+    auto* t = new CurrentTexture;
+    t->texture = areal::Texture::open_memory(data, size);
+    if (!t->texture) {
+        delete t;
+        return nullptr;
+    }
+    return t;
+}
+
+bool current_quad(const void* texture, const double* corners, double delta, double* rgba,
+                  std::uint64_t* fragments) {
+    const auto* t = static_cast<const CurrentTexture*>(texture);
+    areal::Vec2 c[4];
+    for (int i = 0; i < 4; ++i) c[i] = {corners[2 * i], corners[2 * i + 1]};
+    areal::QuadResult r;
+    areal::Status s;
+    if (delta > 0) {
+        areal::QuadOptions o;
+        o.delta = delta;
+        s = t->texture->integrate_quad(c, o, &r);
+    } else {
+        s = t->texture->integrate_quad_exact(c, areal::SampleOptions{}, &r);
+    }
+    rgba[0] = r.color.r, rgba[1] = r.color.g, rgba[2] = r.color.b, rgba[3] = r.color.a;
+    *fragments = r.stats.fragments;
+    return s == areal::Status::ok;
+}
+
+const MicroEngine CURRENT{"current", current_open, current_quad};
+
+struct Quad {
+    double c[8];
+};
+
+constexpr int SIDE = 1024;
+constexpr double TEXEL = 1.0 / SIDE;
+
+/// A jittered rectangle (or trapezoid: taper scales the far end's width) of length `len`
+/// and width `wid`, rotated by `ang`, centred at (cx, cy).
+Quad make_quad(std::mt19937_64& rng, double cx, double cy, double len, double wid, double ang,
+               double taper, double jitter) {
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    const double hl = 0.5 * len, hw = 0.5 * wid;
+    const double base[4][2] = {{-hl, -hw}, {hl, -hw * taper}, {hl, hw * taper}, {-hl, hw}};
+    Quad q;
+    const double ca = std::cos(ang), sa = std::sin(ang);
+    for (int k = 0; k < 4; ++k) {
+        const double x = base[k][0] + u(rng) * jitter * len;
+        const double y = base[k][1] + u(rng) * jitter * wid;
+        q.c[2 * k] = cx + x * ca - y * sa;
+        q.c[2 * k + 1] = cy + x * sa + y * ca;
+    }
+    return q;
+}
+
+std::vector<Quad> make_class(const std::string& name, int n) {
+    std::mt19937_64 rng(name == "mag" ? 11 : name == "min" ? 12 : 13);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    auto log_uniform = [&](double lo, double hi) {
+        return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * u01(rng));
+    };
+    std::vector<Quad> out;
+    for (int i = 0; i < n; ++i) {
+        const double cx = u01(rng), cy = u01(rng), ang = 6.283185307179586 * u01(rng);
+        if (name == "mag") {
+            const double side = log_uniform(0.5, 2.0) * TEXEL, aniso = log_uniform(1.0, 2.0);
+            out.push_back(make_quad(rng, cx, cy, side * std::sqrt(aniso), side / std::sqrt(aniso),
+                                    ang, 1.0, 0.2));
+        } else if (name == "min") {
+            const double side = std::sqrt(log_uniform(10.0, 100.0)) * TEXEL;
+            const double aniso = log_uniform(1.0, 4.0);
+            out.push_back(make_quad(rng, cx, cy, side * std::sqrt(aniso), side / std::sqrt(aniso),
+                                    ang, 1.0, 0.2));
+        } else {
+            const double len = log_uniform(0.05, 50.0), aniso = log_uniform(50.0, 5000.0);
+            out.push_back(make_quad(rng, cx * 100, cy * 100, len, len / aniso, ang,
+                                    1.0 + u01(rng), 0.05));
+        }
+    }
+    return out;
+}
+
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5))];
+}
+
+double timer_overhead_ns() {
+    std::vector<double> d(100000);
+    for (double& x : d) {
+        const auto t0 = Clock::now();
+        std::atomic_signal_fence(std::memory_order_seq_cst);
+        const auto t1 = Clock::now();
+        x = double(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+    }
+    return quantile(d, 0.5);
+}
+
+struct Row {
+    double median = 0, p99 = 0, fragments = 0, rmse = 0, max_abs = 0;
+    std::size_t failures = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int n = 4000, reps = 3;
+    std::vector<std::string> classes = {"mag", "min", "horizon"};
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--quads" && i + 1 < argc) n = std::atoi(argv[++i]);
+        else if (a == "--reps" && i + 1 < argc) reps = std::atoi(argv[++i]);
+        else if (a == "--class" && i + 1 < argc) classes = {argv[++i]};
+        else {
+            std::fprintf(stderr, "usage: areal_quad_micro [--quads N] [--reps R] "
+                                 "[--class mag|min|horizon]\n");
+            return 2;
+        }
+    }
+    if (n < 1 || reps < 1) {
+        std::fprintf(stderr, "areal_quad_micro: --quads and --reps must be >= 1\n");
+        return 2;
+    }
+    std::vector<const MicroEngine*> engines;
+#ifdef QUAD_MICRO_BASELINES
+#define X(name) engines.push_back(micro_engine_##name());
+    QUAD_MICRO_BASELINES
+#undef X
+#endif
+    engines.push_back(&CURRENT);
+
+    areal::test::Image img(SIDE, SIDE);
+    {
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        for (int j = 0; j < SIDE; ++j)
+            for (int i = 0; i < SIDE; ++i) {
+                for (int c = 0; c < 3; ++c) img.at(i, j, c) = u(rng);
+                img.at(i, j, 3) = 1.0;
+            }
+    }
+    const std::vector<std::uint8_t> bytes = areal::test::pack_bytes(img, 3);
+    std::vector<std::uint64_t> storage((bytes.size() + 7) / 8);
+    std::memcpy(storage.data(), bytes.data(), bytes.size());
+    std::vector<void*> textures;
+    for (const MicroEngine* e : engines) {
+        textures.push_back(e->open(storage.data(), bytes.size()));
+        if (textures.back() == nullptr) {
+            std::fprintf(stderr, "areal_quad_micro: engine %s cannot open the texture\n", e->name);
+            return 1;
+        }
+    }
+    const double overhead = timer_overhead_ns();
+    std::printf("quads per class %d, rounds %d (per-quad minimum kept), timer overhead %.0f ns "
+                "subtracted\n", n, reps, overhead);
+    const double deltas[] = {0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.0};
+    const std::size_t ne = engines.size();
+    int status = 0;
+    for (const std::string& cls : classes) {
+        const std::vector<Quad> quads = make_class(cls, n);
+        const std::size_t nq = quads.size();
+        // The reference: the current engine's exact mode.
+        std::vector<double> ref(nq * 4);
+        for (std::size_t q = 0; q < nq; ++q) {
+            std::uint64_t f;
+            CURRENT.quad(textures.back(), quads[q].c, 0.0, &ref[4 * q], &f);
+        }
+        std::printf("\n%s\n%-6s", cls.c_str(), "delta");
+        for (const MicroEngine* e : engines)
+            std::printf(" | %-10s %7s %7s %6s %9s %9s", e->name, "med ns", "p99 ns", "frags",
+                        "rmse", "max err");
+        std::printf("\n");
+        for (double delta : deltas) {
+            std::vector<std::vector<double>> best(ne, std::vector<double>(nq, HUGE_VAL));
+            std::vector<Row> rows(ne);
+            std::vector<std::vector<double>> colour(ne, std::vector<double>(nq * 4));
+            std::vector<std::vector<std::uint64_t>> frags(ne, std::vector<std::uint64_t>(nq));
+            for (std::size_t e = 0; e < ne; ++e)  // warm-up
+                for (std::size_t q = 0; q < nq; ++q)
+                    engines[e]->quad(textures[e], quads[q].c, delta, &colour[e][4 * q],
+                                     &frags[e][q]);
+            for (int r = 0; r < reps; ++r)
+                for (std::size_t q = 0; q < nq; ++q)
+                    for (std::size_t e = 0; e < ne; ++e) {
+                        const auto t0 = Clock::now();
+                        std::atomic_signal_fence(std::memory_order_seq_cst);
+                        const bool ok = engines[e]->quad(textures[e], quads[q].c, delta,
+                                                         &colour[e][4 * q], &frags[e][q]);
+                        std::atomic_signal_fence(std::memory_order_seq_cst);
+                        const auto t1 = Clock::now();
+                        if (!ok && r == 0) ++rows[e].failures;
+                        const double t = double(
+                            std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+                        best[e][q] = std::min(best[e][q], std::max(0.0, t - overhead));
+                    }
+            std::printf("%-6s", delta > 0 ? std::to_string(delta).substr(0, 4).c_str() : "exact");
+            for (std::size_t e = 0; e < ne; ++e) {
+                Row& row = rows[e];
+                row.median = quantile(best[e], 0.5);
+                row.p99 = quantile(best[e], 0.99);
+                double sq = 0, mx = 0, fs = 0;
+                for (std::size_t q = 0; q < nq; ++q) {
+                    for (int c = 0; c < 3; ++c) {
+                        const double d = colour[e][4 * q + c] - ref[4 * q + c];
+                        sq += d * d;
+                        mx = std::max(mx, std::fabs(d));
+                    }
+                    fs += double(frags[e][q]);
+                }
+                row.rmse = std::sqrt(sq / (3.0 * double(nq)));
+                row.max_abs = mx;
+                row.fragments = fs / double(nq);
+                std::printf(" | %-10s %7.0f %7.0f %6.1f %9.2e %9.2e", "", row.median, row.p99,
+                            row.fragments, row.rmse, row.max_abs);
+                if (row.failures > 0) {
+                    std::printf(" (%zu failed)", row.failures);
+                    status = 1;
+                }
+            }
+            std::printf("\n");
+            std::fflush(stdout);
+        }
+    }
+    return status;
+}
