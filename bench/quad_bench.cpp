@@ -130,6 +130,8 @@ struct Scene {
     std::size_t skipped_miss = 0;  ///< some corner ray missed the surface
     std::size_t skipped_pole = 0;  ///< the pixel's corners wind around a pole (sphere)
     FootprintSummary summary;
+    std::vector<double> width;       ///< per quad: sqrt(area), texels
+    std::vector<double> anisotropy;  ///< per quad: singular-value ratio of the Jacobian
 };
 
 /// Corner hits of one camera over one surface, then the quads of the pixels whose four
@@ -271,8 +273,11 @@ double quantile(std::vector<double> v, double q) {
     return v[at];
 }
 
-FootprintSummary summarise_footprints(const std::vector<Quad>& quads) {
-    std::vector<double> widths, anisos;
+/// Measures every quad of the scene (size and anisotropy) and summarises them.
+void measure_footprints(Scene& scene) {
+    const std::vector<Quad>& quads = scene.quads;
+    std::vector<double>& widths = scene.width;
+    std::vector<double>& anisos = scene.anisotropy;
     widths.reserve(quads.size());
     anisos.reserve(quads.size());
     FootprintSummary s;
@@ -312,7 +317,7 @@ FootprintSummary summarise_footprints(const std::vector<Quad>& quads) {
     s.aniso_p99 = quantile(anisos, 0.99);
     s.aniso_max = quantile(anisos, 1);
     s.magnified_fraction = quads.empty() ? 0 : double(magnified) / double(quads.size());
-    return s;
+    scene.summary = s;
 }
 
 // ------------------------------------------------------------------------------------------
@@ -457,6 +462,8 @@ struct MethodResult {
     double mean_area_error = 0, max_area_error = 0;
     std::uint64_t refinements = 0, refined_quads = 0, fallbacks = 0, capped = 0;
     std::uint64_t degenerate = 0, self_intersecting = 0;
+    std::vector<float> quad_ns;         ///< per quad, the timed call
+    std::vector<float> quad_fragments;  ///< per quad, QuadStats::fragments (areal rows)
 };
 
 /// steady_clock's own cost: the median of back-to-back readings.
@@ -479,6 +486,7 @@ void time_method(std::size_t n, double overhead_ns, Eval&& eval, std::vector<Rgb
     out.assign(n, Rgb{});
     for (std::size_t i = 0; i < n; ++i) eval(i, out[i]);
     std::vector<double> ns(n);
+    r.quad_ns.resize(n);
     double total = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const auto t0 = Clock::now();
@@ -489,6 +497,7 @@ void time_method(std::size_t n, double overhead_ns, Eval&& eval, std::vector<Rgb
         const double t =
             double(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
         ns[i] = std::max(0.0, t - overhead_ns);
+        r.quad_ns[i] = float(ns[i]);
         total += ns[i];
     }
     r.count = n;
@@ -670,6 +679,67 @@ const MethodResult* find(const Combo& c, const std::string& family, double param
     return nullptr;
 }
 
+/// Median of the per-quad times of `r` over the quads `idx`.
+double median_over(const MethodResult& r, const std::vector<std::size_t>& idx) {
+    std::vector<double> v;
+    v.reserve(idx.size());
+    for (std::size_t i : idx) v.push_back(r.quad_ns[i]);
+    return quantile(v, 0.5);
+}
+
+/// Where the time goes: per-quad cost binned by footprint anisotropy and by footprint size,
+/// for one texture per scene (the walk's cost does not depend on the texels' values).
+std::string shape_section(const std::vector<Scene>& scenes, const std::vector<Combo>& combos,
+                          const std::string& texture) {
+    std::ostringstream o;
+    o << "## Cost against footprint shape (" << texture << " texture)\n\n"
+      << "Median ns per quad within each bin; \"frags\" is the mean `QuadStats::fragments` "
+         "at delta = 0.05.\n";
+    struct Axis {
+        const char* name;
+        std::vector<double> edges;
+        bool anisotropy;
+    };
+    const Axis axes[] = {{"anisotropy", {1, 2, 4, 8, 16, 64, INFINITY}, true},
+                         {"footprint width, texels", {0, 1, 4, 16, 64, 256, INFINITY}, false}};
+    for (const Scene& scene : scenes) {
+        const Combo* c = nullptr;
+        for (const Combo& x : combos)
+            if (x.scene == scene.name && x.texture == texture) c = &x;
+        if (!c) continue;
+        const MethodResult* a05 = find(*c, "areal", 0.05);
+        const MethodResult* a5 = find(*c, "areal", 0.5);
+        const MethodResult* ex = find(*c, "exact", 0);
+        const MethodResult* ss16 = find(*c, "supersample", 16);
+        const MethodResult* oi16 = find(*c, "oiio", 16);
+        if (!a05 || !a5 || !ex || !ss16 || !oi16) continue;
+        for (const Axis& axis : axes) {
+            o << "\n**" << scene.name << ", by " << axis.name << "**\n\n| " << axis.name
+              << " | quads | areal 0.5 | areal 0.05 | frags at 0.05 | areal exact | SS 16x16 "
+                 "| OIIO aniso 16 |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+            for (std::size_t b = 0; b + 1 < axis.edges.size(); ++b) {
+                const double lo = axis.edges[b], hi = axis.edges[b + 1];
+                std::vector<std::size_t> idx;
+                for (std::size_t i = 0; i < scene.quads.size(); ++i) {
+                    const double v = axis.anisotropy ? scene.anisotropy[i] : scene.width[i];
+                    if (v >= lo && v < hi) idx.push_back(i);
+                }
+                if (idx.empty()) continue;
+                double frags = 0;
+                for (std::size_t i : idx) frags += a05->quad_fragments[i];
+                o << "| " << strf("%g", lo) << " - " << (std::isinf(hi) ? "inf" : strf("%g", hi))
+                  << " | " << idx.size() << " | " << strf("%.0f", median_over(*a5, idx)) << " | "
+                  << strf("%.0f", median_over(*a05, idx)) << " | "
+                  << strf("%.1f", frags / double(idx.size())) << " | "
+                  << strf("%.0f", median_over(*ex, idx)) << " | "
+                  << strf("%.0f", median_over(*ss16, idx)) << " | "
+                  << strf("%.0f", median_over(*oi16, idx)) << " |\n";
+            }
+        }
+    }
+    return o.str();
+}
+
 /// The targets of issue 3, checked per scene x texture. Returns the Markdown section.
 std::string targets_section(const std::vector<Combo>& combos, bool* all_met) {
     std::ostringstream o;
@@ -816,6 +886,7 @@ bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vect
     }
     bool all_met = false;
     md << targets_section(combos, &all_met);
+    md << "\n" << shape_section(scenes, combos, "noise");
     md << "\nThe max-abs target is delta x range; the cover's mean can differ from the quad's by "
           "at most delta / (1 + delta) x range, since the fragments' extra area is at most "
           "delta x the quad's area (eq. 5).\n";
@@ -927,7 +998,7 @@ int main(int argc, char** argv) {
     scenes.push_back(make_plane_scene(opt.width, opt.height));
     scenes.push_back(make_sphere_scene(opt.width, opt.height));
     for (Scene& s : scenes) {
-        s.summary = summarise_footprints(s.quads);
+        measure_footprints(s);
         std::cout << s.name << ": " << s.quads.size() << " quads of " << s.pixels << " pixels ("
                   << s.skipped_miss << " skipped: corner missed, " << s.skipped_pole
                   << " skipped: pole); footprint width " << strf("%.3g", s.summary.width_min)
@@ -1003,6 +1074,9 @@ int main(int argc, char** argv) {
                         r.degenerate += (s.flags & areal::QUAD_DEGENERATE) != 0;
                         r.self_intersecting += (s.flags & areal::QUAD_SELF_INTERSECTING) != 0;
                     }
+                    r.quad_fragments.resize(n);
+                    for (std::size_t i = 0; i < n; ++i)
+                        r.quad_fragments[i] = float(stats[i].fragments);
                     r.mean_fragments = frags / double(n);
                     r.mean_child_fragments = child / double(n);
                     r.mean_nodes = nodes / double(n);

@@ -77,10 +77,11 @@ int main(int argc, char** argv) {
                      "refuse to write a packed file larger than this (GiB, default 4)")
         ->check(CLI::PositiveNumber);
 
-    bool no_sync = false;
-    pack->add_flag("--no-sync", no_sync,
-                   "do not fsync before renaming into place (faster; still atomic for a failed "
-                   "or killed run, but not durable across a power loss)");
+    bool sync = false;
+    pack->add_flag("--sync", sync,
+                   "fsync the output before renaming it into place, so it survives a power "
+                   "loss (slower; without it the write is still atomic for a failed or killed "
+                   "run, as with make-style tools)");
 
     CLI::App* info = app.add_subcommand("info", "describe a packed texture");
     info->add_option("FILE", input, "packed texture")->required();
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
             PackOptions options;
             options.color_space = parse_color_space(colour);
             options.threads = threads;
-            options.sync = !no_sync;
+            options.sync = sync;
             options.max_output_bytes =
                 std::uint64_t(max_output_gib * double(std::uint64_t(1) << 30));
             PackSummary summary;

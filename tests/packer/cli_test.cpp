@@ -60,7 +60,7 @@ TEST(Cli, PackInfoRenderSucceed) {
                      " --colorspace linear --threads 1");
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "linear")) << r.out;
-    r = run(dir, "pack " + q(dir / "in.png") + " -o " + q(dir / "n.areal") + " --no-sync");
+    r = run(dir, "pack " + q(dir / "in.png") + " -o " + q(dir / "n.areal") + " --sync");
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(slurp(dir / "n.areal"), slurp(dir / "t.areal"));
 }

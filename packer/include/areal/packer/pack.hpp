@@ -43,8 +43,9 @@ struct PackOptions {
     int threads = 0;
     /// fsync the file before renaming it into place, so the new output survives a power loss
     /// or OS crash. Without it the replacement is still atomic for a killed or failed run;
-    /// a 400 MB table then costs no wait for the disk.
-    bool sync = true;
+    /// a 400 MB table then costs no wait for the disk. Off by default, as for maketx and
+    /// compilers: a pipeline's outputs are rebuilt, not recovered.
+    bool sync = false;
 };
 
 /// What pack_file did.
