@@ -147,15 +147,15 @@ struct CornerGrid {
 };
 
 /// Plane y = 0 under a camera 1 unit above it, pitched 20 degrees down and turned 30 degrees
-/// so texture axes and screen axes differ; the texture repeats every 32 world units, which
-/// makes the nearest footprints about 0.3 texel wide (magnification) while those in the rows
+/// so texture axes and screen axes differ; the texture repeats every 16 world units, which
+/// makes the nearest footprints about half a texel wide (magnification) while those in the rows
 /// just below the horizon span many tiles.
 Scene make_plane_scene(int width, int height) {
     const double yaw = 30.0 * PI / 180.0, pitch = -20.0 * PI / 180.0;
     const Vec3 forward{std::cos(pitch) * std::sin(yaw), std::sin(pitch),
                        std::cos(pitch) * std::cos(yaw)};
     const Camera cam = look_along({0.3, 1.0, 0.7}, forward, 60.0, width, height);
-    const double tiles_per_unit = 1.0 / 32.0;
+    const double tiles_per_unit = 1.0 / 16.0;
 
     CornerGrid g;
     g.width = width;
@@ -177,7 +177,7 @@ Scene make_plane_scene(int width, int height) {
     s.name = "plane";
     s.description = "pinhole camera " + std::to_string(width) + "x" + std::to_string(height) +
                     ", vertical fov 60 deg, 1 unit above an infinite plane, pitch -20 deg, yaw "
-                    "30 deg; texture repeats every 32 units";
+                    "30 deg; texture repeats every 16 units";
     for (int j = 0; j < height; ++j)
         for (int i = 0; i < width; ++i) {
             ++s.pixels;
@@ -886,10 +886,10 @@ bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vect
     }
     bool all_met = false;
     md << targets_section(combos, &all_met);
-    md << "\n" << shape_section(scenes, combos, "noise");
     md << "\nThe max-abs target is delta x range; the cover's mean can differ from the quad's by "
           "at most delta / (1 + delta) x range, since the fragments' extra area is at most "
           "delta x the quad's area (eq. 5).\n";
+    md << "\n" << shape_section(scenes, combos, "noise");
     return true;
 }
 

@@ -8,8 +8,10 @@
 //   mag      magnified: convex quads of side 0.5..2 texels (anisotropy <= 1:2), the cover's
 //            fragments mostly inside one texel or one texel row;
 //   min      minified: convex quads of area 10..100 texels (anisotropy <= 1:4);
-//   horizon  long thin trapezoids, 0.05..50 tiles long, anisotropy 1:50..1:5000, any angle:
+//   horizon  long thin trapezoids, 0.01..20 tiles long, anisotropy 1:10..1:300, any angle:
 //            many tiles, fragments crossing tile borders.
+// Quads come in scanline order over a 64-quad-wide grid of footprint-sized steps (a rendered
+// tile), so the table entries consecutive quads read are near each other, as in a frame.
 // For each class and each delta (and exact mode): median and p99 ns per quad, mean
 // fragments, RMSE and maximum absolute error (over R, G, B) against the exact mode. Each
 // quad is timed on its own with steady_clock (timer overhead subtracted), REPS times in
@@ -126,22 +128,32 @@ std::vector<Quad> make_class(const std::string& name, int n) {
     auto log_uniform = [&](double lo, double hi) {
         return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * u01(rng));
     };
+    // Quads are laid out like the pixels of a rendered 64-pixel-wide tile, in scanline order
+    // (as a renderer asks for them): neighbours are a footprint apart, so consecutive quads
+    // touch nearby table entries, as in a real frame.
+    const int row = 64;
     std::vector<Quad> out;
+    const double ox = u01(rng), oy = u01(rng);
     for (int i = 0; i < n; ++i) {
-        const double cx = u01(rng), cy = u01(rng), ang = 6.283185307179586 * u01(rng);
+        const double ang = 6.283185307179586 * u01(rng);
+        const double gx = double(i % row), gy = double(i / row);
         if (name == "mag") {
             const double side = log_uniform(0.5, 2.0) * TEXEL, aniso = log_uniform(1.0, 2.0);
-            out.push_back(make_quad(rng, cx, cy, side * std::sqrt(aniso), side / std::sqrt(aniso),
-                                    ang, 1.0, 0.2));
+            out.push_back(make_quad(rng, ox + gx * TEXEL, oy + gy * TEXEL, side * std::sqrt(aniso),
+                                    side / std::sqrt(aniso), ang, 1.0, 0.2));
         } else if (name == "min") {
             const double side = std::sqrt(log_uniform(10.0, 100.0)) * TEXEL;
             const double aniso = log_uniform(1.0, 4.0);
-            out.push_back(make_quad(rng, cx, cy, side * std::sqrt(aniso), side / std::sqrt(aniso),
-                                    ang, 1.0, 0.2));
+            out.push_back(make_quad(rng, ox + gx * 5 * TEXEL, oy + gy * 5 * TEXEL,
+                                    side * std::sqrt(aniso), side / std::sqrt(aniso), ang, 1.0,
+                                    0.2));
         } else {
-            const double len = log_uniform(0.05, 50.0), aniso = log_uniform(50.0, 5000.0);
-            out.push_back(make_quad(rng, cx * 100, cy * 100, len, len / aniso, ang,
-                                    1.0 + u01(rng), 0.05));
+            // Near the horizon of a textured plane: long along the view direction, thin
+            // across, tapering, over many tiles.
+            const double len = log_uniform(0.01, 20.0), aniso = log_uniform(10.0, 300.0);
+            const double wid = len / aniso;
+            out.push_back(make_quad(rng, 100 * ox + gx * wid, 100 * oy + gy * wid, len, wid,
+                                    ang, 1.0 + u01(rng), 0.05));
         }
     }
     return out;
@@ -210,11 +222,15 @@ int main(int argc, char** argv) {
     const std::vector<std::uint8_t> bytes = areal::test::pack_bytes(img, 3);
     std::vector<std::uint64_t> storage((bytes.size() + 7) / 8);
     std::memcpy(storage.data(), bytes.data(), bytes.size());
+    // Each engine reads its own copy of the bytes: an engine timed right after another on the
+    // same quad would otherwise find the table entries in cache.
+    std::vector<std::vector<std::uint64_t>> copies(engines.size(), storage);
     std::vector<void*> textures;
-    for (const MicroEngine* e : engines) {
-        textures.push_back(e->open(storage.data(), bytes.size()));
+    for (std::size_t e = 0; e < engines.size(); ++e) {
+        textures.push_back(engines[e]->open(copies[e].data(), bytes.size()));
         if (textures.back() == nullptr) {
-            std::fprintf(stderr, "areal_quad_micro: engine %s cannot open the texture\n", e->name);
+            std::fprintf(stderr, "areal_quad_micro: engine %s cannot open the texture\n",
+                         engines[e]->name);
             return 1;
         }
     }
@@ -249,7 +265,9 @@ int main(int argc, char** argv) {
                                      &frags[e][q]);
             for (int r = 0; r < reps; ++r)
                 for (std::size_t q = 0; q < nq; ++q)
-                    for (std::size_t e = 0; e < ne; ++e) {
+                    for (std::size_t k = 0; k < ne; ++k) {
+                        // The engines take turns going first (round by round).
+                        const std::size_t e = (k + std::size_t(r)) % ne;
                         const auto t0 = Clock::now();
                         std::atomic_signal_fence(std::memory_order_seq_cst);
                         const bool ok = engines[e]->quad(textures[e], quads[q].c, delta,

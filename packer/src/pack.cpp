@@ -257,13 +257,15 @@ double load_double(const std::int64_t* slot) {
 
 /// Pass 1 for one row: raw samples -> linear premultiplied doubles in table row j+1.
 template <class T>
-void convert_row(const SourceLayout& l, const Decoder<T>& dec, const T* raw, int j,
+void convert_row(const SourceLayout& l, int width, const Decoder<T>& dec, const T* raw, int j,
                  std::int64_t* table, const double* reference, RowStats* stats) {
+    // `width` is the row's texel count: l.width, or 1 for the reference texel (a copy of the
+    // layout with width 1 trips GCC 12's -Wmaybe-uninitialized at -O3).
     const int C = l.stored;
-    const std::size_t row = std::size_t(l.width + 1) * std::size_t(C);
+    const std::size_t row = std::size_t(width + 1) * std::size_t(C);
     std::int64_t* out = table + std::size_t(j + 1) * row + std::size_t(C);
     const bool has_alpha = l.alpha_index >= 0;
-    for (int i = 0; i < l.width; ++i) {
+    for (int i = 0; i < width; ++i) {
         const T* px = raw + std::size_t(i) * std::size_t(l.file_channels);
         double v[4];
         const double a = has_alpha ? dec.normalised(px[l.alpha_index]) : 1.0;
@@ -359,15 +361,13 @@ void read_and_convert(OIIO::ImageInput& in, const SourceLayout& l, const std::st
             // A 1x1 table: row 1 starts at slot 2C, texel (0, 0) at slot 3C.
             const std::size_t C = std::size_t(l.stored);
             std::vector<std::int64_t> tmp(4 * C, 0);
-            SourceLayout one = l;
-            one.width = 1;
-            convert_row<T>(one, dec, raw.data(), 0, tmp.data(), nullptr, &s0);
+            convert_row<T>(l, 1, dec, raw.data(), 0, tmp.data(), nullptr, &s0);
             for (std::size_t c = 0; c < C; ++c) reference[c] = load_double(tmp.data() + 3 * C + c);
             have_reference = true;
         }
         tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& r) {
             for (int k = r.begin(); k < r.end(); ++k)
-                convert_row<T>(l, dec, raw.data() + std::size_t(k) * row_samples, y + k, table,
+                convert_row<T>(l, l.width, dec, raw.data() + std::size_t(k) * row_samples, y + k, table,
                                reference, &stats[std::size_t(y + k)]);
         });
     }
