@@ -83,6 +83,11 @@ struct FormatCase {
     bool lossy;
 };
 
+/// Keeps GoogleTest from printing each case as "40-byte object <...>".
+void PrintTo(const FormatCase& c, std::ostream* os) {
+    *os << c.ext << "/" << c.channels << "ch/" << (c.straight ? "straight" : "premultiplied");
+}
+
 std::string case_name(const testing::TestParamInfo<FormatCase>& info) {
     const FormatCase& c = info.param;
     return std::string(c.ext) + "_" + OIIO::TypeDesc(c.type).c_str() + "_" +
