@@ -466,44 +466,71 @@ struct MethodResult {
     std::vector<float> quad_fragments;  ///< per quad, QuadStats::fragments (areal rows)
 };
 
-/// steady_clock's own cost: the median of back-to-back readings.
+/// One way of computing a quad's colour: writes it to `out`, returns false on failure.
+using Eval = std::function<bool(std::size_t, Rgb&)>;
+
+/// Times eval(i) on its own: steady_clock readings around one call through Eval (the
+/// std::function call is part of every method's timing and of the calibration below).
+inline double time_one(const Eval& eval, std::size_t i, Rgb& out) {
+    const auto t0 = Clock::now();
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    eval(i, out);
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    const auto t1 = Clock::now();
+    return double(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+}
+
+/// The measuring harness's own cost: the median time of an empty Eval.
 double timer_overhead_ns() {
+    const Eval empty = [](std::size_t, Rgb&) { return true; };
     std::vector<double> d(200000);
-    for (double& x : d) {
-        const auto t0 = Clock::now();
-        std::atomic_signal_fence(std::memory_order_seq_cst);
-        const auto t1 = Clock::now();
-        x = double(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
-    }
+    Rgb sink;
+    for (std::size_t i = 0; i < d.size(); ++i) d[i] = time_one(empty, i, sink);
     return quantile(d, 0.5);
 }
 
-/// Runs eval(i, out[i]) over all quads once untimed (warm-up: OIIO tile loads, caches), then
-/// once more timing each call on its own; fills the timing fields of r.
-template <class Eval>
-void time_method(std::size_t n, double overhead_ns, Eval&& eval, std::vector<Rgb>& out,
-                 MethodResult& r) {
-    out.assign(n, Rgb{});
-    for (std::size_t i = 0; i < n; ++i) eval(i, out[i]);
-    std::vector<double> ns(n);
-    r.quad_ns.resize(n);
-    double total = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto t0 = Clock::now();
-        std::atomic_signal_fence(std::memory_order_seq_cst);
-        eval(i, out[i]);
-        std::atomic_signal_fence(std::memory_order_seq_cst);
-        const auto t1 = Clock::now();
-        const double t =
-            double(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
-        ns[i] = std::max(0.0, t - overhead_ns);
-        r.quad_ns[i] = float(ns[i]);
-        total += ns[i];
+/// A method being measured: its row, how it computes a colour, and its per-quad state.
+struct Method {
+    MethodResult row;
+    Eval eval;
+    std::vector<Rgb> out;
+    std::vector<double> best_ns;          ///< per quad, the fastest round
+    std::vector<areal::QuadStats> stats;  ///< areal rows: per quad, from the last call
+};
+
+/// The timing protocol. A round runs every method in turn; for each method, one untimed pass
+/// over all quads (warm-up: its own data in the CPU caches, OIIO's tiles loaded) and then one
+/// pass timing each quad on its own. Each quad keeps its fastest of ROUNDS rounds, so a burst
+/// of other work on this shared machine during one method's pass does not stick to it.
+constexpr int ROUNDS = 3;
+
+void run_methods(std::vector<Method>& methods, std::size_t n, double overhead_ns) {
+    for (Method& m : methods) {
+        m.out.assign(n, Rgb{});
+        m.best_ns.assign(n, INFINITY);
     }
-    r.count = n;
-    r.median_ns = quantile(ns, 0.5);
-    r.p99_ns = quantile(ns, 0.99);
-    r.mean_ns = n ? total / double(n) : 0;
+    for (int round = 0; round < ROUNDS; ++round)
+        for (Method& m : methods) {
+            for (std::size_t i = 0; i < n; ++i)
+                if (!m.eval(i, m.out[i]) && round == 0) ++m.row.failures;
+            for (std::size_t i = 0; i < n; ++i)
+                m.best_ns[i] = std::min(m.best_ns[i], time_one(m.eval, i, m.out[i]));
+        }
+    for (Method& m : methods) {
+        MethodResult& r = m.row;
+        std::vector<double> ns(n);
+        r.quad_ns.resize(n);
+        double total = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            ns[i] = std::max(0.0, m.best_ns[i] - overhead_ns);
+            r.quad_ns[i] = float(ns[i]);
+            total += ns[i];
+        }
+        r.count = n;
+        r.median_ns = quantile(ns, 0.5);
+        r.p99_ns = quantile(ns, 0.99);
+        r.mean_ns = n ? total / double(n) : 0;
+    }
 }
 
 void fill_errors(const std::vector<Rgb>& out, const std::vector<Rgb>& ref, MethodResult& r) {
@@ -621,6 +648,7 @@ struct Combo {
 
 struct RunInfo {
     std::string date, cpu, load_start, load_end;
+    std::string hot_section;  ///< Markdown: the one-quad, hot-cache measurement
     double overhead_ns = 0;
     double total_seconds = 0;
     int width = 0, height = 0;
@@ -740,6 +768,46 @@ std::string shape_section(const std::vector<Scene>& scenes, const std::vector<Co
     return o.str();
 }
 
+/// The cost of one quad with everything hot in cache, separated into a fixed part and a part
+/// per fragment: a square 3 texels wide, turned 30 degrees, integrated 100 000 times in a row
+/// (the loop timed as a whole: mean ns per call).
+std::string hot_quad_section(const areal::Texture& texture) {
+    const double side = 3.0 / TEXTURE_SIDE, c = std::cos(PI / 6), s = std::sin(PI / 6);
+    const areal::Vec2 o{0.3, 0.3};
+    const areal::Vec2 q[4] = {o,
+                              {o.x + side * c, o.y + side * s},
+                              {o.x + side * (c - s), o.y + side * (s + c)},
+                              {o.x - side * s, o.y + side * c}};
+    std::ostringstream out;
+    out << "## One quad, hot cache\n\nA square 3 texels wide turned 30 degrees, integrated "
+           "100 000 times in a row on the noise texture (the loop timed as a whole), to "
+           "separate the fixed cost of a quad from the cost per fragment.\n\n"
+           "| mode | ns per call | fragments | level k (eq. 9) | refinements |\n"
+           "|---|---:|---:|---:|---:|\n";
+    std::vector<double> deltas = DELTAS;
+    deltas.push_back(0);
+    for (double delta : deltas) {
+        areal::QuadOptions qopt;
+        qopt.delta = delta;
+        areal::QuadResult res;
+        double sink = 0;
+        constexpr int REPEATS = 100000;
+        const auto t0 = Clock::now();
+        for (int i = 0; i < REPEATS; ++i) {
+            if (delta > 0) texture.integrate_quad(q, qopt, &res);
+            else texture.integrate_quad_exact(q, qopt, &res);
+            sink += res.color.r;
+        }
+        const double ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+        if (!(sink >= 0)) out << "(bad colour)";
+        out << "| " << (delta > 0 ? "delta " + strf("%g", delta) : std::string("exact")) << " | "
+            << strf("%.0f", ns / REPEATS) << " | " << res.stats.fragments << " | "
+            << res.stats.level << " (" << res.stats.level_eq9 << ") | " << res.stats.refinements
+            << " |\n";
+    }
+    return out.str();
+}
+
 /// The targets of issue 3, checked per scene x texture. Returns the Markdown section.
 std::string targets_section(const std::vector<Combo>& combos, bool* all_met) {
     std::ostringstream o;
@@ -793,12 +861,15 @@ std::string targets_section(const std::vector<Combo>& combos, bool* all_met) {
 
 std::string method_notes(const RunInfo& info) {
     std::ostringstream o;
-    o << "Method. One thread, quads in scanline order. Every method first runs once over all "
-         "quads untimed (warm-up: OpenImageIO's tile loads, CPU caches), then each quad is "
-         "timed on its own with `std::chrono::steady_clock`; the timer's own cost (median of "
-         "back-to-back readings, "
+    o << "Method. One thread, quads in scanline order, " << ROUNDS
+      << " rounds; a round runs every method in turn, each as one untimed pass over all quads "
+         "(warm-up: its own data in the CPU caches, OpenImageIO's tiles loaded) then one pass "
+         "timing each quad on its own with `std::chrono::steady_clock` around one call. A "
+         "quad's time is its fastest round (so a burst of other work on this shared machine "
+         "does not stick to one method), less the harness's own cost (an empty call timed "
+         "the same way, median "
       << strf("%.0f", info.overhead_ns)
-      << " ns) is subtracted from every reading. Medians and p99 are over quads. Errors are "
+      << " ns). Medians and p99 are over quads. Errors are "
          "over all quads and the R, G, B channels, against `Texture::integrate_quad_exact` "
          "(the reference). \"areal delta\" is `Texture::integrate_quad` with that delta (the "
          "stats columns are means over quads of its `QuadStats`; \"refined quads\" counts "
@@ -890,6 +961,7 @@ bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vect
           "at most delta / (1 + delta) x range, since the fragments' extra area is at most "
           "delta x the quad's area (eq. 5).\n";
     md << "\n" << shape_section(scenes, combos, "noise");
+    md << "\n" << info.hot_section;
     return true;
 }
 
@@ -1036,67 +1108,48 @@ int main(int argc, char** argv) {
                 ref[i] = {res.color.r, res.color.g, res.color.b};
             }
 
-            std::vector<Rgb> out;
-            std::vector<areal::QuadStats> stats(n);
-            auto run_areal = [&](double delta) {
-                MethodResult r;
-                r.family = delta > 0 ? "areal" : "exact";
-                r.param = delta;
-                r.label = delta > 0 ? "areal delta=" + strf("%g", delta) : "areal exact";
-                r.has_stats = delta > 0;
+            std::vector<Method> methods;
+            for (double delta : DELTAS) {
+                Method m;
+                m.row.family = "areal";
+                m.row.param = delta;
+                m.row.label = "areal delta=" + strf("%g", delta);
+                m.row.has_stats = true;
+                m.stats.resize(n);
+                methods.push_back(std::move(m));
+            }
+            {
+                Method m;
+                m.row.family = "exact";
+                m.row.label = "areal exact";
+                methods.push_back(std::move(m));
+            }
+            for (Method& m : methods) {
                 areal::QuadOptions qopt;
-                qopt.delta = delta;
-                std::size_t failures = 0;
-                auto eval = [&](std::size_t i, Rgb& o) {
+                qopt.delta = m.row.param;
+                areal::QuadStats* stats = m.row.has_stats ? m.stats.data() : nullptr;
+                m.eval = [&texture, &quads, qopt, stats](std::size_t i, Rgb& o) {
                     areal::QuadResult res;
-                    areal::Status st =
-                        delta > 0 ? texture.integrate_quad(quads[i].data(), qopt, &res)
-                                  : texture.integrate_quad_exact(quads[i].data(), qopt, &res);
-                    if (st != areal::Status::ok) ++failures;
+                    const areal::Status st =
+                        stats ? texture.integrate_quad(quads[i].data(), qopt, &res)
+                              : texture.integrate_quad_exact(quads[i].data(), qopt, &res);
                     o = {res.color.r, res.color.g, res.color.b};
-                    stats[i] = res.stats;
+                    if (stats) stats[i] = res.stats;
+                    return st == areal::Status::ok;
                 };
-                time_method(n, info.overhead_ns, eval, out, r);
-                r.failures = failures / 2;  // counted in both passes
-                fill_errors(out, ref, r);
-                if (r.has_stats && n) {
-                    double frags = 0, child = 0, nodes = 0, aerr = 0;
-                    for (const areal::QuadStats& s : stats) {
-                        frags += double(s.fragments);
-                        child += double(s.child_fragments);
-                        nodes += double(s.nodes_visited);
-                        aerr += s.area_error;
-                        r.max_area_error = std::max(r.max_area_error, s.area_error);
-                        r.refinements += s.refinements;
-                        r.refined_quads += s.refinements > 0;
-                        r.fallbacks += (s.flags & areal::QUAD_FALLBACK_EXACT) != 0;
-                        r.capped += (s.flags & areal::QUAD_LEVEL_CAPPED) != 0;
-                        r.degenerate += (s.flags & areal::QUAD_DEGENERATE) != 0;
-                        r.self_intersecting += (s.flags & areal::QUAD_SELF_INTERSECTING) != 0;
-                    }
-                    r.quad_fragments.resize(n);
-                    for (std::size_t i = 0; i < n; ++i)
-                        r.quad_fragments[i] = float(stats[i].fragments);
-                    r.mean_fragments = frags / double(n);
-                    r.mean_child_fragments = child / double(n);
-                    r.mean_nodes = nodes / double(n);
-                    r.mean_area_error = aerr / double(n);
-                }
-                combo.rows.push_back(r);
-            };
-            for (double d : DELTAS) run_areal(d);
-            run_areal(0);
+            }
 
             const PointImage points = make_point_image(tex.image);
             for (int N : SUPERSAMPLE_N) {
-                MethodResult r;
-                r.family = "supersample";
-                r.param = N;
-                r.label = "SS " + std::to_string(N) + "x" + std::to_string(N);
-                auto eval = [&](std::size_t i, Rgb& o) { supersample(points, quads[i], N, o); };
-                time_method(n, info.overhead_ns, eval, out, r);
-                fill_errors(out, ref, r);
-                combo.rows.push_back(r);
+                Method m;
+                m.row.family = "supersample";
+                m.row.param = N;
+                m.row.label = "SS " + std::to_string(N) + "x" + std::to_string(N);
+                m.eval = [&points, &quads, N](std::size_t i, Rgb& o) {
+                    supersample(points, quads[i], N, o);
+                    return true;
+                };
+                methods.push_back(std::move(m));
             }
 
             std::vector<OiioQuery> queries(n);
@@ -1108,30 +1161,58 @@ int main(int argc, char** argv) {
                 return 1;
             }
             for (int aniso : std::vector<int>{0, 4, 16, 32}) {
-                MethodResult r;
-                r.family = "oiio";
-                r.param = aniso;
-                r.label = aniso == 0 ? "OIIO trilinear" : "OIIO aniso " + std::to_string(aniso);
+                Method m;
+                m.row.family = "oiio";
+                m.row.param = aniso;
+                m.row.label = aniso == 0 ? "OIIO trilinear" : "OIIO aniso " + std::to_string(aniso);
                 OIIO::TextureOpt topt;
                 topt.swrap = topt.twrap = OIIO::TextureOpt::WrapPeriodic;
                 topt.interpmode = OIIO::TextureOpt::InterpBilinear;
                 topt.mipmode = aniso == 0 ? OIIO::TextureOpt::MipModeTrilinear
                                           : OIIO::TextureOpt::MipModeAniso;
                 topt.anisotropic = aniso == 0 ? 1 : aniso;
-                std::size_t failures = 0;
-                auto eval = [&](std::size_t i, Rgb& o) {
+                m.eval = [ts, handle, perthread, &queries, topt](std::size_t i, Rgb& o) mutable {
                     const OiioQuery& q = queries[i];
                     float rgb[3] = {0, 0, 0};
-                    if (!ts->texture(handle, perthread, topt, q.s, q.t, q.dsdx, q.dtdx, q.dsdy,
-                                     q.dtdy, 3, rgb))
-                        ++failures;
+                    const bool ok = ts->texture(handle, perthread, topt, q.s, q.t, q.dsdx, q.dtdx,
+                                                q.dsdy, q.dtdy, 3, rgb);
                     o = {rgb[0], rgb[1], rgb[2]};
+                    return ok;
                 };
-                time_method(n, info.overhead_ns, eval, out, r);
-                r.failures = failures / 2;
-                if (r.failures) std::cerr << "OIIO: " << ts->geterror() << "\n";
-                fill_errors(out, ref, r);
-                combo.rows.push_back(r);
+                methods.push_back(std::move(m));
+            }
+
+            run_methods(methods, n, info.overhead_ns);
+
+            for (Method& m : methods) {
+                MethodResult& r = m.row;
+                fill_errors(m.out, ref, r);
+                if (r.family == "oiio" && r.failures)
+                    std::cerr << "OIIO: " << ts->geterror() << "\n";
+                if (r.has_stats && n) {
+                    double frags = 0, child = 0, nodes = 0, aerr = 0;
+                    r.quad_fragments.resize(n);
+                    for (std::size_t i = 0; i < n; ++i) {
+                        const areal::QuadStats& st = m.stats[i];
+                        frags += double(st.fragments);
+                        child += double(st.child_fragments);
+                        nodes += double(st.nodes_visited);
+                        aerr += st.area_error;
+                        r.quad_fragments[i] = float(st.fragments);
+                        r.max_area_error = std::max(r.max_area_error, st.area_error);
+                        r.refinements += st.refinements;
+                        r.refined_quads += st.refinements > 0;
+                        r.fallbacks += (st.flags & areal::QUAD_FALLBACK_EXACT) != 0;
+                        r.capped += (st.flags & areal::QUAD_LEVEL_CAPPED) != 0;
+                        r.degenerate += (st.flags & areal::QUAD_DEGENERATE) != 0;
+                        r.self_intersecting += (st.flags & areal::QUAD_SELF_INTERSECTING) != 0;
+                    }
+                    r.mean_fragments = frags / double(n);
+                    r.mean_child_fragments = child / double(n);
+                    r.mean_nodes = nodes / double(n);
+                    r.mean_area_error = aerr / double(n);
+                }
+                combo.rows.push_back(std::move(r));
             }
 
             std::cout << "## " << combo.scene << " x " << combo.texture << " (" << n
@@ -1143,6 +1224,8 @@ int main(int argc, char** argv) {
             combos.push_back(std::move(combo));
         }
     OIIO::TextureSystem::destroy(ts);
+    info.hot_section = hot_quad_section(*textures[2].packed.texture);
+    std::cout << info.hot_section << "\n";
 
     info.load_end = read_first_line("/proc/loadavg");
     info.total_seconds = std::chrono::duration<double>(Clock::now() - run_start).count();

@@ -23,7 +23,11 @@
 // in a renamed namespace) in the same rounds, interleaved quad by quad, on the same texture
 // bytes and quads, so that before/after numbers share the machine's state.
 //
-// Usage: areal_quad_micro [--quads N] [--reps R] [--class mag|min|horizon]
+//   plane, sphere  the footprints of bench/quad_bench.cpp's two scenes (256 x 192 pixels),
+//            every k-th quad so that about --quads are timed.
+//
+// Usage: areal_quad_micro [--quads N] [--reps R] [--class mag|min|horizon|plane|sphere]
+//                         [--delta D]
 #include <areal/areal.hpp>
 
 #include "packed_texture_fixture.hpp"
@@ -159,6 +163,88 @@ std::vector<Quad> make_class(const std::string& name, int n) {
     return out;
 }
 
+// The footprints of bench/quad_bench.cpp's two scenes (the same cameras, 256 x 192 pixels,
+// restated here so this program stands alone): a plane running to the horizon, and a
+// sphere with the spherical mapping. Quads in scanline order.
+struct V3 {
+    double x, y, z;
+};
+V3 add(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+V3 mul(V3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+V3 unit(V3 a) { return mul(a, 1.0 / std::sqrt(dot(a, a))); }
+
+std::vector<Quad> make_scene(const std::string& name, int width, int height) {
+    const double pi = 3.14159265358979323846;
+    const bool plane = name == "plane";
+    V3 pos, forward;
+    double vfov;
+    if (plane) {
+        const double yaw = 30.0 * pi / 180.0, pitch = -20.0 * pi / 180.0;
+        pos = {0.3, 1.0, 0.7};
+        forward = {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
+        vfov = 60.0;
+    } else {
+        const double el = 35.0 * pi / 180.0, az = 20.0 * pi / 180.0;
+        pos = mul(V3{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)}, 3.0);
+        forward = mul(pos, -1.0);
+        vfov = 45.0;
+    }
+    forward = unit(forward);
+    const V3 right = unit(cross(V3{0, 1, 0}, forward)), up = cross(forward, right);
+    const double tan_half = std::tan(vfov * pi / 360.0), aspect = double(width) / height;
+    const std::size_t stride = std::size_t(width) + 1;
+    std::vector<char> hit(stride * std::size_t(height + 1), 0);
+    std::vector<double> u(hit.size()), v(hit.size()), phi(hit.size());
+    for (int j = 0; j <= height; ++j)
+        for (int i = 0; i <= width; ++i) {
+            const double x = (2.0 * i / width - 1.0) * tan_half * aspect;
+            const double y = (1.0 - 2.0 * j / height) * tan_half;
+            const V3 d = unit(add(forward, add(mul(right, x), mul(up, y))));
+            const std::size_t k = std::size_t(j) * stride + std::size_t(i);
+            if (plane) {
+                if (!(d.y < 0)) continue;
+                const V3 p = add(pos, mul(d, -pos.y / d.y));
+                hit[k] = 1;
+                u[k] = p.x / 16.0;
+                v[k] = p.z / 16.0;
+            } else {
+                const double b = dot(pos, d), disc = b * b - (dot(pos, pos) - 1.0);
+                if (!(disc > 0)) continue;
+                const double t = -b - std::sqrt(disc);
+                if (!(t > 0)) continue;
+                const V3 p = add(pos, mul(d, t));
+                hit[k] = 1;
+                phi[k] = std::atan2(p.z, p.x);
+                u[k] = phi[k] / (2 * pi) * 2.0;
+                v[k] = std::acos(std::max(-1.0, std::min(1.0, p.y))) / pi;
+            }
+        }
+    auto wrapped = [](double x, double period) { return x - period * std::round(x / period); };
+    std::vector<Quad> out;
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            const std::size_t c[4] = {std::size_t(j) * stride + std::size_t(i),
+                                      std::size_t(j) * stride + std::size_t(i + 1),
+                                      std::size_t(j + 1) * stride + std::size_t(i + 1),
+                                      std::size_t(j + 1) * stride + std::size_t(i)};
+            if (!(hit[c[0]] && hit[c[1]] && hit[c[2]] && hit[c[3]])) continue;
+            Quad q;
+            if (!plane) {
+                double winding = 0;
+                for (int k = 0; k < 4; ++k) winding += wrapped(phi[c[(k + 1) % 4]] - phi[c[k]], 2 * pi);
+                if (std::fabs(winding) > pi) continue;  // a pole inside: no quad
+            }
+            for (int k = 0; k < 4; ++k) {
+                q.c[2 * k] = plane ? u[c[k]] : u[c[0]] + wrapped(u[c[k]] - u[c[0]], 2.0);
+                q.c[2 * k + 1] = v[c[k]];
+            }
+            out.push_back(q);
+        }
+    return out;
+}
+
 double quantile(std::vector<double> v, double q) {
     if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
@@ -185,15 +271,17 @@ struct Row {
 
 int main(int argc, char** argv) {
     int n = 4000, reps = 3;
-    std::vector<std::string> classes = {"mag", "min", "horizon"};
+    double only_delta = -1;  // --delta: that delta alone (0: exact mode)
+    std::vector<std::string> classes = {"mag", "min", "horizon", "plane", "sphere"};
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--quads" && i + 1 < argc) n = std::atoi(argv[++i]);
         else if (a == "--reps" && i + 1 < argc) reps = std::atoi(argv[++i]);
         else if (a == "--class" && i + 1 < argc) classes = {argv[++i]};
+        else if (a == "--delta" && i + 1 < argc) only_delta = std::atof(argv[++i]);
         else {
             std::fprintf(stderr, "usage: areal_quad_micro [--quads N] [--reps R] "
-                                 "[--class mag|min|horizon]\n");
+                                 "[--class mag|min|horizon|plane|sphere] [--delta D]\n");
             return 2;
         }
     }
@@ -241,7 +329,15 @@ int main(int argc, char** argv) {
     const std::size_t ne = engines.size();
     int status = 0;
     for (const std::string& cls : classes) {
-        const std::vector<Quad> quads = make_class(cls, n);
+        std::vector<Quad> quads;
+        if (cls == "plane" || cls == "sphere") {
+            // Every k-th quad of the scene (scanline order kept), about n in all.
+            const std::vector<Quad> all = make_scene(cls, 256, 192);
+            const std::size_t step = std::max<std::size_t>(1, all.size() / std::size_t(n));
+            for (std::size_t i = 0; i < all.size(); i += step) quads.push_back(all[i]);
+        } else {
+            quads = make_class(cls, n);
+        }
         const std::size_t nq = quads.size();
         // The reference: the current engine's exact mode.
         std::vector<double> ref(nq * 4);
@@ -249,12 +345,13 @@ int main(int argc, char** argv) {
             std::uint64_t f;
             CURRENT.quad(textures.back(), quads[q].c, 0.0, &ref[4 * q], &f);
         }
-        std::printf("\n%s\n%-6s", cls.c_str(), "delta");
+        std::printf("\n%s (%zu quads)\n%-6s", cls.c_str(), quads.size(), "delta");
         for (const MicroEngine* e : engines)
             std::printf(" | %-10s %7s %7s %6s %9s %9s", e->name, "med ns", "p99 ns", "frags",
                         "rmse", "max err");
         std::printf("\n");
         for (double delta : deltas) {
+            if (only_delta >= 0 && delta != only_delta) continue;
             std::vector<std::vector<double>> best(ne, std::vector<double>(nq, HUGE_VAL));
             std::vector<Row> rows(ne);
             std::vector<std::vector<double>> colour(ne, std::vector<double>(nq * 4));

@@ -3,6 +3,7 @@
 #include "fragment_cover.hpp"
 
 #include <cfloat>
+#include <cstring>
 
 namespace areal::detail {
 
@@ -42,6 +43,24 @@ bool lex_less(const Vec2 a[4], const Vec2 b[4]) {
         if (a[m].y != b[m].y) return a[m].y < b[m].y;
     }
     return false;
+}
+
+/// floor(log2 |x|) for normal x without a library call (std::ilogb is one): the exponent
+/// bits. Zero, subnormals, inf and NaN go to std::ilogb.
+int exponent_of(double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const int e = int((bits >> 52) & 0x7ff);
+    if (e == 0 || e == 0x7ff) return std::ilogb(x);
+    return e - 1023;
+}
+
+/// sqrt(dx^2 + dy^2): within 1.5 ulp where nothing over- or underflows, std::hypot (a
+/// library call) otherwise. The perimeter only feeds eq. (9), an estimate.
+double length(double dx, double dy) {
+    const double s = dx * dx + dy * dy;
+    if (s < HUGE_VAL && s > 1e-290) return std::sqrt(s);
+    return std::hypot(dx, dy);
 }
 
 double axis_shift(double min_coordinate, Wrap wrap) {
@@ -95,7 +114,7 @@ QuadGeometry make_quad_geometry(const Vec2 corners[4], Wrap wrap_u, Wrap wrap_v)
         g.y_min = std::min(g.y_min, p[i].y);
         g.y_max = std::max(g.y_max, p[i].y);
         g.max_abs = std::max(g.max_abs, std::max(std::fabs(p[i].x), std::fabs(p[i].y)));
-        g.perimeter += std::hypot(p[(i + 1) % 4].x - p[i].x, p[(i + 1) % 4].y - p[i].y);
+        g.perimeter += length(p[(i + 1) % 4].x - p[i].x, p[(i + 1) % 4].y - p[i].y);
     }
 
     // S_PP. A bow-tie (opposite sides cross) is split at the crossing X into its two lobes,
@@ -143,10 +162,22 @@ int level_eq9(double perimeter, double area, double delta) {
     const double ratio = perimeter / (delta * area);
     if (std::isnan(ratio) || !(ratio < HUGE_VAL)) return LEVEL_LIMIT;
     if (!(ratio > 0)) return -LEVEL_LIMIT;
-    const double k = std::ceil(std::log2(ratio) - 1.0);
-    if (!(k < double(LEVEL_LIMIT))) return LEVEL_LIMIT;
-    if (!(k > double(-LEVEL_LIMIT))) return -LEVEL_LIMIT;
-    return int(k);
+    // ceil(log2(r) - 1) = ceil(log2 r) - 1, exactly and without log2 (a library call whose
+    // rounding could move the ceiling at a power of two): r = m 2^e with m in [1, 2) has
+    // ceil(log2 r) = e when m = 1 and e + 1 otherwise.
+    int k;
+    if (ratio >= DBL_MIN) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &ratio, sizeof bits);
+        const int e = int((bits >> 52) & 0x7ff) - 1023;
+        const bool power_of_two = (bits & ((std::uint64_t(1) << 52) - 1)) == 0;
+        k = (power_of_two ? e : e + 1) - 1;
+    } else {
+        int e;
+        const double m = std::frexp(ratio, &e);  // r = m 2^e, m in [1/2, 1)
+        k = (m == 0.5 ? e - 1 : e) - 1;
+    }
+    return std::clamp(k, -LEVEL_LIMIT, LEVEL_LIMIT);
 }
 
 int level_cap(const QuadGeometry& g, int tree_depth, int max_level) {
@@ -156,7 +187,7 @@ int level_cap(const QuadGeometry& g, int tree_depth, int max_level) {
     // integrated exactly by the leaf's payload), so k may go past the tree depth: by default
     // up to depth + 24, and never so far that 2^-k nears the ulp of the quad's coordinates.
     int cap = max_level >= 0 ? max_level : tree_depth + AUTO_LEVELS_BELOW_LEAVES;
-    const int e = std::ilogb(std::max(g.max_abs, 1.0));
+    const int e = exponent_of(std::max(g.max_abs, 1.0));
     cap = std::min(cap, 52 - ULP_GUARD_BITS - e);
     return std::clamp(cap, -LEVEL_LIMIT, LEVEL_LIMIT);
 }
@@ -168,7 +199,7 @@ int level_floor(const QuadGeometry& g) {
     // Nothing is gained below the level where one strip spans the whole extent.
     const double extent = std::max(g.x_max - g.x_min, g.y_max - g.y_min);
     if (!(extent > 0)) return 0;
-    return std::clamp(-(std::ilogb(extent) + 2), -LEVEL_LIMIT, LEVEL_LIMIT);
+    return std::clamp(-(exponent_of(extent) + 2), -LEVEL_LIMIT, LEVEL_LIMIT);
 }
 
 double strip_count(const QuadGeometry& g, int k, StripAxis axis) {
@@ -191,64 +222,338 @@ double cover_area(const QuadGeometry& g, int k, StripAxis axis, double give_up_a
     return sum;
 }
 
-namespace {
+// ---- The cover's area in closed form ---------------------------------------------------
+//
+// plan_cover measures both sets at several levels; a sweep costs one step per strip, as
+// much as building the cover. The sweep's area has a closed form instead (our derivation;
+// the article only estimates it, eqs. 6-8). On one axis, with s along the strips and t
+// across, let the breakpoints be the corners' s (and a bow-tie's crossing), and
+// HI(s) / LO(s) the top and bottom of the quad's cross-section at s. Between two
+// breakpoints no side ends and no two sides cross, so HI and LO are each one side there:
+// linear. The sweep's fragment in strip [a, b] spans [min LO, max HI] over [a, b] (the ends
+// of the sides clipped to the strip).
+//  - A strip strictly inside one interval (a "clean" strip): max HI = max(HI(a), HI(b)) =
+//    (HI(a) + HI(b))/2 + |m_hi| (b - a)/2, likewise min LO, so its area is the integral of
+//    HI - LO over it plus (|m_hi| + |m_lo|) h^2 / 2: half the rectangle each of the two sides
+//    crosses in the strip (eq. 7's "half of every perimeter square", here exact). A run of c
+//    clean strips [A, B] sums to the trapezoid (B - A)(W(A) + W(B))/2 of the width
+//    W = HI - LO, plus c (|m_hi| + |m_lo|) h^2 / 2: O(1) for any number of strips.
+//  - Any other strip touches a breakpoint (contains it, or ends on it: a side may end or a
+//    vertical side stand exactly on a strip line). There are at most two per breakpoint;
+//    each is measured as the sweep does, with max HI over the strip taken at its ends and
+//    at the breakpoints inside it (HI is piecewise linear).
+// So S_fr costs O(breakpoints) per level, and equals the sweep's sum up to rounding (a
+// test checks this on random convex, concave and bow-tie quads against cover_area).
+// Concave quads need nothing special: HI and LO are the outer ends of the cross-section,
+// the gap between two parts of it is in the fragment as the sweep has it.
 
-/// Measures the sets at level k that fit the budget and keeps the smaller (step 8).
-/// Returns false when neither fits.
-bool choose_set(const QuadGeometry& g, int k, double max_fragments, CoverPlan* plan) {
-    const double n_cols = strip_count(g, k, StripAxis::columns);
-    const double n_rows = strip_count(g, k, StripAxis::rows);
-    const bool fit_cols = n_cols <= max_fragments, fit_rows = n_rows <= max_fragments;
-    if (!fit_cols && !fit_rows) return false;
-    // The set with fewer strips is measured first; it is the cheaper sweep, and its area
-    // bounds the other's sweep, which stops as soon as it cannot be smaller.
-    StripAxis first = StripAxis::columns, second = StripAxis::rows;
-    bool second_fits = fit_rows;
-    if (!fit_cols || (fit_rows && n_rows < n_cols)) {
-        first = StripAxis::rows;
-        second = StripAxis::columns;
-        second_fits = fit_cols;
+CoverAxis make_cover_axis(const QuadGeometry& g, StripAxis axis) {
+    CoverAxis a;
+    const bool cols = axis == StripAxis::columns;
+    // Corners and sides in sweep coordinates: side e runs from corner e to corner e + 1; its
+    // line is t = t0 + (s - s0) m from its end of smaller s, as the sweep's side_t has it.
+    double cs[4], ct[4];
+    for (int e = 0; e < 4; ++e) {
+        cs[e] = cols ? g.corner[e].x : g.corner[e].y;
+        ct[e] = cols ? g.corner[e].y : g.corner[e].x;
     }
-    const double a_first = cover_area(g, k, first, HUGE_VAL);
-    plan->axis = first;
-    plan->cover_area = a_first;
-    plan->strips = first == StripAxis::columns ? n_cols : n_rows;
-    // No cover is smaller than the quad: a first set whose area equals S_PP to the rounding
-    // (an axis-aligned rectangle, say) cannot be beaten, so the second is not measured.
-    if (second_fits && a_first > g.area * (1.0 + 1e-12)) {
-        const double a_second = cover_area(g, k, second, a_first);
-        // Ties go to columns (Gx), whichever was measured first.
-        if (a_second < a_first || (a_second == a_first && second == StripAxis::columns)) {
-            plan->axis = second;
-            plan->cover_area = a_second;
-            plan->strips = second == StripAxis::columns ? n_cols : n_rows;
+    double s0[4], s1[4], t0[4], tlo[4], thi[4], m[4];
+    for (int e = 0; e < 4; ++e) {
+        const int f = (e + 1) & 3;
+        const bool fwd = cs[f] > cs[e] || (cs[f] == cs[e] && ct[f] >= ct[e]);
+        const int p = fwd ? e : f, q = fwd ? f : e;
+        s0[e] = cs[p];
+        s1[e] = cs[q];
+        t0[e] = ct[p];
+        tlo[e] = std::min(ct[p], ct[q]);
+        thi[e] = std::max(ct[p], ct[q]);
+        m[e] = s1[e] > s0[e] ? (ct[q] - ct[p]) / (s1[e] - s0[e]) : 0.0;
+    }
+    auto line = [&](int e, double s) {  // side_t inside the side's s-range
+        return std::clamp(t0[e] + (s - s0[e]) * m[e], tlo[e], thi[e]);
+    };
+    a.smin = cols ? g.x_min : g.y_min;
+    a.smax = cols ? g.x_max : g.y_max;
+    // Breakpoints: the corners' s, sorted (a sorting network), distinct; and a bow-tie's
+    // crossing, where HI or LO changes side.
+    double b[5] = {cs[0], cs[1], cs[2], cs[3], HUGE_VAL};
+    auto order = [&](int i, int j) {
+        const double lo = std::min(b[i], b[j]), hi = std::max(b[i], b[j]);
+        b[i] = lo;
+        b[j] = hi;
+    };
+    order(0, 1), order(2, 3), order(0, 2), order(1, 3), order(1, 2);
+    int n = 4;
+    if (g.self_intersecting) {
+        const double sx = cols ? g.polygon[0][0].x : g.polygon[0][0].y;
+        if (sx > a.smin && sx < a.smax) {
+            int i = n++;
+            for (; i > 0 && b[i - 1] > sx; --i) b[i] = b[i - 1];
+            b[i] = sx;
         }
     }
-    plan->level = k;
-    // Eq. (5). A cover contains the quad, so the error is >= 0 up to rounding.
-    plan->area_error = std::max(0.0, (plan->cover_area - g.area) / g.area);
-    return true;
+    a.breaks = 0;
+    for (int i = 0; i < n; ++i)
+        if (a.breaks == 0 || b[i] > a.bp[a.breaks - 1]) {
+            a.bp[a.breaks] = b[i];
+            a.bp_lo[a.breaks] = HUGE_VAL;
+            a.bp_hi[a.breaks] = -HUGE_VAL;
+            ++a.breaks;
+        }
+    // The cross-section at each breakpoint: every side reaching it, as the sweep takes them
+    // at a strip's end: the corners there (the ends of the sides that end there, vertical
+    // ones included) and the sides passing over it. A corner's own two sides end at it; only
+    // the other two can pass over it.
+    auto section = [&](double x, double t) {
+        int k = 0;
+        while (a.bp[k] != x) ++k;  // x is a breakpoint
+        a.bp_lo[k] = std::min(a.bp_lo[k], t);
+        a.bp_hi[k] = std::max(a.bp_hi[k], t);
+    };
+    for (int c = 0; c < 4; ++c) {
+        const double x = cs[c];
+        section(x, ct[c]);
+        for (const int e : {(c + 1) & 3, (c + 2) & 3})
+            if (s0[e] < x && x < s1[e]) section(x, line(e, x));
+    }
+    if (n == 5) {  // the bow-tie's crossing: no corner there, sides pass over it
+        const double x = cols ? g.polygon[0][0].x : g.polygon[0][0].y;
+        for (int e = 0; e < 4; ++e)
+            if (s0[e] < x && x < s1[e]) section(x, line(e, x));
+    }
+    // Each interval's bottom and top side: the sides spanning it are ordered the same way
+    // all across it, so the order at its midpoint decides.
+    for (int j = 0; j + 1 < a.breaks; ++j) {
+        const double mid = 0.5 * (a.bp[j] + a.bp[j + 1]);
+        int lo_side = -1, hi_side = -1;
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        for (int e = 0; e < 4; ++e) {
+            if (!(s0[e] <= a.bp[j] && s1[e] >= a.bp[j + 1])) continue;
+            const double t = t0[e] + (mid - s0[e]) * m[e];
+            if (t < lo) lo = t, lo_side = e;
+            if (t > hi) hi = t, hi_side = e;
+        }
+        a.empty[j] = lo_side < 0;
+        if (a.empty[j]) continue;
+        a.lo_t[j] = line(lo_side, a.bp[j]);
+        a.lo_m[j] = m[lo_side];
+        a.hi_t[j] = line(hi_side, a.bp[j]);
+        a.hi_m[j] = m[hi_side];
+    }
+    return a;
 }
+
+double cover_area_closed(const CoverAxis& a, int k) {
+    if (!(a.smax > a.smin) || a.breaks < 2) return 0;
+    cover_internal::AxisGrid grid;
+    cover_internal::make_grid(a, k, &grid);
+    const double h = grid.h;
+    double area = 0;
+    // Runs of clean strips: strips fl[j] + 1 .. ce[j+1] - 2 lie strictly inside
+    // (bp[j], bp[j+1]); c clamped to 0 makes the terms vanish when there are none.
+    for (int j = 0; j + 1 < a.breaks; ++j) {
+        if (a.empty[j]) continue;
+        const double first = grid.fl[j] + 1.0;
+        const double c = std::max(0.0, grid.ce[j + 1] - 1.0 - first);
+        const double A = first * h, B = A + c * h;
+        const double w0 = a.hi_t[j] - a.lo_t[j], dm = a.hi_m[j] - a.lo_m[j];
+        const double wa = w0 + (A - a.bp[j]) * dm, wb = w0 + (B - a.bp[j]) * dm;
+        area += c * h * ((wa + wb) + h * (std::fabs(a.hi_m[j]) + std::fabs(a.lo_m[j]))) * 0.5;
+    }
+    int q0 = 0;
+    for (int p = 0; p < grid.specials; ++p) {
+        const double i = grid.special[p];
+        const double sa = std::max(a.smin, i * h), sb = std::min(a.smax, (i + 1.0) * h);
+        double lo, hi;
+        cover_internal::special_extent(a, sa, sb, &q0, &lo, &hi);
+        if (hi > lo) area += (sb - sa) * (hi - lo);
+    }
+    return area;
+}
+
+double cover_area_lower_bound(const CoverAxis& a, int k, double quad_area) {
+    const int n = a.breaks;
+    if (!(a.smax > a.smin) || n < 2) return quad_area;
+    const double h = exp2i(-k);
+    double excess = 0;
+    double fl_prev = std::floor(scale2(a.bp[0], k));
+    for (int j = 0; j + 1 < n; ++j) {
+        const double x = scale2(a.bp[j + 1], k);
+        const double c = std::max(0.0, std::ceil(x) - 2.0 - fl_prev);  // clean strips
+        fl_prev = std::floor(x);
+        if (!a.empty[j]) excess += c * (std::fabs(a.hi_m[j]) + std::fabs(a.lo_m[j]));
+    }
+    return quad_area + excess * h * h * 0.5;
+}
+
+namespace {
+
+/// One level's two sets (0: columns, 1: rows) as far as plan_cover has measured them.
+struct LevelSets {
+    int level = 0;
+    double strips[2] = {0, 0};
+    bool fits[2] = {false, false};
+    bool measured[2] = {false, false};
+    double area[2] = {HUGE_VAL, HUGE_VAL};  ///< S_fr where measured
+};
+
+/// Measures sets lazily: a set is measured (cover_area_closed) only when a decision needs
+/// its area, and a set whose lower bound (cover_area_lower_bound) already fails delta is
+/// never measured to find that it fails.
+class SetSearch {
+  public:
+    SetSearch(const QuadGeometry& g, const CoverAxis axes[2], double delta, double max_fragments)
+        : m_g(g), m_delta(delta), m_max(max_fragments), m_axes(axes) {}
+
+    LevelSets level(int k) const {
+        LevelSets s;
+        s.level = k;
+        s.strips[0] = strip_count(m_g, k, StripAxis::columns);
+        s.strips[1] = strip_count(m_g, k, StripAxis::rows);
+        s.fits[0] = s.strips[0] <= m_max;
+        s.fits[1] = s.strips[1] <= m_max;
+        return s;
+    }
+
+    /// The set with fewer strips (columns on ties): measured first, as the cheaper one to
+    /// build if it wins.
+    static int fewer_strips(const LevelSets& s) { return s.strips[1] < s.strips[0] ? 1 : 0; }
+
+    /// Eq. (5) for an area.
+    double error(double area) const { return std::max(0.0, (area - m_g.area) / m_g.area); }
+
+    /// Whether a set of level s within the budget meets delta; set `first` is tried first.
+    /// A set is measured unless its lower bound already fails delta; `likely` (the caller
+    /// expects the first set to meet it) skips that bound for the first set, where it would
+    /// only cost time.
+    bool meets(LevelSets* s, int first, bool likely) const {
+        for (int pass = 0; pass < 2; ++pass) {
+            const int i = pass == 0 ? first : 1 - first;
+            if (!s->fits[i]) continue;
+            if (!s->measured[i]) {
+                if (!(likely && pass == 0) &&
+                    !(error(cover_area_lower_bound(m_axes[i], s->level, m_g.area)) <= m_delta))
+                    continue;
+                measure(s, i);
+            }
+            if (error(s->area[i]) <= m_delta) return true;
+        }
+        return false;
+    }
+
+    /// Step 8 at level s: the set with the smaller total area among those within the budget
+    /// (ties: columns). A set not yet measured is measured unless it is known to lose: its
+    /// lower bound exceeds the other's area. Returns false when no set fits.
+    bool choose(LevelSets* s, CoverPlan* plan) const {
+        if (!s->fits[0] && !s->fits[1]) return false;
+        const int first = s->fits[0] && s->fits[1] ? fewer_strips(*s) : (s->fits[0] ? 0 : 1);
+        for (int pass = 0; pass < 2; ++pass) {
+            const int i = pass == 0 ? first : 1 - first, o = 1 - i;
+            if (!s->fits[i] || s->measured[i]) continue;
+            if (s->fits[o] && s->measured[o]) {
+                // No cover is smaller than the quad: when the other set's area equals S_PP
+                // to the rounding (an axis-aligned rectangle, say), it cannot be beaten.
+                if (s->area[o] <= m_g.area * (1.0 + 1e-12)) continue;
+                if (cover_area_lower_bound(m_axes[i], s->level, m_g.area) > s->area[o]) continue;
+            }
+            measure(s, i);
+        }
+        int win = s->measured[0] ? 0 : 1;
+        if (s->measured[0] && s->measured[1] && s->area[1] < s->area[0]) win = 1;
+        plan->level = s->level;
+        plan->axis = win == 0 ? StripAxis::columns : StripAxis::rows;
+        plan->cover_area = s->area[win];
+        plan->strips = s->strips[win];
+        plan->area_error = error(s->area[win]);  // eq. (5); >= 0 up to rounding
+        return true;
+    }
+
+    const CoverAxis& axis(int i) const { return m_axes[i]; }
+
+  private:
+    void measure(LevelSets* s, int i) const {
+        s->area[i] = cover_area_closed(m_axes[i], s->level);
+        s->measured[i] = true;
+    }
+
+    const QuadGeometry& m_g;
+    double m_delta, m_max;
+    const CoverAxis* m_axes;
+};
 
 }  // namespace
 
 CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fragments) {
+    const CoverAxis axes[2] = {make_cover_axis(g, StripAxis::columns),
+                               make_cover_axis(g, StripAxis::rows)};
+    return plan_cover(g, axes, delta, cap, max_fragments);
+}
+
+CoverPlan plan_cover(const QuadGeometry& g, const CoverAxis axes[2], double delta, int cap,
+                     double max_fragments) {
     CoverPlan plan;
     plan.level_eq9 = level_eq9(g.perimeter, g.area, delta);
-    int k = std::min(std::max(plan.level_eq9, level_floor(g)), cap);
+    const SetSearch search(g, axes, delta, max_fragments);
+    const int floor_level = level_floor(g);
+    const int k0 = std::min(std::max(plan.level_eq9, floor_level), cap);
+
+    // Coarsening (our design beyond the article): eq. (8) counts half of every perimeter
+    // square as error, but the cover's excess over the quad is only what the sides cut off
+    // the strips' corners (cover_area_closed), so eq. (9)'s level usually achieves well
+    // under delta (about delta / 2 for random convex quads) and the next coarser level,
+    // with half the fragments, often still meets it. While it does (at most MAX_COARSENINGS
+    // levels, not below level_floor), it is taken: the guarantee (achieved error <= delta)
+    // is unchanged, and the cover is the coarsest level within the searched range that
+    // meets it. Level k0 - 1 is probed first: a set's area never shrinks from level k to
+    // k - 1 (each fragment of level k - 1 contains the fragments of its strip's two halves:
+    // its extent is taken over the same sides on a wider strip), so when k0 - 1 meets
+    // delta, so does k0, and the search is the one that starts at k0 (no refinement),
+    // without measuring k0.
+    const int coarsest = std::max(floor_level, k0 - MAX_COARSENINGS);  // the searched range
+    if (k0 - 1 >= coarsest) {
+        LevelSets best = search.level(k0 - 1);
+        if (search.meets(&best, SetSearch::fewer_strips(best), true)) {
+            // The coarsest level in [coarsest, k0 - 1] that meets delta: levels below `fail`
+            // fail or lie outside the range, `best` meets. The error roughly doubles per
+            // coarser level (eq. 8: it is proportional to the strip width), so the level
+            // floor(log2(delta / e)) coarser than best (error e) is probed next: a good guess
+            // saves the probes in between, a bad one costs a probe (levels are monotone, so
+            // any probe order finds the same level).
+            int fail = coarsest - 1;
+            while (best.level - 1 > fail) {
+                int i = best.measured[0] && search.error(best.area[0]) <= delta ? 0 : 1;
+                const double e = search.error(best.area[i]);
+                int step = 1;
+                for (double r = delta / 2; step < best.level - 1 - fail && e <= r; r *= 0.5) ++step;
+                LevelSets probe = search.level(std::max(fail + 1, best.level - (step > 1 ? step - 1 : 1)));
+                // A probe that the guess expects to meet delta is measured at once; one
+                // expected to fail is first tried against its lower bound.
+                if (search.meets(&probe, i, step > 1)) best = probe;
+                else fail = probe.level;
+            }
+            plan.coarsenings = std::uint32_t(k0 - best.level);
+            search.choose(&best, &plan);
+            plan.build = true;
+            return plan;
+        }
+    }
+
+    int k = k0;
     // Errors of the last levels, newest last, and each level's smaller strip count.
     double history[STALL_REFINEMENTS + 1], strips[STALL_REFINEMENTS + 1];
     int have = 0;
     for (;;) {
-        plan.level = k;
-        if (!choose_set(g, k, max_fragments, &plan)) {
+        LevelSets sets = search.level(k);
+        const bool meets = search.meets(&sets, SetSearch::fewer_strips(sets), true);
+        if (!search.choose(&sets, &plan)) {
             // The work bound: the set eq. (5) needs would exceed max_fragments.
+            plan.level = k;
             plan.build = false;
             plan.over_budget = true;
             return plan;
         }
         plan.build = true;
-        if (plan.area_error <= delta) return plan;
+        if (meets) return plan;
         if (k >= cap) {
             plan.capped = true;
             return plan;
@@ -271,8 +576,7 @@ CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fr
             --have;
         }
         history[have] = plan.area_error;
-        strips[have++] = std::min(strip_count(g, k, StripAxis::columns),
-                                  strip_count(g, k, StripAxis::rows));
+        strips[have++] = std::min(sets.strips[0], sets.strips[1]);
         if (have == STALL_REFINEMENTS + 1 && strips[0] >= STALL_MIN_STRIPS &&
             plan.area_error > STALL_RATIO * history[0]) {
             plan.build = false;
@@ -288,9 +592,13 @@ CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fr
 CoverPlan plan_affordable_cover(const QuadGeometry& g, int from, double max_fragments) {
     CoverPlan plan;
     plan.level_eq9 = from;
+    const CoverAxis axes[2] = {make_cover_axis(g, StripAxis::columns),
+                               make_cover_axis(g, StripAxis::rows)};
+    const SetSearch search(g, axes, HUGE_VAL, max_fragments);
     const int floor_level = level_floor(g);
     for (int k = from; k >= std::min(floor_level, from); --k) {
-        if (choose_set(g, k, max_fragments, &plan)) {
+        LevelSets sets = search.level(k);
+        if (search.choose(&sets, &plan)) {
             plan.build = true;
             plan.capped = true;
             return plan;

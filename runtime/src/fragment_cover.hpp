@@ -7,8 +7,10 @@
 //                       degenerate and self-intersecting (bow-tie) quads;
 //   level_eq9           the level k of eq. (9), guarded;
 //   plan_cover          clamp k, compare the two fragment sets Gx / Gz (step 8) by their
-//                       total area, refine k while eq. (5) exceeds delta, honour the work
-//                       bound; no texture access, no allocation;
+//                       total area, refine k while eq. (5) exceeds delta, coarsen k while
+//                       the next coarser level still meets it, honour the work bound; the
+//                       areas come in closed form (cover_area_closed, O(1) per level), no
+//                       texture access, no allocation;
 //   for_each_fragment   the fragments of the chosen set, one strip at a time.
 //
 // Steps 3-7 as a sweep (our design, equivalent to the article's sort-and-group): the
@@ -29,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace areal::detail {
 
@@ -43,6 +46,24 @@ inline constexpr int AUTO_LEVELS_BELOW_LEAVES = 24;
 /// Bits of headroom kept between a level-k strip width and the ulp of the quad's (reduced)
 /// coordinates: 2^-k >= 2^12 ulp, so strip boundaries and crossings are far from rounding.
 inline constexpr int ULP_GUARD_BITS = 12;
+
+/// 2^k without a library call (std::ldexp is one on baseline x86-64): the bits of the power
+/// of two, exact for k in [-1074, 1023]; outside, std::ldexp (0 or inf, as it gives).
+inline double exp2i(int k) {
+    std::uint64_t bits;
+    if (k >= -1022 && k <= 1023) bits = std::uint64_t(k + 1023) << 52;
+    else if (k >= -1074 && k < -1022) bits = std::uint64_t(1) << (k + 1074);  // subnormal
+    else return std::ldexp(1.0, k);
+    double d;
+    std::memcpy(&d, &bits, sizeof d);
+    return d;
+}
+
+/// x * 2^k, the value std::ldexp(x, k) gives: a product with an exact power of two rounds
+/// once, as ldexp does (only when the result leaves the normal range).
+inline double scale2(double x, int k) {
+    return k >= -1074 && k <= 1023 ? x * exp2i(k) : std::ldexp(x, k);
+}
 
 /// The quad after reduction, in canonical order, with its measures.
 struct QuadGeometry {
@@ -89,9 +110,42 @@ enum class StripAxis { columns, rows };
 /// Strips of level k that meet the quad's extent on `axis` (as a double: no overflow).
 double strip_count(const QuadGeometry& g, int k, StripAxis axis);
 
-/// Total fragment area S_fr of the set at level k. Stops early and returns a value >
-/// `give_up_above` as soon as the partial sum exceeds it (the set can no longer win step 8).
+/// Total fragment area S_fr of the set at level k, by the sweep (one step per strip: the
+/// sum of the areas for_each_fragment builds, in its order). Stops early and returns a value
+/// > `give_up_above` as soon as the partial sum exceeds it. plan_cover uses the closed form
+/// below instead; this is its reference.
 double cover_area(const QuadGeometry& g, int k, StripAxis axis, double give_up_above);
+
+/// The level-independent part of the closed-form cover area on one axis (see
+/// cover_area_closed): the sides in sweep coordinates, the breakpoints (the corners' s and a
+/// bow-tie's crossing, sorted, distinct) with the quad's cross-section [lo, hi] at each, and
+/// for each interval between two breakpoints the lowest and highest side across it.
+/// (No member initializers: make_cover_axis sets every entry it uses, and a quad builds two
+/// of these, on its hot path.)
+struct CoverAxis {
+    double smin, smax;
+    int breaks;     ///< breakpoints (2..5); intervals = breaks - 1
+    double bp[5];   ///< breakpoint s, increasing; bp[0] = smin, bp[breaks-1] = smax
+    double bp_lo[5], bp_hi[5];  ///< cross-section at each breakpoint
+    /// Interval j = (bp[j], bp[j+1]): the cross-section is [lo_t[j] + (s - bp[j]) lo_m[j],
+    /// hi_t[j] + (s - bp[j]) hi_m[j]] (no side ends inside it, and sides do not cross inside
+    /// it, so its ends are one side each); `empty` when no side spans it (cannot happen for a
+    /// non-degenerate quad; kept safe).
+    double lo_t[4], lo_m[4], hi_t[4], hi_m[4];
+    bool empty[4];
+};
+
+/// Builds the CoverAxis of g on `axis`. g must not be degenerate.
+CoverAxis make_cover_axis(const QuadGeometry& g, StripAxis axis);
+
+/// S_fr of the set at level k in O(breakpoints), whatever the number of strips; equal to
+/// cover_area(g, k, axis, HUGE_VAL) up to rounding (fragment_cover.cpp derives it).
+double cover_area_closed(const CoverAxis& a, int k);
+
+/// A lower bound on S_fr at level k, cheaper than cover_area_closed: `quad_area` (S_PP)
+/// plus the excess of the strips that touch no breakpoint, c (|m_hi| + |m_lo|) h^2 / 2 per
+/// interval. (The fragments hold the quad; the strips at breakpoints add an excess >= 0.)
+double cover_area_lower_bound(const CoverAxis& a, int k, double quad_area);
 
 /// What plan_cover decided.
 struct CoverPlan {
@@ -106,7 +160,11 @@ struct CoverPlan {
     double cover_area = 0;      ///< S_fr
     double area_error = 0;      ///< eq. (5)
     std::uint32_t refinements = 0;
+    std::uint32_t coarsenings = 0;  ///< levels taken off eq. (9)'s (see plan_cover)
 };
+
+/// At most this many levels coarser than eq. (9)'s (clamped) level are tried (plan_cover).
+inline constexpr int MAX_COARSENINGS = 4;
 
 /// Refinements after which a cover whose error has not fallen below STALL_RATIO of what it
 /// was is taken as stalled (plan_cover).
@@ -115,14 +173,21 @@ inline constexpr double STALL_RATIO = 0.6;
 inline constexpr double STALL_MIN_STRIPS = 8;
 
 /// Steps 2 and 8 with eq. (5) checked: k from eq. (9) clamped into [level_floor, cap]; at each
-/// level the sets within max_fragments are measured (the one with fewer strips first; the
-/// other is abandoned once it cannot be smaller; if the first one's area equals S_PP to the
-/// rounding, no set can be smaller and the other is not measured) and the smaller total
-/// area wins (ties: columns); while its error exceeds delta and k < cap, k+1. When no set is
-/// within max_fragments, build = false and over_budget = true; when the error stops
+/// level the sets within max_fragments are measured in closed form (cover_area_closed; if
+/// the first one's area equals S_PP to the rounding, no set can be smaller and the other is
+/// not measured) and the smaller total area wins (ties: columns); while its error exceeds
+/// delta and k < cap, k+1. When eq. (9)'s level meets delta at once, k-1 while that level
+/// still meets it (at most MAX_COARSENINGS levels, not below level_floor): our design beyond
+/// the article, since eq. (8) overestimates the error (see fragment_cover.cpp). When no set
+/// is within max_fragments, build = false and over_budget = true; when the error stops
 /// shrinking with k, build = false and stalled = true (the caller takes the exact integral
 /// either way). `g` must not be degenerate.
 CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fragments);
+
+/// plan_cover with the two CoverAxis (columns, rows) built by the caller, who keeps them to
+/// build the chosen set (for_each_fragment's CoverAxis overload).
+CoverPlan plan_cover(const QuadGeometry& g, const CoverAxis axes[2], double delta, int cap,
+                     double max_fragments);
 
 /// The finest level <= `from` whose smaller set has at most max_fragments strips, with that
 /// set measured (used when the exact fallback is beyond its own work bound). capped = true.
@@ -167,8 +232,8 @@ inline double side_t(const Side& d, double s) {
 /// meets the extent. A strip that only touches the extent at one end has zero width and is
 /// left out (it covers nothing the neighbouring strip does not).
 inline void strip_range(double lo, double hi, int k, double* i0, double* i1) {
-    *i0 = std::floor(std::ldexp(lo, k));
-    *i1 = std::ceil(std::ldexp(hi, k)) - 1.0;
+    *i0 = std::floor(scale2(lo, k));
+    *i1 = std::ceil(scale2(hi, k)) - 1.0;
     if (*i1 < *i0) *i1 = *i0;
 }
 
@@ -188,7 +253,7 @@ void sweep(const QuadGeometry& g, int k, StripAxis axis, F&& f) {
     if (!(smax > smin)) return;
     double i0, i1;
     strip_range(smin, smax, k, &i0, &i1);
-    const double h = std::ldexp(1.0, -k);  // i * h is exact: h is a power of two
+    const double h = exp2i(-k);  // i * h is exact: h is a power of two
     double a = smin;
     double ta[4];
     for (int e = 0; e < 4; ++e) ta[e] = side_t(sides[e], a);
@@ -213,19 +278,116 @@ void sweep(const QuadGeometry& g, int k, StripAxis axis, F&& f) {
     }
 }
 
+/// Level k's strips seen from a CoverAxis: each breakpoint's floor and ceiling in strip
+/// units, the strips meeting the extent (as strip_range), and the "special" strips, those
+/// that touch a breakpoint (ceil(x) - 1 and floor(x) for each: one strip when x is inside
+/// it, the two sharing the line when x is on one), increasing. Every other strip is "clean":
+/// strictly inside one interval, where the cross-section's ends are two lines.
+struct AxisGrid {
+    double h;       ///< strip width 2^-k (a power of two: i * h is exact)
+    double i0, i1;  ///< first and last strip
+    double fl[5], ce[5];
+    int specials;
+    double special[10];
+};
+
+inline void make_grid(const CoverAxis& a, int k, AxisGrid* grid) {
+    grid->h = exp2i(-k);
+    for (int m = 0; m < a.breaks; ++m) {
+        const double x = scale2(a.bp[m], k);
+        grid->fl[m] = std::floor(x);
+        grid->ce[m] = std::ceil(x);
+    }
+    grid->i0 = grid->fl[0];
+    grid->i1 = std::max(grid->i0, grid->ce[a.breaks - 1] - 1.0);
+    grid->specials = 0;
+    double prev = -HUGE_VAL;
+    for (int m = 0; m < a.breaks; ++m)
+        for (int pass = 0; pass < 2; ++pass) {
+            const double i = pass == 0 ? grid->ce[m] - 1.0 : grid->fl[m];
+            if (!(i > prev) || i < grid->i0 || i > grid->i1) continue;
+            prev = i;
+            grid->special[grid->specials++] = i;
+        }
+}
+
+/// The fragment's extent across a special strip [sa, sb] (clipped to the extent): the
+/// cross-section's extremes over it are at the breakpoints it holds (their own sections,
+/// which include vertical sides and sides ending there) and at its ends where these are
+/// not breakpoints (the interval's two sides): HI and LO are piecewise linear. *q0 is the
+/// first breakpoint not left of the previous special strip (it only advances).
+inline void special_extent(const CoverAxis& a, double sa, double sb, int* q0, double* lo,
+                           double* hi) {
+    while (*q0 < a.breaks - 1 && a.bp[*q0] < sa) ++*q0;  // stops at a breakpoint in [sa, sb]
+    int q = *q0;
+    double l = HUGE_VAL, u = -HUGE_VAL;
+    if (a.bp[q] > sa && q > 0 && !a.empty[q - 1]) {  // sa inside interval q - 1
+        const double ds = sa - a.bp[q - 1];
+        l = a.lo_t[q - 1] + ds * a.lo_m[q - 1];
+        u = a.hi_t[q - 1] + ds * a.hi_m[q - 1];
+    }
+    for (; q < a.breaks && a.bp[q] <= sb; ++q) l = std::min(l, a.bp_lo[q]), u = std::max(u, a.bp_hi[q]);
+    if (q > 0 && a.bp[q - 1] < sb && q - 1 < a.breaks - 1 && !a.empty[q - 1]) {  // sb inside interval q - 1
+        const double ds = sb - a.bp[q - 1];
+        l = std::min(l, a.lo_t[q - 1] + ds * a.lo_m[q - 1]);
+        u = std::max(u, a.hi_t[q - 1] + ds * a.hi_m[q - 1]);
+    }
+    *lo = l;
+    *hi = u;
+}
+
 }  // namespace cover_internal
+
+/// The strips of level k in order from a CoverAxis, as cover_internal::sweep gives them
+/// (f(a, b, lo, hi), strips of zero extent skipped, f returns false to stop), up to
+/// rounding: a clean strip's extent is the min and max of its interval's two lines at its
+/// ends (HI and LO are linear there, so their extremes over it are at its ends), a special
+/// strip's comes from special_extent. Cost: O(1) per strip and O(breakpoints) per level,
+/// where the sweep clips four sides per strip.
+template <class F>
+void for_each_strip(const CoverAxis& a, int k, F&& f) {
+    if (!(a.smax > a.smin) || a.breaks < 2) return;
+    cover_internal::AxisGrid grid;
+    cover_internal::make_grid(a, k, &grid);
+    const double h = grid.h;
+    int ps = 0, j = 0, q0 = 0;
+    for (double i = grid.i0; i <= grid.i1; i += 1.0) {
+        double sa, sb, lo, hi;
+        if (ps < grid.specials && grid.special[ps] == i) {
+            ++ps;
+            sa = std::max(a.smin, i * h);
+            sb = std::min(a.smax, (i + 1.0) * h);
+            cover_internal::special_extent(a, sa, sb, &q0, &lo, &hi);
+        } else {
+            sa = i * h;
+            sb = sa + h;
+            while (j + 2 < a.breaks && a.bp[j + 1] <= sa) ++j;  // bp[j] < sa < sb < bp[j+1]
+            if (a.empty[j]) continue;
+            const double da = sa - a.bp[j], db = sb - a.bp[j];
+            lo = std::min(a.lo_t[j] + da * a.lo_m[j], a.lo_t[j] + db * a.lo_m[j]);
+            hi = std::max(a.hi_t[j] + da * a.hi_m[j], a.hi_t[j] + db * a.hi_m[j]);
+        }
+        if (!(hi > lo)) continue;
+        if (!f(sa, sb, lo, hi)) return;
+    }
+}
 
 /// Calls f(x0, y0, x1, y1) for each fragment of the set at level k, in strip order, with
 /// positive area: the bounding rectangle of (quad n strip). Coordinates are reduced (add
-/// g.shift for the plane). No allocation.
+/// g.shift for the plane). No allocation. The CoverAxis overload saves building it again.
 template <class F>
-void for_each_fragment(const QuadGeometry& g, int k, StripAxis axis, F&& f) {
+void for_each_fragment(const CoverAxis& a, int k, StripAxis axis, F&& f) {
     const bool cols = axis == StripAxis::columns;
-    cover_internal::sweep(g, k, axis, [&](double a, double b, double lo, double hi) {
-        if (cols) f(a, lo, b, hi);
-        else f(lo, a, hi, b);
+    for_each_strip(a, k, [&](double s0, double s1, double lo, double hi) {
+        if (cols) f(s0, lo, s1, hi);
+        else f(lo, s0, hi, s1);
         return true;
     });
+}
+
+template <class F>
+void for_each_fragment(const QuadGeometry& g, int k, StripAxis axis, F&& f) {
+    for_each_fragment(make_cover_axis(g, axis), k, axis, f);
 }
 
 }  // namespace areal::detail

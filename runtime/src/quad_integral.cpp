@@ -187,9 +187,128 @@ bool in_one_tile(double a, double b, Wrap wrap, double* lo, double* hi) {
     return false;
 }
 
+/// Texels the patch path's weights may cover (8 KiB of doubles on the stack).
+constexpr int PATCH_TEXELS = 1024;
+
+/// The patch path for a raster root (our design; the article leaves the summation of eq. (3)
+/// open): when the quad lies inside tile 0 and its bounding box spans a small block of
+/// texels, every fragment is its own single child fragment inside that block, and eq. (3)
+/// summed over the cover is sum over fragments f, texels t of (area of f in t) x value(t) =
+/// sum over t of value(t) x (sum over f of area of f in t). So each fragment only adds its
+/// per-texel areas (the weights of its texel blocks, RasterSat::axis_u / axis_v, the
+/// same exact extents integrate_axes uses) to a small array, with no texture access, and
+/// the block of texels is read once at the end (RasterSat::integrate_weighted). Per-texel
+/// areas are sums of positive terms, so nothing cancels; the colour sum then rounds once
+/// per texel where the per-fragment path rounds once per block of each fragment: the same
+/// accuracy. Returns false (nothing done) when the quad does not qualify.
+template <class Fragments>
+bool patch_integral(const detail::RasterSat& raster, const QuadGeometry& g, double strips,
+                    Fragments&& fragments, Rgba* sum, double* cover_area, std::uint64_t* count) {
+    // Inside tile 0 (reduced coordinates): every wrap mode maps it to itself.
+    if (!(g.x_min >= 0.0 && g.x_max <= 1.0 && g.y_min >= 0.0 && g.y_max <= 1.0)) return false;
+    const detail::RasterAxis bu = raster.axis_u(g.x_min, g.x_max);
+    const detail::RasterAxis bv = raster.axis_v(g.y_min, g.y_max);
+    if (bu.count == 0 || bv.count == 0) return false;
+    const int i0 = bu.line[0], j0 = bv.line[0];
+    const int w = bu.line[bu.count] - i0, h = bv.line[bv.count] - j0;
+    // The block is read once at the end (~(w+1)(h+1) table entries per channel); a fragment
+    // through the summed-area table reads up to 16. Beyond ~4 texels per fragment the
+    // per-fragment path is the cheaper one.
+    if (w > detail::PATCH_MAX_WIDTH || double(w) * double(h) > PATCH_TEXELS ||
+        double(w) * double(h) > 4.0 * strips + 64.0)
+        return false;
+    double weights[PATCH_TEXELS];
+    std::fill(weights, weights + std::size_t(w) * std::size_t(h), 0.0);
+    double area = 0;
+    std::uint64_t n = 0;
+    bool inside = true;
+    const int tw = raster.width(), th = raster.height();
+    if ((tw & (tw - 1)) == 0 && (th & (th - 1)) == 0) {
+        // Power-of-two sides: the blocks of RasterSat's power-of-two axis path, inline (the
+        // same texels and weights: t n exact, partial extents rounded once, a span inside one
+        // texel from (t1 - t0) n), added to the weights texel by texel.
+        const double wd = double(tw), hd = double(th);
+        struct Span {
+            int first, last;       // texels, first <= last
+            double w_first, w_last;  // their covered fractions (one texel: w_first)
+        };
+        auto span = [](double t0, double t1, double nd, int texels) {
+            Span sp;
+            const double a = t0 * nd, b = t1 * nd;
+            sp.first = std::min(int(a), texels - 1);
+            sp.last = std::min(int(b), texels - 1);
+            if (sp.last > sp.first && double(sp.last) == b) --sp.last;
+            if (sp.first == sp.last) {
+                sp.w_first = sp.w_last = std::min((t1 - t0) * nd, 1.0);
+            } else {
+                sp.w_first = std::min(double(sp.first + 1) - a, 1.0);
+                sp.w_last = std::min(b - double(sp.last), 1.0);
+            }
+            return sp;
+        };
+        fragments([&](double x0, double y0, double x1, double y1) {
+            ++n;
+            area += (x1 - x0) * (y1 - y0);
+            // Inside the block: the fragment lies in the quad's bounding box (checked all the
+            // same, so that no index can leave the array).
+            const Span u = span(x0, x1, wd, tw), v = span(y0, y1, hd, th);
+            if (u.first < i0 || u.last >= i0 + w || v.first < j0 || v.last >= j0 + h) {
+                inside = false;
+                return;
+            }
+            for (int j = v.first; j <= v.last; ++j) {
+                const double wv = j == v.first ? v.w_first : j == v.last ? v.w_last : 1.0;
+                double* row = weights + std::size_t(j - j0) * std::size_t(w) - i0;
+                if (u.first == u.last) {
+                    row[u.first] += u.w_first * wv;
+                    continue;
+                }
+                row[u.first] += u.w_first * wv;
+                for (int i = u.first + 1; i < u.last; ++i) row[i] += wv;
+                row[u.last] += u.w_last * wv;
+            }
+        });
+        if (!inside) return false;  // unreachable (see above); the caller redoes it
+        Rgba c;
+        if (!raster.integrate_weighted(i0, j0, w, h, weights, &c)) return false;
+        *sum = c;
+        *cover_area = area;
+        *count = n;
+        return true;
+    }
+    fragments([&](double x0, double y0, double x1, double y1) {
+        ++n;
+        area += (x1 - x0) * (y1 - y0);
+        const detail::RasterAxis u = raster.axis_u(x0, x1), v = raster.axis_v(y0, y1);
+        // A fragment lies in the quad's bounding box, so its texels lie in the block; checked
+        // all the same, so that no index can leave the array.
+        if (u.count == 0 || v.count == 0 || u.line[0] < i0 || u.line[u.count] > i0 + w ||
+            v.line[0] < j0 || v.line[v.count] > j0 + h) {
+            inside = inside && (u.count == 0 || v.count == 0);
+            return;
+        }
+        for (int q = 0; q < v.count; ++q)
+            for (int j = v.line[q]; j < v.line[q + 1]; ++j) {
+                double* row = weights + std::size_t(j - j0) * std::size_t(w) - i0;
+                for (int p = 0; p < u.count; ++p) {
+                    const double wt = u.weight[p] * v.weight[q];
+                    for (int i = u.line[p]; i < u.line[p + 1]; ++i) row[i] += wt;
+                }
+            }
+    });
+    if (!inside) return false;  // unreachable (see above); the caller redoes it block by block
+    Rgba c;
+    if (!raster.integrate_weighted(i0, j0, w, h, weights, &c)) return false;
+    *sum = c;
+    *cover_area = area;
+    *count = n;
+    return true;
+}
+
 /// Integrates the planned cover: eq. (3) per child fragment, eq. (4) for the colour.
 void cover_integral(const detail::Content& content, const QuadGeometry& g,
-                    const detail::CoverPlan& plan, const SampleOptions& options, QuadResult* r) {
+                    const detail::CoverAxis axes[2], const detail::CoverPlan& plan,
+                    const SampleOptions& options, QuadResult* r) {
     detail::WalkCounters counters;
     Rgba sum;
     double cover_area = 0;
@@ -200,8 +319,16 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
     const bool raster_root = root != nullptr && root->first_child == 0 &&
                              format::payload_kind(root->payload) == format::PayloadKind::raster &&
                              content.raster().valid();
-    detail::for_each_fragment(g, plan.level, plan.axis, [&](double x0, double y0, double x1,
-                                                            double y1) {
+    const detail::CoverAxis& axis = axes[plan.axis == detail::StripAxis::columns ? 0 : 1];
+    auto each_fragment = [&](auto&& f) { detail::for_each_fragment(axis, plan.level, plan.axis, f); };
+    if (raster_root &&
+        patch_integral(content.raster(), g, plan.strips, each_fragment, &sum, &cover_area,
+                       &fragments)) {
+        // Each fragment is one child fragment, answered by the one raster node.
+        counters.child_fragments = fragments;
+        counters.nodes_visited = fragments;
+    } else {
+    each_fragment([&](double x0, double y0, double x1, double y1) {
         ++fragments;
         cover_area += (x1 - x0) * (y1 - y0);
         // A fragment inside one tile is its own single child fragment (Fig. 2d): its
@@ -221,6 +348,7 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
         }
         add(&sum, detail::integrate_plane_rect(content, x0, y0, x1, y1, options, &counters));
     });
+    }
     r->integral = sum;
     r->area = g.area;
     r->cover_area = cover_area;
@@ -260,7 +388,9 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
     if (!exact) {
         const int cap = detail::level_cap(g, impl.info.tree_depth, options.max_level);
         const double budget = double(options.max_fragments);
-        detail::CoverPlan plan = detail::plan_cover(g, options.delta, cap, budget);
+        const detail::CoverAxis axes[2] = {detail::make_cover_axis(g, detail::StripAxis::columns),
+                                           detail::make_cover_axis(g, detail::StripAxis::rows)};
+        detail::CoverPlan plan = detail::plan_cover(g, axes, options.delta, cap, budget);
         r.stats.level_eq9 = plan.level_eq9;
         if (!plan.build) {
             // Work bound: the cover eq. (5) needs is over max_fragments (or, for a concave
@@ -278,7 +408,7 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
             plan.level_eq9 = eq9;
             if (!plan.build) return too_much_work(error, where, g);
         }
-        cover_integral(impl.content, g, plan, options, &r);
+        cover_integral(impl.content, g, axes, plan, options, &r);
         *out = r;
         return Status::ok;
     }

@@ -47,6 +47,42 @@ int texel_index(const Split& t, double sn, double nd, int n) {
     return i;
 }
 
+/// axis_blocks for s == 0 on an axis whose texel count n is a power of two: t * n is then
+/// exact (a scaling by a power of two), so the texel of t is int(t * n) with no correction
+/// step, and the partial extents (i0 + 1) - t0 n and t1 n - i1 are each rounded once (where
+/// scaled_minus may round twice). Same blocks as the general path, with weights at least as
+/// exact. t0 < t1, both in [0,1].
+RasterAxis axis_blocks_pow2(double t0, double t1, int n) {
+    RasterAxis out;
+    const double nd = double(n);
+    const double x0 = t0 * nd, x1 = t1 * nd;
+    const int i0 = std::min(int(x0), n - 1);  // x0 >= 0: truncation is floor
+    int i1 = std::min(int(x1), n - 1);
+    if (i1 > i0 && double(i1) == x1) --i1;  // t1 on a texel line ends the previous texel
+    out.line[0] = i0;
+    out.line[1] = i0 + 1;
+    if (i0 == i1) {
+        // Inside one texel: t1 - t0 is exact when t0, t1 are close (Sterbenz), so a
+        // rectangle of 1e-9 texel keeps full relative precision.
+        out.weight[0] = std::min((t1 - t0) * nd, 1.0);
+        out.count = 1;
+        out.length = out.weight[0];
+        return out;
+    }
+    out.weight[0] = std::min(double(i0 + 1) - x0, 1.0);
+    int b = 1;
+    if (i1 > i0 + 1) {
+        out.line[2] = i1;
+        out.weight[1] = 1.0;
+        b = 2;
+    }
+    out.line[b + 1] = i1 + 1;
+    out.weight[b] = std::min(x1 - double(i1), 1.0);
+    out.count = b + 1;
+    out.length = out.weight[0] + double(i1 - i0 - 1) + out.weight[b];
+    return out;
+}
+
 /// The blocks of [t0 + s, t1 + s] on an axis of n texels (s a small integer, see
 /// integrate_shifted; 0 for integrate).
 RasterAxis axis_blocks(double t0, double t1, double s, int n) {
@@ -56,6 +92,7 @@ RasterAxis axis_blocks(double t0, double t1, double s, int n) {
     t0 = t0 > lo ? std::min(t0, hi) : lo;
     t1 = t1 < hi ? std::max(t1, lo) : hi;
     if (!(t1 > t0)) return out;
+    if (s == 0.0 && (n & (n - 1)) == 0) return axis_blocks_pow2(t0, t1, n);
     const double nd = double(n), sn = s * nd;
     const Split s0 = split(t0), s1 = split(t1);
     const int i0 = texel_index(s0, sn, nd, n);
@@ -148,6 +185,67 @@ std::int64_t RasterSat::block_sum(int i0, int j0, int i1, int j1, int c) const {
     };
     const std::uint64_t s = at(i1, j1) - at(i0, j1) - at(i1, j0) + at(i0, j0);
     return std::int64_t(s);  // two's complement (wrapping) conversion
+}
+
+namespace {
+
+/// sum[c] = sum over texels t of w[t] * texel t's channel c, for texel rows j0 .. j0 + h - 1
+/// and columns i0 .. i0 + w - 1 (C a template parameter so the channel loops unroll). Each
+/// texel's value is the exact integer F[j+1][i+1] - F[j+1][i] - F[j][i+1] + F[j][i]
+/// (wrapping); texels of weight 0 are skipped, and a run of texels of weight exactly 1 (the
+/// inside of the cover) is one exact block sum of the same form, so the cost follows the
+/// texels the cover's boundary crosses, not the block's area.
+template <int C>
+void weighted_sums(const std::int64_t* table, std::size_t row_entries, int i0, int j0, int w,
+                   int h, const double* weights, double* sum) {
+    double acc[C] = {};
+    for (int j = 0; j < h; ++j) {
+        const std::int64_t* top = table + std::size_t(j0 + j) * row_entries + std::size_t(i0) * C;
+        const std::int64_t* bottom = top + row_entries;
+        const double* wr = weights + std::size_t(j) * std::size_t(w);
+        for (int i = 0; i < w;) {
+            const double wt = wr[i];
+            if (wt == 0.0) {
+                ++i;
+                continue;
+            }
+            int end = i + 1;  // texels [i, end) as one block: a run of weight 1, or one texel
+            if (wt == 1.0)
+                while (end < w && wr[end] == 1.0) ++end;
+            const std::size_t a = std::size_t(i) * C, b = std::size_t(end) * C;
+#pragma GCC unroll 4
+            for (int c = 0; c < C; ++c) {  // two's complement conversion of the wrapped sum
+                const std::uint64_t v = (std::uint64_t(bottom[b + c]) - std::uint64_t(bottom[a + c])) -
+                                        (std::uint64_t(top[b + c]) - std::uint64_t(top[a + c]));
+                acc[c] += wt * double(std::int64_t(v));
+            }
+            i = end;
+        }
+    }
+    for (int c = 0; c < C; ++c) sum[c] = acc[c];
+}
+
+}  // namespace
+
+bool RasterSat::integrate_weighted(int i0, int j0, int w, int h, const double* weights,
+                                   Rgba* out) const {
+    if (!valid() || w < 1 || w > PATCH_MAX_WIDTH || h < 1 || i0 < 0 || j0 < 0 ||
+        i0 > m_width - w || j0 > m_height - h)
+        return false;
+    const std::size_t row = (std::size_t(m_width) + 1) * std::size_t(m_channels);
+    double sum[4] = {0, 0, 0, 0};
+    switch (m_channels) {
+        case 1: weighted_sums<1>(m_table, row, i0, j0, w, h, weights, sum); break;
+        case 2: weighted_sums<2>(m_table, row, i0, j0, w, h, weights, sum); break;
+        case 3: weighted_sums<3>(m_table, row, i0, j0, w, h, weights, sum); break;
+        default: weighted_sums<4>(m_table, row, i0, j0, w, h, weights, sum); break;
+    }
+    double covered = 0;  // in texels: the alpha of channels without one
+    for (std::size_t t = 0, n = std::size_t(w) * std::size_t(h); t < n; ++t) covered += weights[t];
+    const double scale = m_unit * m_texel_area;
+    for (double& x : sum) x *= scale;
+    *out = expand(sum, covered * m_texel_area);
+    return true;
 }
 
 Rgba RasterSat::expand(const double* values, double alpha_one) const {

@@ -8,6 +8,9 @@
 
 namespace areal::detail {
 
+/// Widest block RasterSat::integrate_weighted takes (texels).
+inline constexpr int PATCH_MAX_WIDTH = 64;
+
 /// A rectangle inside the unit texture, lo <= hi, all in [0,1].
 struct UnitRect {
     double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
@@ -63,6 +66,17 @@ class RasterSat {
     /// Exact sum of the whole texels [i0,i1) x [j0,j1), in fixed point, channel c.
     /// 0 <= i0 <= i1 <= width, 0 <= j0 <= j1 <= height.
     std::int64_t block_sum(int i0, int j0, int i1, int j1, int c) const;
+
+    /// The weighted colour of texels [i0, i0 + w) x [j0, j0 + h) with per-texel weights
+    /// (covered area in texels, row-major, weights[j * w + i] for texel (i0 + i, j0 + j)):
+    /// sum of weight x texel value, each texel's value an exact integer sum from the table
+    /// (the same arithmetic as integrate_axes, texel by texel). Missing alpha is the covered
+    /// area. 1 <= w <= PATCH_MAX_WIDTH; false (nothing written) when the block is not inside
+    /// the table.
+    bool integrate_weighted(int i0, int j0, int w, int h, const double* weights, Rgba* out) const;
+
+    /// 1 / (width * height): the area of one texel in the unit texture.
+    double texel_area() const { return m_texel_area; }
 
     /// 2^-fraction_bits: the value of one stored unit.
     double unit() const { return m_unit; }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -164,7 +165,8 @@ void check_cover(const Quad& q, int k, StripAxis axis, std::mt19937_64& rng) {
                                          << test::describe(q) << " level " << k;
         }
     }
-    EXPECT_EQ(area, cover_area(g, k, axis, HUGE_VAL));
+    // The sweep's sum, to the rounding of the two computations (see FragmentsEqualTheSweep).
+    EXPECT_NEAR(area, cover_area(g, k, axis, HUGE_VAL), 1e-12 * area);
     EXPECT_GE(area, g.area * (1 - 1e-12)) << test::describe(q);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     int inside = 0;
@@ -197,6 +199,46 @@ TEST(Cover, ContainsTheQuadAndFragmentsDoNotOverlap) {
     }
 }
 
+// The fragments for_each_fragment builds (from the CoverAxis: two line evaluations per clean
+// strip) against the sweep's (cover_internal::sweep: the four sides clipped to every strip,
+// the article's group of each strip), strip by strip, on random convex, concave and bow-tie
+// quads. Expected: the same strips with the same ends (strip lines are exact multiples of
+// 2^-k, the ends of the extent its exact bounds); extents across equal up to rounding: both
+// evaluate the same side lines, from different anchors, a few ulps of the coordinates
+// (8 eps max_abs).
+TEST(Cover, FragmentsEqualTheSweep) {
+    std::mt19937_64 rng(23);
+    int compared = 0;
+    for (int n = 0; n < 300; ++n) {
+        const Quad q = test::random_quad(rng, 3.0, 1e-3, 2.0);
+        const QuadGeometry g = geometry(q, Wrap::periodic);
+        if (g.degenerate) continue;
+        const int k9 = std::max(level_floor(g), level_eq9(g.perimeter, g.area, 0.1));
+        for (StripAxis axis : {StripAxis::columns, StripAxis::rows})
+            for (int k = level_floor(g); k <= k9 + 2; ++k) {
+                std::vector<Frag> swept, built;
+                cover_internal::sweep(g, k, axis, [&](double a, double b, double lo, double hi) {
+                    swept.push_back({a, lo, b, hi});
+                    return true;
+                });
+                for_each_strip(make_cover_axis(g, axis), k, [&](double a, double b, double lo, double hi) {
+                    built.push_back({a, lo, b, hi});
+                    return true;
+                });
+                ASSERT_EQ(swept.size(), built.size()) << test::describe(q) << " level " << k;
+                const double tol = 8 * DBL_EPSILON * std::max(g.max_abs, 1.0);
+                for (std::size_t i = 0; i < swept.size(); ++i) {
+                    ASSERT_EQ(swept[i].x0, built[i].x0) << test::describe(q) << " level " << k;
+                    ASSERT_EQ(swept[i].x1, built[i].x1) << test::describe(q) << " level " << k;
+                    ASSERT_NEAR(swept[i].y0, built[i].y0, tol) << test::describe(q) << " level " << k;
+                    ASSERT_NEAR(swept[i].y1, built[i].y1, tol) << test::describe(q) << " level " << k;
+                }
+                compared += int(swept.size());
+            }
+    }
+    EXPECT_GT(compared, 20000);
+}
+
 // Corners exactly on level-k grid lines: the diamond's corners (0.5, 0.25), (0.75, 0.5) ...
 // lie on lines of level 2 and finer; its corner (0.5, 0.25) is on the line x = 0.5 shared by
 // strips [0.375, 0.5] and [0.5, 0.625] at level 3, so it belongs to both groups: both
@@ -222,11 +264,12 @@ TEST(Cover, CornersOnGridLinesBelongToBothStrips) {
 }
 
 // Step 8 and eq. (5): for many random quads and each delta, the plan's achieved error is at
-// most delta, and the chosen set's area is no larger than the other set's. (A concave quad
-// whose cover stalls is left to the exact integral: build = false, stalled.)
+// most delta, and the chosen set's area is no larger than the other set's; the level is the
+// coarsest that meets delta within the searched range (coarsening, plan_cover). (A concave
+// quad whose cover stalls is left to the exact integral: build = false, stalled.)
 TEST(Plan, AchievedErrorWithinDelta) {
     std::mt19937_64 rng(3);
-    int stalled = 0, plans = 0;
+    int stalled = 0, plans = 0, coarsened = 0;
     for (int n = 0; n < 300; ++n) {
         const Quad q = test::random_quad(rng, 3.0, 1e-3, 2.0);
         const QuadGeometry g = geometry(q, Wrap::periodic);
@@ -244,11 +287,87 @@ TEST(Plan, AchievedErrorWithinDelta) {
             const StripAxis other =
                 plan.axis == StripAxis::columns ? StripAxis::rows : StripAxis::columns;
             EXPECT_LE(plan.cover_area, cover_area(g, plan.level, other, HUGE_VAL) * (1 + 1e-12));
-            // Refinement starts from eq. (9) (or the floor) and only goes finer.
-            EXPECT_EQ(plan.level, std::max(plan.level_eq9, level_floor(g)) + int(plan.refinements));
+            // The search starts from eq. (9) (or the floor) and either refines (finer) or
+            // coarsens, never both.
+            EXPECT_TRUE(plan.refinements == 0 || plan.coarsenings == 0);
+            EXPECT_EQ(plan.level, std::max(plan.level_eq9, level_floor(g)) +
+                                      int(plan.refinements) - int(plan.coarsenings));
+            // The coarsest level within the searched range: one level coarser fails delta
+            // (measured independently, by the sweep), unless the search stopped at its bound
+            // or the floor. (1e-12: the closed form and the sweep round differently.)
+            if (plan.coarsenings < std::uint32_t(MAX_COARSENINGS) && plan.level > level_floor(g) &&
+                plan.refinements == 0) {
+                const double coarser =
+                    std::min(cover_area(g, plan.level - 1, StripAxis::columns, HUGE_VAL),
+                             cover_area(g, plan.level - 1, StripAxis::rows, HUGE_VAL));
+                EXPECT_GT((coarser - g.area) / g.area, delta - 1e-12) << test::describe(q);
+            }
+            coarsened += plan.coarsenings > 0;
         }
     }
     EXPECT_LT(stalled, plans / 20) << "stalls are for gapped concave quads only";
+    EXPECT_GT(coarsened, plans / 4) << "eq. (8) overestimates: most covers coarsen";
+}
+
+// The closed-form cover area (cover_area_closed, used by plan_cover) against the sweep's
+// sum (cover_area, one step per strip, what for_each_fragment builds), on random convex,
+// concave and bow-tie quads at levels from one strip to thousands, on both axes. Expected:
+// equal up to rounding. Tolerance: the sweep adds N strip areas (relative error <= N eps of
+// the sum), each strip's extent comes from coordinates of magnitude up to max_abs whose
+// rounding (a few ulps per side_t) shifts an extent by ~4 eps max_abs over the strip's width,
+// i.e. 4 eps max_abs (smax - smin) in all; the closed form's own dozen terms add far less.
+TEST(Cover, ClosedFormAreaEqualsTheSweep) {
+    std::mt19937_64 rng(21);
+    int checked = 0;
+    for (int n = 0; n < 400; ++n) {
+        const Quad q = test::random_quad(rng, 3.0, 1e-3, 2.0);
+        const QuadGeometry g = geometry(q, Wrap::periodic);
+        if (g.degenerate) continue;
+        const int k9 = std::max(level_floor(g), level_eq9(g.perimeter, g.area, 0.05));
+        for (StripAxis axis : {StripAxis::columns, StripAxis::rows}) {
+            const CoverAxis a = make_cover_axis(g, axis);
+            const double extent = axis == StripAxis::columns ? g.x_max - g.x_min : g.y_max - g.y_min;
+            for (int k = level_floor(g); k <= k9 + 3; ++k) {
+                const double sweep = cover_area(g, k, axis, HUGE_VAL);
+                const double closed = cover_area_closed(a, k);
+                const double strips = strip_count(g, k, axis);
+                const double tol = (strips + 16) * DBL_EPSILON * sweep +
+                                   4 * DBL_EPSILON * std::max(g.max_abs, 1.0) * extent;
+                ASSERT_NEAR(closed, sweep, tol) << test::describe(q) << " level " << k
+                                                << (axis == StripAxis::columns ? " columns" : " rows");
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 4000);
+}
+
+// The closed form where strips and corners meet exactly: corners and vertical or horizontal
+// sides on grid lines (the strips on either side of such a line each see the whole side, and
+// the sweep counts it in both), a bow-tie whose crossing is on a grid line, a spike folded
+// onto a line, and a quad inside one strip. Expected: the sweep's area, to 1e-15 relative
+// (these quads have at most a few hundred strips of binary-fraction coordinates).
+TEST(Cover, ClosedFormAreaOnGridLines) {
+    const Quad cases[] = {
+        {{{0.5, 0.25}, {0.75, 0.5}, {0.5, 0.75}, {0.25, 0.5}}},        // diamond, corners on lines
+        {{{0.25, 0.25}, {0.75, 0.25}, {0.75, 0.5}, {0.25, 0.75}}},     // vertical and horizontal sides
+        {{{0.25, 0.125}, {0.5, 0.375}, {0.5, 0.625}, {0.375, 0.875}}}, // vertical side on x = 0.5
+        {{{0.25, 0.25}, {0.75, 0.75}, {0.75, 0.25}, {0.25, 0.75}}},    // bow-tie, crossing (0.5, 0.5)
+        {{{0.5, 0.25}, {0.5, 0.75}, {0.3, 0.5}, {0.5, 0.5}}},          // concave, spike on x = 0.5
+        {{{0.1, 0.1}, {0.4, 0.2}, {0.5, 0.5}, {0.2, 0.3}}},            // generic
+        {{{0.51, 0.52}, {0.52, 0.51}, {0.53, 0.52}, {0.52, 0.53}}},    // one strip at coarse levels
+    };
+    for (const Quad& q : cases) {
+        const QuadGeometry g = geometry(q);
+        ASSERT_FALSE(g.degenerate) << test::describe(q);
+        for (StripAxis axis : {StripAxis::columns, StripAxis::rows}) {
+            const CoverAxis a = make_cover_axis(g, axis);
+            for (int k = -1; k <= 9; ++k)
+                EXPECT_NEAR(cover_area_closed(a, k), cover_area(g, k, axis, HUGE_VAL),
+                            1e-15 * cover_area(g, k, axis, HUGE_VAL))
+                    << test::describe(q) << " level " << k;
+        }
+    }
 }
 
 /// A chevron (arrowhead, notch at (0.6, 0.5)) rotated by 45 degrees: every row and column

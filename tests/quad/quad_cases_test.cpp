@@ -220,8 +220,9 @@ TEST(Large, AxisAlignedMillionTiles) {
     // [0, 1000]^2 on tile borders, periodic: 10^6 whole tiles. Expected: integral = 10^6 x
     // the unit texture's, colour = the image mean (1e-12: one product per channel), and few
     // fragments: eq. (9) gives k = ceil(log2(4000 / (0.05 * 10^6)) - 1) = -4, strips of 16
-    // tiles, so 63 fragments for 10^6 tiles (the level goes below 0, so the cost does not
-    // grow with the tile count), with area error 0.
+    // tiles (the level goes below 0, so the cost does not grow with the tile count), with
+    // area error 0 at every level; so plan_cover coarsens MAX_COARSENINGS = 4 levels, to
+    // k = -8: strips of 256 tiles, [0,256] .. [768,1000], 4 fragments.
     const Quad q{{{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}}};
     const Rgba mean = image_mean(image16());
     QuadResult x, c;
@@ -231,8 +232,9 @@ TEST(Large, AxisAlignedMillionTiles) {
     expect_near(c.color, mean, 1e-12, "cover");
     EXPECT_NEAR(x.integral.g, 1e6 * mean.g, 1e-6);
     EXPECT_EQ(x.area, 1e6);
-    EXPECT_EQ(c.stats.fragments, 63u);
-    EXPECT_EQ(c.stats.level, -4);
+    EXPECT_EQ(c.stats.level_eq9, -4);
+    EXPECT_EQ(c.stats.level, -8);
+    EXPECT_EQ(c.stats.fragments, 4u);
     EXPECT_EQ(c.stats.area_error, 0.0);
     EXPECT_LE(x.stats.child_fragments, 4000u);  // boundary tiles and runs, not 10^6 tiles
 }
@@ -364,9 +366,10 @@ TEST(Tiny, StraddlingANonRepresentableTexelLine) {
 
 TEST(Lines, WholeTileOnTileBorders) {
     // The unit tile itself and the 2 x 2 tiles [1,3] x [-2,0]: corners on tile borders.
-    // Expected: colour = image mean (1e-12); the cover is exact (area error 0) at eq. (9)'s
-    // level: k = 8 for the unit tile (P/S = 4, delta 0.01), 256 columns; k = 7 for the 2 x 2
-    // tiles (P/S = 2), 2 * 128 columns.
+    // Expected: colour = image mean (1e-12); the cover is exact (area error 0) at every
+    // level, so it is coarsened by MAX_COARSENINGS = 4 levels from eq. (9)'s: k = 8 - 4 for
+    // the unit tile (P/S = 4, delta 0.01), 16 columns; k = 7 - 4 for the 2 x 2 tiles
+    // (P/S = 2), 2 * 8 columns.
     const Rgba mean = image_mean(image16());
     for (const Quad& q : {Quad{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, Quad{{{1, -2}, {3, -2}, {3, 0}, {1, 0}}}}) {
         QuadResult x, c;
@@ -375,7 +378,8 @@ TEST(Lines, WholeTileOnTileBorders) {
         expect_near(x.color, mean, 1e-12, describe(q));
         expect_near(c.color, mean, 1e-12, describe(q));
         EXPECT_EQ(c.stats.area_error, 0.0);
-        EXPECT_EQ(c.stats.fragments, 256u);
+        EXPECT_EQ(c.stats.fragments, 16u);
+        EXPECT_EQ(c.stats.level, c.stats.level_eq9 - 4);
     }
 }
 
