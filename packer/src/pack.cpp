@@ -10,6 +10,7 @@
 // Determinism: every parallel step writes disjoint slots and its results do not depend on
 // how the work is split (integer sums are associative; per-row reductions are combined in row
 // order), so any thread count gives the same bytes.
+#include "one_line.hpp"
 #include <areal/packer/colour.hpp>
 #include <areal/packer/pack.hpp>
 
@@ -86,13 +87,6 @@ const char* source_alpha_name(std::uint32_t code) noexcept {
 
 namespace {
 
-/// OIIO's messages can span lines; ours are one line.
-std::string one_line(std::string s) {
-    for (char& ch : s)
-        if (ch == '\n' || ch == '\r') ch = ' ';
-    while (!s.empty() && s.back() == ' ') s.pop_back();
-    return s.empty() ? std::string("unknown error") : s;
-}
 
 /// How the source's channels map onto the stored channels, and how to decode them.
 struct SourceLayout {

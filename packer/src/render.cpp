@@ -1,5 +1,6 @@
 // `areal-pack render`: every output pixel is the runtime's exact integral over its square of
 // the unit texture divided by the square's area -- an exact box-filtered resize.
+#include "one_line.hpp"
 #include <areal/packer/colour.hpp>
 #include <areal/packer/pack.hpp>
 #include <areal/packer/render.hpp>
@@ -27,12 +28,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string one_line(std::string s) {
-    for (char& ch : s)
-        if (ch == '\n' || ch == '\r') ch = ' ';
-    while (!s.empty() && s.back() == ' ') s.pop_back();
-    return s.empty() ? std::string("unknown error") : s;
-}
 
 struct RowError {
     int x = -1;
