@@ -156,8 +156,8 @@ std::vector<Quad> make_class(const std::string& name, int n) {
             // across, tapering, over many tiles.
             const double len = log_uniform(0.01, 20.0), aniso = log_uniform(10.0, 300.0);
             const double wid = len / aniso;
-            out.push_back(make_quad(rng, 100 * ox + gx * wid, 100 * oy + gy * wid, len, wid,
-                                    ang, 1.0 + u01(rng), 0.05));
+            out.push_back(make_quad(rng, 100 * ox + gx * wid, 100 * oy + gy * wid, len, wid, ang,
+                                    1.0 + u01(rng), 0.05));
         }
     }
     return out;
@@ -172,7 +172,9 @@ struct V3 {
 V3 add(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 V3 mul(V3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+V3 cross(V3 a, V3 b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
 V3 unit(V3 a) { return mul(a, 1.0 / std::sqrt(dot(a, a))); }
 
 std::vector<Quad> make_scene(const std::string& name, int width, int height) {
@@ -183,7 +185,8 @@ std::vector<Quad> make_scene(const std::string& name, int width, int height) {
     if (plane) {
         const double yaw = 30.0 * pi / 180.0, pitch = -20.0 * pi / 180.0;
         pos = {0.3, 1.0, 0.7};
-        forward = {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
+        forward = {std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                   std::cos(pitch) * std::cos(yaw)};
         vfov = 60.0;
     } else {
         const double el = 35.0 * pi / 180.0, az = 20.0 * pi / 180.0;
@@ -233,7 +236,8 @@ std::vector<Quad> make_scene(const std::string& name, int width, int height) {
             Quad q;
             if (!plane) {
                 double winding = 0;
-                for (int k = 0; k < 4; ++k) winding += wrapped(phi[c[(k + 1) % 4]] - phi[c[k]], 2 * pi);
+                for (int k = 0; k < 4; ++k)
+                    winding += wrapped(phi[c[(k + 1) % 4]] - phi[c[k]], 2 * pi);
                 if (std::fabs(winding) > pi) continue;  // a pole inside: no quad
             }
             for (int k = 0; k < 4; ++k) {
@@ -280,8 +284,9 @@ int main(int argc, char** argv) {
         else if (a == "--class" && i + 1 < argc) classes = {argv[++i]};
         else if (a == "--delta" && i + 1 < argc) only_delta = std::atof(argv[++i]);
         else {
-            std::fprintf(stderr, "usage: areal_quad_micro [--quads N] [--reps R] "
-                                 "[--class mag|min|horizon|plane|sphere] [--delta D]\n");
+            std::fprintf(stderr,
+                         "usage: areal_quad_micro [--quads N] [--reps R] "
+                         "[--class mag|min|horizon|plane|sphere] [--delta D]\n");
             return 2;
         }
     }
@@ -323,8 +328,10 @@ int main(int argc, char** argv) {
         }
     }
     const double overhead = timer_overhead_ns();
-    std::printf("quads per class %d, rounds %d (per-quad minimum kept), timer overhead %.0f ns "
-                "subtracted\n", n, reps, overhead);
+    std::printf(
+        "quads per class %d, rounds %d (per-quad minimum kept), timer overhead %.0f ns "
+        "subtracted\n",
+        n, reps, overhead);
     const double deltas[] = {0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.0};
     const std::size_t ne = engines.size();
     int status = 0;

@@ -67,8 +67,8 @@ double axis_shift(double min_coordinate, Wrap wrap) {
     // Periodic: the integer part of the smallest coordinate; mirror: the even integer below
     // it (period 2). Clamp and border are not translation invariant: no shift.
     switch (wrap) {
-        case Wrap::periodic: return std::floor(min_coordinate);
-        case Wrap::mirror: return 2.0 * std::floor(min_coordinate * 0.5);
+        case Wrap::periodic: return floor_exact(min_coordinate);
+        case Wrap::mirror: return 2.0 * floor_exact(min_coordinate * 0.5);
         case Wrap::clamp:
         case Wrap::border: break;
     }
@@ -91,18 +91,39 @@ QuadGeometry make_quad_geometry(const Vec2 corners[4], Wrap wrap_u, Wrap wrap_v)
     Vec2 c[4];
     for (int i = 0; i < 4; ++i) c[i] = {corners[i].x - g.shift.x, corners[i].y - g.shift.y};
 
-    // Canonical order: the smallest of the 8 cyclic sequences (both orientations).
+    // Canonical order: the smallest of the 8 cyclic sequences (both orientations). It starts
+    // at the smallest corner; when that corner is unique (all but degenerate quads), only
+    // its two orientations are candidates.
     Vec2 best[4];
-    bool have = false;
-    for (int start = 0; start < 4; ++start)
-        for (int dir = -1; dir <= 1; dir += 2) {
-            Vec2 seq[4];
-            for (int m = 0; m < 4; ++m) seq[m] = c[((start + dir * m) % 4 + 4) % 4];
-            if (!have || lex_less(seq, best)) {
-                std::copy(seq, seq + 4, best);
-                have = true;
-            }
+    int first = 0, copies = 1;
+    for (int i = 1; i < 4; ++i) {
+        if (c[i].x < c[first].x || (c[i].x == c[first].x && c[i].y < c[first].y)) {
+            first = i;
+            copies = 1;
+        } else if (c[i].x == c[first].x && c[i].y == c[first].y) {
+            ++copies;
         }
+    }
+    if (copies == 1) {
+        Vec2 fwd[4], bwd[4];
+        for (int m = 0; m < 4; ++m) {
+            fwd[m] = c[(first + m) & 3];
+            bwd[m] = c[(first - m + 4) & 3];
+        }
+        const Vec2* pick = lex_less(bwd, fwd) ? bwd : fwd;
+        std::copy(pick, pick + 4, best);
+    } else {
+        bool have = false;
+        for (int start = 0; start < 4; ++start)
+            for (int dir = -1; dir <= 1; dir += 2) {
+                Vec2 seq[4];
+                for (int m = 0; m < 4; ++m) seq[m] = c[((start + dir * m) % 4 + 4) % 4];
+                if (!have || lex_less(seq, best)) {
+                    std::copy(seq, seq + 4, best);
+                    have = true;
+                }
+            }
+    }
     std::copy(best, best + 4, g.corner);
     const Vec2* p = g.corner;
 
@@ -343,10 +364,10 @@ CoverAxis make_cover_axis(const QuadGeometry& g, StripAxis axis) {
     return a;
 }
 
-double cover_area_closed(const CoverAxis& a, int k) {
+namespace cover_internal {
+
+double closed_area(const CoverAxis& a, const AxisGrid& grid) {
     if (!(a.smax > a.smin) || a.breaks < 2) return 0;
-    cover_internal::AxisGrid grid;
-    cover_internal::make_grid(a, k, &grid);
     const double h = grid.h;
     double area = 0;
     // Runs of clean strips: strips fl[j] + 1 .. ce[j+1] - 2 lie strictly inside
@@ -365,25 +386,36 @@ double cover_area_closed(const CoverAxis& a, int k) {
         const double i = grid.special[p];
         const double sa = std::max(a.smin, i * h), sb = std::min(a.smax, (i + 1.0) * h);
         double lo, hi;
-        cover_internal::special_extent(a, sa, sb, &q0, &lo, &hi);
+        special_extent(a, sa, sb, &q0, &lo, &hi);
         if (hi > lo) area += (sb - sa) * (hi - lo);
     }
     return area;
 }
 
-double cover_area_lower_bound(const CoverAxis& a, int k, double quad_area) {
-    const int n = a.breaks;
-    if (!(a.smax > a.smin) || n < 2) return quad_area;
-    const double h = exp2i(-k);
+double lower_bound(const CoverAxis& a, const AxisGrid& grid, double quad_area) {
+    if (!(a.smax > a.smin) || a.breaks < 2) return quad_area;
     double excess = 0;
-    double fl_prev = std::floor(scale2(a.bp[0], k));
-    for (int j = 0; j + 1 < n; ++j) {
-        const double x = scale2(a.bp[j + 1], k);
-        const double c = std::max(0.0, std::ceil(x) - 2.0 - fl_prev);  // clean strips
-        fl_prev = std::floor(x);
+    for (int j = 0; j + 1 < a.breaks; ++j) {
+        const double c = std::max(0.0, grid.ce[j + 1] - 2.0 - grid.fl[j]);  // clean strips
         if (!a.empty[j]) excess += c * (std::fabs(a.hi_m[j]) + std::fabs(a.lo_m[j]));
     }
-    return quad_area + excess * h * h * 0.5;
+    return quad_area + excess * grid.h * grid.h * 0.5;
+}
+
+}  // namespace cover_internal
+
+double cover_area_closed(const CoverAxis& a, int k) {
+    if (!(a.smax > a.smin) || a.breaks < 2) return 0;
+    cover_internal::AxisGrid grid;
+    cover_internal::make_grid(a, k, &grid);
+    return cover_internal::closed_area(a, grid);
+}
+
+double cover_area_lower_bound(const CoverAxis& a, int k, double quad_area) {
+    if (!(a.smax > a.smin) || a.breaks < 2) return quad_area;
+    cover_internal::AxisGrid grid;
+    cover_internal::make_grid(a, k, &grid);
+    return cover_internal::lower_bound(a, grid, quad_area);
 }
 
 namespace {
@@ -395,6 +427,8 @@ struct LevelSets {
     bool fits[2] = {false, false};
     bool measured[2] = {false, false};
     double area[2] = {HUGE_VAL, HUGE_VAL};  ///< S_fr where measured
+    bool gridded[2] = {false, false};
+    cover_internal::AxisGrid grid[2];  ///< the level's strips on each axis, where made
 };
 
 /// Measures sets lazily: a set is measured (cover_area_closed) only when a decision needs
@@ -408,8 +442,13 @@ class SetSearch {
     LevelSets level(int k) const {
         LevelSets s;
         s.level = k;
-        s.strips[0] = strip_count(m_g, k, StripAxis::columns);
-        s.strips[1] = strip_count(m_g, k, StripAxis::rows);
+        for (int i = 0; i < 2; ++i) {
+            // The strips meeting the extent (strip_range; the grid itself is made when a
+            // bound or an area needs it).
+            double i0, i1;
+            cover_internal::strip_range(m_axes[i].smin, m_axes[i].smax, k, &i0, &i1);
+            s.strips[i] = i1 - i0 + 1.0;
+        }
         s.fits[0] = s.strips[0] <= m_max;
         s.fits[1] = s.strips[1] <= m_max;
         return s;
@@ -431,8 +470,8 @@ class SetSearch {
             const int i = pass == 0 ? first : 1 - first;
             if (!s->fits[i]) continue;
             if (!s->measured[i]) {
-                if (!(likely && pass == 0) &&
-                    !(error(cover_area_lower_bound(m_axes[i], s->level, m_g.area)) <= m_delta))
+                if (!(likely && pass == 0) && !(error(cover_internal::lower_bound(
+                                                    m_axes[i], grid(s, i), m_g.area)) <= m_delta))
                     continue;
                 measure(s, i);
             }
@@ -454,7 +493,8 @@ class SetSearch {
                 // No cover is smaller than the quad: when the other set's area equals S_PP
                 // to the rounding (an axis-aligned rectangle, say), it cannot be beaten.
                 if (s->area[o] <= m_g.area * (1.0 + 1e-12)) continue;
-                if (cover_area_lower_bound(m_axes[i], s->level, m_g.area) > s->area[o]) continue;
+                if (cover_internal::lower_bound(m_axes[i], grid(s, i), m_g.area) > s->area[o])
+                    continue;
             }
             measure(s, i);
         }
@@ -471,8 +511,16 @@ class SetSearch {
     const CoverAxis& axis(int i) const { return m_axes[i]; }
 
   private:
+    const cover_internal::AxisGrid& grid(LevelSets* s, int i) const {
+        if (!s->gridded[i]) {
+            cover_internal::make_grid(m_axes[i], s->level, &s->grid[i]);
+            s->gridded[i] = true;
+        }
+        return s->grid[i];
+    }
+
     void measure(LevelSets* s, int i) const {
-        s->area[i] = cover_area_closed(m_axes[i], s->level);
+        s->area[i] = cover_internal::closed_area(m_axes[i], grid(s, i));
         s->measured[i] = true;
     }
 
@@ -504,7 +552,13 @@ CoverPlan plan_cover(const QuadGeometry& g, const CoverAxis axes[2], double delt
     // with half the fragments, often still meets it. While it does (at most MAX_COARSENINGS
     // levels, not below level_floor), it is taken: the guarantee (achieved error <= delta)
     // is unchanged, and the cover is the coarsest level within the searched range that
-    // meets it. Level k0 - 1 is probed first: a set's area never shrinks from level k to
+    // meets it. Measured (bench/quad_micro.cpp, delta 0.05, mean fragments per quad): 84 ->
+    // 45 for quads of about one texel, 102 -> 49 for 10..100 texels, 1865 -> 664 for long
+    // thin quads near a horizon, 252 -> 104 and 136 -> 43 on quad_bench's plane and sphere
+    // footprints. The price: at a given delta the achieved error moves from about delta / 2
+    // towards delta, so the RMS colour error about doubles (still within delta * range);
+    // at equal RMS error the cover costs a third to a fifth of what it did. Level k0 - 1
+    // is probed first: a set's area never shrinks from level k to
     // k - 1 (each fragment of level k - 1 contains the fragments of its strip's two halves:
     // its extent is taken over the same sides on a wider strip), so when k0 - 1 meets
     // delta, so does k0, and the search is the one that starts at k0 (no refinement),
@@ -525,7 +579,8 @@ CoverPlan plan_cover(const QuadGeometry& g, const CoverAxis axes[2], double delt
                 const double e = search.error(best.area[i]);
                 int step = 1;
                 for (double r = delta / 2; step < best.level - 1 - fail && e <= r; r *= 0.5) ++step;
-                LevelSets probe = search.level(std::max(fail + 1, best.level - (step > 1 ? step - 1 : 1)));
+                LevelSets probe =
+                    search.level(std::max(fail + 1, best.level - (step > 1 ? step - 1 : 1)));
                 // A probe that the guess expects to meet delta is measured at once; one
                 // expected to fail is first tried against its lower bound.
                 if (search.meets(&probe, i, step > 1)) best = probe;

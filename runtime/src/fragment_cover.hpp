@@ -6,12 +6,16 @@
 //                       put them in a canonical order, measure S_PP and P_PP, detect
 //                       degenerate and self-intersecting (bow-tie) quads;
 //   level_eq9           the level k of eq. (9), guarded;
+//   make_cover_axis     per axis, what the cover's strips depend on at every level: the
+//                       breakpoints (corners, a bow-tie's crossing) and, between them, the
+//                       two sides that bound the quad's cross-section;
 //   plan_cover          clamp k, compare the two fragment sets Gx / Gz (step 8) by their
 //                       total area, refine k while eq. (5) exceeds delta, coarsen k while
 //                       the next coarser level still meets it, honour the work bound; the
-//                       areas come in closed form (cover_area_closed, O(1) per level), no
-//                       texture access, no allocation;
-//   for_each_fragment   the fragments of the chosen set, one strip at a time.
+//                       areas come in closed form (cover_area_closed, O(breakpoints) per
+//                       level, not a step per strip), no texture access, no allocation;
+//   for_each_fragment   the fragments of the chosen set, one strip at a time (two line
+//                       evaluations per strip, from the CoverAxis).
 //
 // Steps 3-7 as a sweep (our design, equivalent to the article's sort-and-group): the
 // article intersects the quad's sides with the level-k grid lines, puts the crossings and
@@ -23,8 +27,13 @@
 // endpoints (the bounding rectangle): O(1) memory per strip, nothing sorted or stored. A
 // crossing on a line shared by two strips, and a corner exactly on a grid line, is an
 // endpoint of both strips' clipped sides, so it belongs to both groups, as the article's
-// grouping requires for principle 1 (the cover contains the quad).
+// grouping requires for principle 1 (the cover contains the quad). That sweep
+// (cover_internal::sweep, cover_area) is the reference; what is built and measured
+// (for_each_strip, cover_area_closed) is the same cover computed from the CoverAxis, which
+// tests compare with the sweep strip by strip.
 #pragma once
+
+#include "wrap_axis.hpp"  // floor_exact, ceil_exact
 
 #include <areal/areal.hpp>
 
@@ -72,12 +81,12 @@ struct QuadGeometry {
     /// that describe the same quad. Results are therefore bit-identical for either
     /// orientation and any starting corner.
     Vec2 corner[4];
-    Vec2 shift;                 ///< exact integer translation taken off (0 for clamp/border)
-    double area = 0;            ///< S_PP: area of the region (both lobes of a bow-tie)
-    double perimeter = 0;       ///< P_PP
+    Vec2 shift;            ///< exact integer translation taken off (0 for clamp/border)
+    double area = 0;       ///< S_PP: area of the region (both lobes of a bow-tie)
+    double perimeter = 0;  ///< P_PP
     double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  ///< bounding box (reduced)
-    double max_abs = 0;         ///< largest |coordinate| of the reduced corners
-    bool degenerate = false;    ///< zero area (to the rounding of the corners)
+    double max_abs = 0;       ///< largest |coordinate| of the reduced corners
+    bool degenerate = false;  ///< zero area (to the rounding of the corners)
     bool self_intersecting = false;
     /// The region as simple polygons: the quad itself, or the two triangles of a bow-tie
     /// (split at the crossing of its sides).
@@ -124,8 +133,8 @@ double cover_area(const QuadGeometry& g, int k, StripAxis axis, double give_up_a
 /// of these, on its hot path.)
 struct CoverAxis {
     double smin, smax;
-    int breaks;     ///< breakpoints (2..5); intervals = breaks - 1
-    double bp[5];   ///< breakpoint s, increasing; bp[0] = smin, bp[breaks-1] = smax
+    int breaks;                 ///< breakpoints (2..5); intervals = breaks - 1
+    double bp[5];               ///< breakpoint s, increasing; bp[0] = smin, bp[breaks-1] = smax
     double bp_lo[5], bp_hi[5];  ///< cross-section at each breakpoint
     /// Interval j = (bp[j], bp[j+1]): the cross-section is [lo_t[j] + (s - bp[j]) lo_m[j],
     /// hi_t[j] + (s - bp[j]) hi_m[j]] (no side ends inside it, and sides do not cross inside
@@ -147,20 +156,27 @@ double cover_area_closed(const CoverAxis& a, int k);
 /// interval. (The fragments hold the quad; the strips at breakpoints add an excess >= 0.)
 double cover_area_lower_bound(const CoverAxis& a, int k, double quad_area);
 
+namespace cover_internal {
+struct AxisGrid;
+/// cover_area_closed and cover_area_lower_bound on a grid made once (make_grid).
+double closed_area(const CoverAxis& a, const AxisGrid& grid);
+double lower_bound(const CoverAxis& a, const AxisGrid& grid, double quad_area);
+}  // namespace cover_internal
+
 /// What plan_cover decided.
 struct CoverPlan {
-    bool build = false;         ///< a cover is to be built (false: use the exact integral)
-    bool capped = false;        ///< k stopped at the cap (or the work bound) before eq. (5) <= delta
-    bool over_budget = false;   ///< no set within max_fragments at the level eq. (5) needs
-    bool stalled = false;       ///< refinement stopped converging (see plan_cover): no cover
+    bool build = false;        ///< a cover is to be built (false: use the exact integral)
+    bool capped = false;       ///< k stopped at the cap (or the work bound) before eq. (5) <= delta
+    bool over_budget = false;  ///< no set within max_fragments at the level eq. (5) needs
+    bool stalled = false;      ///< refinement stopped converging (see plan_cover): no cover
     int level_eq9 = 0;
     int level = 0;
     StripAxis axis = StripAxis::columns;
-    double strips = 0;          ///< fragments in the chosen set
-    double cover_area = 0;      ///< S_fr
-    double area_error = 0;      ///< eq. (5)
+    double strips = 0;      ///< fragments in the chosen set
+    double cover_area = 0;  ///< S_fr
+    double area_error = 0;  ///< eq. (5)
     std::uint32_t refinements = 0;
-    std::uint32_t coarsenings = 0;  ///< levels taken off eq. (9)'s (see plan_cover)
+    std::uint32_t coarsenings = 0;  ///< levels coarser than the clamped eq. (9) level (plan_cover)
 };
 
 /// At most this many levels coarser than eq. (9)'s (clamped) level are tried (plan_cover).
@@ -232,8 +248,8 @@ inline double side_t(const Side& d, double s) {
 /// meets the extent. A strip that only touches the extent at one end has zero width and is
 /// left out (it covers nothing the neighbouring strip does not).
 inline void strip_range(double lo, double hi, int k, double* i0, double* i1) {
-    *i0 = std::floor(scale2(lo, k));
-    *i1 = std::ceil(scale2(hi, k)) - 1.0;
+    *i0 = floor_exact(scale2(lo, k));
+    *i1 = ceil_exact(scale2(hi, k)) - 1.0;
     if (*i1 < *i0) *i1 = *i0;
 }
 
@@ -295,8 +311,8 @@ inline void make_grid(const CoverAxis& a, int k, AxisGrid* grid) {
     grid->h = exp2i(-k);
     for (int m = 0; m < a.breaks; ++m) {
         const double x = scale2(a.bp[m], k);
-        grid->fl[m] = std::floor(x);
-        grid->ce[m] = std::ceil(x);
+        grid->fl[m] = floor_exact(x);
+        grid->ce[m] = grid->fl[m] + (x > grid->fl[m] ? 1.0 : 0.0);  // ceil, from the floor
     }
     grid->i0 = grid->fl[0];
     grid->i1 = std::max(grid->i0, grid->ce[a.breaks - 1] - 1.0);
@@ -326,8 +342,10 @@ inline void special_extent(const CoverAxis& a, double sa, double sb, int* q0, do
         l = a.lo_t[q - 1] + ds * a.lo_m[q - 1];
         u = a.hi_t[q - 1] + ds * a.hi_m[q - 1];
     }
-    for (; q < a.breaks && a.bp[q] <= sb; ++q) l = std::min(l, a.bp_lo[q]), u = std::max(u, a.bp_hi[q]);
-    if (q > 0 && a.bp[q - 1] < sb && q - 1 < a.breaks - 1 && !a.empty[q - 1]) {  // sb inside interval q - 1
+    for (; q < a.breaks && a.bp[q] <= sb; ++q)
+        l = std::min(l, a.bp_lo[q]), u = std::max(u, a.bp_hi[q]);
+    if (q > 0 && a.bp[q - 1] < sb && q - 1 < a.breaks - 1 &&
+        !a.empty[q - 1]) {  // sb inside interval q - 1
         const double ds = sb - a.bp[q - 1];
         l = std::min(l, a.lo_t[q - 1] + ds * a.lo_m[q - 1]);
         u = std::max(u, a.hi_t[q - 1] + ds * a.hi_m[q - 1]);

@@ -5,6 +5,7 @@
 
 #include "content.hpp"
 #include "raster_sat.hpp"
+#include "wrap_axis.hpp"  // floor_exact, ceil_exact, odd_integer
 
 #include <algorithm>
 #include <climits>
@@ -127,23 +128,57 @@ Rgba scaled(const Rgba& c, double s) { return {c.r * s, c.g * s, c.b * s, c.a * 
 // precision (absolute texel coordinates would carry an error of an ulp of W). R is measured
 // from x_o, so its magnitude is the polygon's width, not the row's.
 
+/// t * n - i, with the sign of the exact value and rounded once wherever it is small against
+/// i (where relative precision matters: t near texel line i). For n a power of two the
+/// product is exact and the plain difference is the fused one. Otherwise t is split into two
+/// halves of at most 26 significant bits (Veltkamp), whose products with n <= 2^16 are exact
+/// (as RasterSat's scaled_minus does): th n - i is exact when small (Sterbenz) and adding
+/// tl n rounds once; far from the line it may round twice, within an ulp of the result.
+/// Wider textures take std::fma, a library call on baseline x86-64.
+inline double mul_sub(double t, double nd, double i, bool pow2) {
+    if (pow2) return t * nd - i;
+    if (nd <= 65536.0) {
+        const double c = 134217729.0 * t;  // 2^27 + 1
+        const double th = c - (c - t), tl = t - th;
+        return (th * nd - i) + tl * nd;
+    }
+    return std::fma(t, nd, -i);
+}
+
+bool power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
+
 /// The texel that t (in [0,1]) falls in, decided on the exact product t * n (as RasterSat
-/// does): t * n rounded could land on the wrong side of a texel line.
-int texel_index(double t, double nd, int n) {
-    int i = int(std::floor(t * nd));
-    if (i > 0 && std::fma(t, nd, -double(i)) < 0.0) --i;
-    else if (i + 1 < n && std::fma(t, nd, -double(i + 1)) >= 0.0) ++i;
+/// does): t * n rounded could land on the wrong side of a texel line (never for a power of
+/// two n: then t * n is exact and the corrections cannot fire).
+inline int texel_index(double t, double nd, int n) {
+    const bool pow2 = power_of_two(n);
+    int i = int(floor_exact(t * nd));
+    if (!pow2) {
+        if (i > 0 && mul_sub(t, nd, double(i), false) < 0.0) --i;
+        else if (i + 1 < n && mul_sub(t, nd, double(i + 1), false) >= 0.0) ++i;
+    }
     return std::clamp(i, 0, n - 1);
 }
 
-bool on_line(double t, double nd, int i) { return std::fma(t, nd, -double(i)) == 0.0; }
+bool on_line(double t, double nd, int i) {
+    return mul_sub(t, nd, double(i), power_of_two(int(nd))) == 0.0;
+}
 
+/// C: the raster's channel count, a template parameter so that the channel loops unroll.
+template <int C>
 class GreenRaster {
   public:
     GreenRaster(const RasterSat& sat, double u_o, double v_o)
-        : m_sat(sat), m_w(sat.width()), m_h(sat.height()), m_c(sat.channels()),
-          m_wd(double(sat.width())), m_hd(double(sat.height())), m_unit(sat.unit()),
-          m_uo(u_o), m_vo(v_o) {
+        : m_sat(sat),
+          m_w(sat.width()),
+          m_h(sat.height()),
+          m_wd(double(sat.width())),
+          m_hd(double(sat.height())),
+          m_unit(sat.unit()),
+          m_uo(u_o),
+          m_vo(v_o),
+          m_pow2_w(power_of_two(sat.width())),
+          m_pow2_h(power_of_two(sat.height())) {
         m_io = texel_index(std::clamp(u_o, 0.0, 1.0), m_wd, m_w);
     }
 
@@ -161,12 +196,12 @@ class GreenRaster {
         const int diry = (eb > ea) - (eb < ea);
         // Cells of the ends: a vertex on a texel line belongs, at the start, to the cell the
         // edge moves into and, at the end, to the cell it arrives from.
-        int ia = texel_index(a.x, m_wd, m_w), ib = texel_index(b.x, m_wd, m_w);
-        if (dirx < 0 && on_line(a.x, m_wd, ia)) --ia;
-        if (dirx > 0 && on_line(b.x, m_wd, ib)) --ib;
-        int ja = texel_index(a.y, m_hd, m_h), jb = texel_index(b.y, m_hd, m_h);
-        if (diry < 0 && on_line(a.y, m_hd, ja)) --ja;
-        if (diry > 0 && on_line(b.y, m_hd, jb)) --jb;
+        int ia = index(a.x, m_wd, m_w, m_pow2_w), ib = index(b.x, m_wd, m_w, m_pow2_w);
+        if (dirx < 0 && on_line(a.x, m_wd, ia, m_pow2_w)) --ia;
+        if (dirx > 0 && on_line(b.x, m_wd, ib, m_pow2_w)) --ib;
+        int ja = index(a.y, m_hd, m_h, m_pow2_h), jb = index(b.y, m_hd, m_h, m_pow2_h);
+        if (diry < 0 && on_line(a.y, m_hd, ja, m_pow2_h)) --ja;
+        if (diry > 0 && on_line(b.y, m_hd, jb, m_pow2_h)) --jb;
         ia = std::clamp(ia, m_io, m_w - 1), ib = std::clamp(ib, m_io, m_w - 1);
         ja = std::clamp(ja, 0, m_h - 1), jb = std::clamp(jb, 0, m_h - 1);
         if (dirx == 0) ib = ia;
@@ -180,10 +215,17 @@ class GreenRaster {
         double ds = da, es = ea;
         const double dlo = std::min(da, db), dhi = std::max(da, db);
         const double elo = std::min(ea, eb), ehi = std::max(ea, eb);
+        // The edge's parameter at a texel line, (line - da) / (db - da), from one reciprocal
+        // per edge instead of a division per crossing: two roundings instead of one, a few
+        // ulps of the edge's own extent. The parameter only orders the crossings and places
+        // the other coordinate, clamped into the edge's range; the coordinate on the line
+        // crossed is the line itself.
+        const double rx = ci != ib ? 1.0 / (db - da) : 0.0;
+        const double ry = cj != jb ? 1.0 / (eb - ea) : 0.0;
         for (;;) {
             double tx = 2.0, ty = 2.0;
-            if (ci != ib) tx = std::clamp((line_x(next_x) - da) / (db - da), 0.0, 1.0);
-            if (cj != jb) ty = std::clamp((line_y(next_y) - ea) / (eb - ea), 0.0, 1.0);
+            if (ci != ib) tx = std::clamp((line_x(next_x) - da) * rx, 0.0, 1.0);
+            if (cj != jb) ty = std::clamp((line_y(next_y) - ea) * ry, 0.0, 1.0);
             if (tx > 1.0 && ty > 1.0) {
                 piece(ds, es, db, eb, ci, cj);
                 return;
@@ -204,20 +246,30 @@ class GreenRaster {
     Rgba result() const {
         const double texel_area = 1.0 / (m_wd * m_hd);
         double v[4] = {0, 0, 0, 0};
-        for (int c = 0; c < m_c; ++c) v[c] = m_sum[c] * texel_area;
+        for (int c = 0; c < C; ++c) v[c] = m_sum[c] * texel_area;
         return m_sat.expand(v, m_area * texel_area);
     }
 
   private:
+    /// texel_index and on_line with the axis's power-of-two test made once: for a power of
+    /// two n, t * n (t in [0,1]) is exact, so truncation is the index and equality with the
+    /// line is the exact test.
+    static int index(double t, double nd, int n, bool pow2) {
+        if (pow2) return std::min(int(t * nd), n - 1);
+        return texel_index(t, nd, n);
+    }
+    static bool on_line(double t, double nd, int i, bool pow2) {
+        return pow2 ? t * nd == double(i) : mul_sub(t, nd, double(i), false) == 0.0;
+    }
+
     /// Position of texel column line i relative to x_o, in texels: i - x_o * W, one rounding.
-    double line_x(int i) const { return std::fma(-m_uo, m_wd, double(i)); }
-    double line_y(int j) const { return std::fma(-m_vo, m_hd, double(j)); }
+    double line_x(int i) const { return -mul_sub(m_uo, m_wd, double(i), m_pow2_w); }
+    double line_y(int j) const { return -mul_sub(m_vo, m_hd, double(j), m_pow2_h); }
 
     /// Row prefix sums S(i) = sum of texels [0, i) of row j (exact integers, one per
-    /// channel); every quantity below is a difference of them.
-    void prefix(int i, int j, std::int64_t* out) const {
-        for (int c = 0; c < m_c; ++c) out[c] = m_sat.block_sum(0, j, i, j + 1, c);
-    }
+    /// channel, up to a constant per row); every quantity below is a difference of two of
+    /// the same row, so the constant cancels (RasterSat::row_prefix).
+    void prefix(int i, int j, std::int64_t* out) const { m_sat.row_prefix(i, j, out); }
     static double diff(std::int64_t a, std::int64_t b) {
         return double(std::int64_t(std::uint64_t(a) - std::uint64_t(b)));  // wraps, no UB
     }
@@ -231,13 +283,13 @@ class GreenRaster {
         if (j != m_row) {
             prefix(m_io, j, m_s_io);
             prefix(m_io + 1, j, m_s_io1);
-            for (int c = 0; c < m_c; ++c) m_f0[c] = diff(m_s_io1[c], m_s_io[c]) * m_unit;
+            for (int c = 0; c < C; ++c) m_f0[c] = diff(m_s_io1[c], m_s_io[c]) * m_unit;
             m_l1 = line_x(m_io + 1);
             m_row = j;
             m_cell_i = INT_MIN;
         }
         if (i <= m_io) {
-            for (int c = 0; c < m_c; ++c) {
+            for (int c = 0; c < C; ++c) {
                 m_a[c] = 0;
                 m_f[c] = m_f0[c];
             }
@@ -256,7 +308,7 @@ class GreenRaster {
                 prefix(i + 1, j, hi);
             }
             m_li = line_x(i);
-            for (int c = 0; c < m_c; ++c) {
+            for (int c = 0; c < C; ++c) {
                 m_f[c] = diff(hi[c], lo[c]) * m_unit;
                 m_a[c] = m_f0[c] * m_l1 + diff(lo[c], m_s_io1[c]) * m_unit;
             }
@@ -274,14 +326,15 @@ class GreenRaster {
         if (de == 0.0) return;
         set_cell(i, j);
         const double mid = 0.5 * ((d0 - m_li) + (d1 - m_li));
-        for (int c = 0; c < m_c; ++c) m_sum[c] += de * (m_a[c] + m_f[c] * mid);
+        for (int c = 0; c < C; ++c) m_sum[c] += de * (m_a[c] + m_f[c] * mid);
         m_area += de * 0.5 * (d0 + d1);
     }
 
     const RasterSat& m_sat;
-    int m_w, m_h, m_c;
+    int m_w, m_h;
     double m_wd, m_hd, m_unit;
     double m_uo, m_vo;
+    bool m_pow2_w, m_pow2_h;
     int m_io = 0;  // texel column of x_o
     double m_sum[4] = {0, 0, 0, 0};
     double m_area = 0;  // signed area in texels, the same boundary integral with f = 1
@@ -292,16 +345,32 @@ class GreenRaster {
     std::int64_t m_s_lo[4] = {0, 0, 0, 0}, m_s_hi[4] = {0, 0, 0, 0};   // S(i), S(i + 1)
 };
 
-Rgba green_raster(const RasterSat& sat, const Poly& p) {
-    double uo = p.v[0].x, vo = p.v[0].y;
-    for (int i = 1; i < p.n; ++i) {
-        uo = std::min(uo, p.v[i].x);
-        vo = std::min(vo, p.v[i].y);
-    }
-    GreenRaster g(sat, std::clamp(uo, 0.0, 1.0), std::clamp(vo, 0.0, 1.0));
-    for (int i = 0; i < p.n; ++i) g.edge(p.v[i], p.v[(i + 1) % p.n]);
+template <int C>
+Rgba green_raster_c(const RasterSat& sat, const Vec2* v, int n, double uo, double vo) {
+    GreenRaster<C> g(sat, uo, vo);
+    for (int i = 0; i < n; ++i) g.edge(v[i], v[i + 1 < n ? i + 1 : 0]);
     return g.result();
 }
+
+/// The signed integral over the polygon v[0..n) (inside [0,1]^2; repeated vertices are
+/// harmless: a zero-length edge adds nothing).
+Rgba green_raster(const RasterSat& sat, const Vec2* v, int n) {
+    double uo = v[0].x, vo = v[0].y;
+    for (int i = 1; i < n; ++i) {
+        uo = std::min(uo, v[i].x);
+        vo = std::min(vo, v[i].y);
+    }
+    uo = std::clamp(uo, 0.0, 1.0);
+    vo = std::clamp(vo, 0.0, 1.0);
+    switch (sat.channels()) {
+        case 1: return green_raster_c<1>(sat, v, n, uo, vo);
+        case 2: return green_raster_c<2>(sat, v, n, uo, vo);
+        case 3: return green_raster_c<3>(sat, v, n, uo, vo);
+        default: return green_raster_c<4>(sat, v, n, uo, vo);
+    }
+}
+
+Rgba green_raster(const RasterSat& sat, const Poly& p) { return green_raster(sat, p.v, p.n); }
 
 /// Every edge of p lies on the boundary of the square: p is the whole square (or nothing).
 bool fills_square(const Poly& p, double x0, double y0, double x1, double y1) {
@@ -404,7 +473,7 @@ Rgba Content::integrate_polygon(const Vec2* points, std::size_t count,
 
 namespace {
 
-bool odd_tile(double t) { return std::fabs(std::fmod(t, 2.0)) == 1.0; }
+bool odd_tile(double t) { return odd_integer(t); }
 
 /// One axis of one tile mapped into the unit texture.
 struct AxisMap {
@@ -497,7 +566,7 @@ Rgba band_integral(const RasterSat& sat, const Vec2* v, int n, bool x_squeezed, 
         if ((dir > 0 && jb < ja) || (dir < 0 && jb > ja)) jb = ja;
         double s0 = sa, e0 = ea;
         for (int j = ja; j != jb; j += dir) {
-            const double line = std::fma(-to, ntd, double(dir > 0 ? j + 1 : j));
+            const double line = -mul_sub(to, ntd, double(dir > 0 ? j + 1 : j), power_of_two(nt));
             const double tau = std::clamp((line - ea) / (eb - ea), 0.0, 1.0);
             const double s1 = std::clamp(sa + tau * (sb - sa), std::min(sa, sb), std::max(sa, sb));
             piece(s0, e0, s1, line, j);
@@ -528,7 +597,7 @@ class PlaneIntegrator {
             ymin = std::min(ymin, p.v[i].y);
             ymax = std::max(ymax, p.v[i].y);
         }
-        const double r0 = std::floor(ymin), r1 = std::max(r0, std::ceil(ymax) - 1.0);
+        const double r0 = floor_exact(ymin), r1 = std::max(r0, ceil_exact(ymax) - 1.0);
         for (double j = r0; j <= r1; j += 1.0) {
             Poly q;
             if (r0 == r1) q = p;
@@ -555,7 +624,7 @@ class PlaneIntegrator {
             qx0 = std::min(qx0, q.v[i].x);
             qx1 = std::max(qx1, q.v[i].x);
         }
-        const double col0 = std::floor(qx0), col1 = std::max(col0, std::ceil(qx1) - 1.0);
+        const double col0 = floor_exact(qx0), col1 = std::max(col0, ceil_exact(qx1) - 1.0);
 
         // Boundary tiles: the columns whose interior a side of p enters inside this row. A
         // side on the row's own border lines, or one that only touches them, enters none; a
@@ -577,7 +646,7 @@ class PlaneIntegrator {
                 xb = x_at(a, b, std::min(yhi, j + 1.0));
             }
             const double lo = std::min(xa, xb), hi = std::max(xa, xb);
-            const double c0 = std::floor(lo), c1 = std::ceil(hi) - 1.0;
+            const double c0 = floor_exact(lo), c1 = ceil_exact(hi) - 1.0;
             if (c1 < c0) {
                 if (ns < 8) split[ns++] = lo;  // lo == hi, an integer: a tile border
                 continue;
@@ -588,7 +657,8 @@ class PlaneIntegrator {
         for (int i = 1; i < n; ++i)
             for (int k = i; k > 0 && iv[k].c0 < iv[k - 1].c0; --k) std::swap(iv[k], iv[k - 1]);
         for (int i = 1; i < ns; ++i)
-            for (int k = i; k > 0 && split[k] < split[k - 1]; --k) std::swap(split[k], split[k - 1]);
+            for (int k = i; k > 0 && split[k] < split[k - 1]; --k)
+                std::swap(split[k], split[k - 1]);
         int m = 0;
         for (int i = 1; i < n; ++i) {
             if (iv[i].c0 <= iv[m].c1 + 1.0) iv[m].c1 = std::max(iv[m].c1, iv[i].c1);
@@ -696,7 +766,8 @@ class PlaneIntegrator {
         // right or bottom band: see above; raster and uniform content are exact).
         Vec2 band[POLYGON_CAPACITY];
         double lo_x = 1, lo_y = 1;
-        for (int i = 0; i < n; ++i) lo_x = std::min(lo_x, mapped[i].x), lo_y = std::min(lo_y, mapped[i].y);
+        for (int i = 0; i < n; ++i)
+            lo_x = std::min(lo_x, mapped[i].x), lo_y = std::min(lo_y, mapped[i].y);
         for (int i = 0; i < n; ++i) {
             band[i] = mapped[i];
             if (sx) band[i].x = std::min(mx.offset + (mapped[i].x - lo_x) * mx.scale, 1.0);
@@ -715,9 +786,8 @@ class PlaneIntegrator {
             return;
         }
         // Clamp and border differ left of, on and right of tile 0.
-        const double parts[3][2] = {{a, std::min(b, -1.0)},
-                                    {std::max(a, 0.0), std::min(b, 0.0)},
-                                    {std::max(a, 1.0), b}};
+        const double parts[3][2] = {
+            {a, std::min(b, -1.0)}, {std::max(a, 0.0), std::min(b, 0.0)}, {std::max(a, 1.0), b}};
         for (const auto& part : parts)
             if (part[0] <= part[1])
                 whole_tiles(axis_map(part[0], wu, m_content.edge_width_u()), my,
@@ -734,8 +804,8 @@ class PlaneIntegrator {
         if (mx.scale == 1.0 && my.scale == 1.0) {
             tile = m_content.total();
         } else {
-            tile = m_content.integrate_rect(UnitRect{mx.lo(), my.lo(), mx.hi(), my.hi()},
-                                            &m_visited);
+            tile =
+                m_content.integrate_rect(UnitRect{mx.lo(), my.lo(), mx.hi(), my.hi()}, &m_visited);
             tile = scaled(tile, 1.0 / (mx.scale * my.scale));
         }
         add_scaled(&m_sum, tile, count);
@@ -771,6 +841,24 @@ double exact_work_estimate(const Content& content, const Vec2* points, int count
 Rgba integrate_plane_polygon(const Content& content, const Vec2* points, int count,
                              const SampleOptions& options, WalkCounters* counters) {
     if (points == nullptr || count < 3 || count > POLYGON_CAPACITY) return {};
+    if (content.raster_root()) {
+        // Inside tile 0 (reduced coordinates), which every wrap mode maps to itself: the one
+        // piece is the polygon and the one node its raster payload, so Green's theorem
+        // applies to it directly (what the tiling below comes to for such a polygon).
+        double xmin = points[0].x, xmax = points[0].x, ymin = points[0].y, ymax = points[0].y;
+        for (int i = 1; i < count; ++i) {
+            xmin = std::min(xmin, points[i].x), xmax = std::max(xmax, points[i].x);
+            ymin = std::min(ymin, points[i].y), ymax = std::max(ymax, points[i].y);
+        }
+        if (xmin >= 0.0 && xmax <= 1.0 && ymin >= 0.0 && ymax <= 1.0) {
+            if (counters != nullptr) {
+                counters->child_fragments += 1;
+                counters->nodes_visited += 1;
+            }
+            const Rgba sum = green_raster(content.raster(), points, count);
+            return signed_area(points, count) < 0 ? scaled(sum, -1.0) : sum;
+        }
+    }
     Poly p;
     for (int i = 0; i < count; ++i) push(&p, points[i]);
     close_poly(&p);

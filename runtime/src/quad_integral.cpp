@@ -5,10 +5,14 @@
 //   0. Validate; reduce the corners by an exact integer shift (periodic / mirror), order them
 //      canonically and measure S_PP, P_PP (fragment_cover.hpp). Zero area: point sample.
 //   1-2. delta is the caller's; k from eq. (9), clamped into [level_floor, cap].
-//   3-8. The fragment sets Gx (columns) and Gz (rows) at level k by the strip sweep; the set
-//      with the smaller total area is kept; while its achieved error eq. (5) exceeds delta,
-//      k + 1 (eq. (8) is only an estimate). A set over max_fragments is not built; when no
-//      set fits, the exact integral is taken instead (QUAD_FALLBACK_EXACT).
+//   3-8. The fragment sets Gx (columns) and Gz (rows) at level k; their total areas come in
+//      closed form (fragment_cover.hpp, cover_area_closed: O(corners) per level, not a step
+//      per strip); the set with the smaller total area is kept; while its achieved error
+//      eq. (5) exceeds delta, k + 1 (eq. (8) is only an estimate); while the next coarser
+//      level still meets delta, k - 1 (up to MAX_COARSENINGS levels: our design, since
+//      eq. (8) overestimates; see plan_cover). A set over max_fragments is not built; when
+//      no set fits, the exact integral is taken instead (QUAD_FALLBACK_EXACT). Only the
+//      chosen set is built, strip by strip (for_each_fragment).
 //   Fig. 2d. Each fragment is integrated exactly through the wrap by integrate_plane_rect:
 //      its child fragments are the products of the two axes' tile pieces, whole tiles
 //      counted once with a multiplicity (a fragment over 10^6 tiles costs what one over two
@@ -21,7 +25,9 @@
 //      mean * area without descending.
 //      A fragment inside one tile is its own single child fragment and goes straight to the
 //      content (for a raster root, the summed-area table); only fragments that cross a tile
-//      border go through integrate_plane_rect's split.
+//      border go through integrate_plane_rect's split. A quad inside tile 0 whose bounding
+//      box spans a small block of texels takes the patch path instead (patch_integral): its
+//      fragments only add up their areas per texel, and the block is read once.
 //   (4) colour = (sum of weighted colours) / (sum of fragment areas).
 // Where the article is silent we add: the level may go below 0 (squares of many tiles) and
 // past the tree depth (see level_cap); a cover whose error stops shrinking with k (a concave
@@ -104,12 +110,12 @@ void add(Rgba* sum, const Rgba& c) {
 double wrap_coordinate(double x, Wrap wrap, bool* outside) {
     switch (wrap) {
         case Wrap::periodic: {
-            const double f = x - std::floor(x);
+            const double f = x - detail::floor_exact(x);
             return f < 1.0 ? f : 0.0;
         }
         case Wrap::mirror: {
-            const double t = std::floor(x);
-            const bool odd = std::fabs(std::fmod(t, 2.0)) == 1.0;
+            const double t = detail::floor_exact(x);
+            const bool odd = detail::odd_integer(t);
             const double f = odd ? (t + 1.0) - x : x - t;
             return std::clamp(f, 0.0, 1.0);
         }
@@ -152,8 +158,8 @@ bool exact_integral(const detail::Content& content, const QuadGeometry& g,
     Rgba sum;
     // Reduced coordinates: the integral is the plane's (the shift is a whole period).
     for (int p = 0; p < g.polygon_count; ++p)
-        add(&sum, detail::integrate_plane_polygon(content, g.polygon[p], g.polygon_size[p],
-                                                  options, &counters));
+        add(&sum, detail::integrate_plane_polygon(content, g.polygon[p], g.polygon_size[p], options,
+                                                  &counters));
     r->integral = sum;
     r->area = g.area;
     r->cover_area = g.area;
@@ -168,14 +174,12 @@ bool exact_integral(const detail::Content& content, const QuadGeometry& g,
 /// a reflection: its normalised interval. Periodic and mirror coordinates are reduced (>= 0),
 /// so x - t and (t + 1) - x are exact; clamp and border only map tile 0 as it is.
 bool in_one_tile(double a, double b, Wrap wrap, double* lo, double* hi) {
-    const double t = std::floor(a);
+    const double t = detail::floor_exact(a);
     if (!(b <= t + 1.0)) return false;
     switch (wrap) {
-        case Wrap::periodic:
-            *lo = a - t, *hi = b - t;
-            return true;
+        case Wrap::periodic: *lo = a - t, *hi = b - t; return true;
         case Wrap::mirror:
-            if (std::fabs(std::fmod(t, 2.0)) == 1.0) *lo = (t + 1.0) - b, *hi = (t + 1.0) - a;
+            if (detail::odd_integer(t)) *lo = (t + 1.0) - b, *hi = (t + 1.0) - a;
             else *lo = a - t, *hi = b - t;
             return true;
         case Wrap::clamp:
@@ -187,85 +191,99 @@ bool in_one_tile(double a, double b, Wrap wrap, double* lo, double* hi) {
     return false;
 }
 
+/// The texels [first, last] that [t0, t1] (0 <= t0 < t1 <= 1) covers on an axis of n texels,
+/// n a power of two, and the covered fractions of the two end ones: RasterSat's power-of-
+/// two axis path (the same texels and weights: t n exact, partial extents rounded once, a
+/// span inside one texel from (t1 - t0) n), inline (patch_integral's texel_span).
+struct Span {
+    int first, last;
+    double w_first, w_last;  ///< when first == last, both are the one texel's fraction
+};
+
 /// Texels the patch path's weights may cover (8 KiB of doubles on the stack).
 constexpr int PATCH_TEXELS = 1024;
 
 /// The patch path for a raster root (our design; the article leaves the summation of eq. (3)
-/// open): when the quad lies inside tile 0 and its bounding box spans a small block of
-/// texels, every fragment is its own single child fragment inside that block, and eq. (3)
-/// summed over the cover is sum over fragments f, texels t of (area of f in t) x value(t) =
-/// sum over t of value(t) x (sum over f of area of f in t). So each fragment only adds its
-/// per-texel areas (the weights of its texel blocks, RasterSat::axis_u / axis_v, the
-/// same exact extents integrate_axes uses) to a small array, with no texture access, and
-/// the block of texels is read once at the end (RasterSat::integrate_weighted). Per-texel
-/// areas are sums of positive terms, so nothing cancels; the colour sum then rounds once
-/// per texel where the per-fragment path rounds once per block of each fragment: the same
-/// accuracy. Returns false (nothing done) when the quad does not qualify.
+/// open): when the quad lies inside tile 0 (the caller checks) and its bounding box spans a
+/// small block of texels, every fragment is its own single child fragment inside that
+/// block, and eq. (3) summed over the cover is: sum over fragments f and texels t of (area
+/// of f in t) x value(t) = sum over t of value(t) x (sum over f of area of f in t). So each
+/// fragment only adds its per-texel areas (the weights of its texel blocks, as
+/// RasterSat::axis_u / axis_v give them for integrate_axes) to a small array, with no
+/// texture access, and the block of texels is read once at the end
+/// (RasterSat::integrate_weighted). Per-texel areas are sums of positive terms, so nothing
+/// cancels; the colour sum then rounds once per texel where the per-fragment path rounds
+/// once per block of each fragment: the same accuracy. Returns false (nothing done) when
+/// the quad does not qualify.
 template <class Fragments>
 bool patch_integral(const detail::RasterSat& raster, const QuadGeometry& g, double strips,
                     Fragments&& fragments, Rgba* sum, double* cover_area, std::uint64_t* count) {
-    // Inside tile 0 (reduced coordinates): every wrap mode maps it to itself.
-    if (!(g.x_min >= 0.0 && g.x_max <= 1.0 && g.y_min >= 0.0 && g.y_max <= 1.0)) return false;
-    const detail::RasterAxis bu = raster.axis_u(g.x_min, g.x_max);
-    const detail::RasterAxis bv = raster.axis_v(g.y_min, g.y_max);
-    if (bu.count == 0 || bv.count == 0) return false;
-    const int i0 = bu.line[0], j0 = bv.line[0];
-    const int w = bu.line[bu.count] - i0, h = bv.line[bv.count] - j0;
+    const int tw = raster.width(), th = raster.height();
+    const bool pow2 = (tw & (tw - 1)) == 0 && (th & (th - 1)) == 0;
+    // A lambda, so that it is inlined in the per-fragment loop (see Span).
+    auto texel_span = [](double t0, double t1, double nd, int n) {
+        Span sp;
+        const double a = t0 * nd, b = t1 * nd;
+        sp.first = std::min(int(a), n - 1);
+        sp.last = std::min(int(b), n - 1);
+        if (sp.last > sp.first && double(sp.last) == b) --sp.last;
+        if (sp.first == sp.last) {
+            sp.w_first = sp.w_last = std::min((t1 - t0) * nd, 1.0);
+        } else {
+            sp.w_first = std::min(double(sp.first + 1) - a, 1.0);
+            sp.w_last = std::min(b - double(sp.last), 1.0);
+        }
+        return sp;
+    };
+    int i0, j0, w, h;
+    if (pow2) {
+        const Span bu = texel_span(g.x_min, g.x_max, double(tw), tw);
+        const Span bv = texel_span(g.y_min, g.y_max, double(th), th);
+        i0 = bu.first, j0 = bv.first, w = bu.last - bu.first + 1, h = bv.last - bv.first + 1;
+    } else {
+        const detail::RasterAxis bu = raster.axis_u(g.x_min, g.x_max);
+        const detail::RasterAxis bv = raster.axis_v(g.y_min, g.y_max);
+        if (bu.count == 0 || bv.count == 0) return false;
+        i0 = bu.line[0], j0 = bv.line[0];
+        w = bu.line[bu.count] - i0, h = bv.line[bv.count] - j0;
+    }
     // The block is read once at the end (~(w+1)(h+1) table entries per channel); a fragment
     // through the summed-area table reads up to 16. Beyond ~4 texels per fragment the
     // per-fragment path is the cheaper one.
     if (w > detail::PATCH_MAX_WIDTH || double(w) * double(h) > PATCH_TEXELS ||
         double(w) * double(h) > 4.0 * strips + 64.0)
         return false;
+    const std::size_t texels = std::size_t(w) * std::size_t(h);
     double weights[PATCH_TEXELS];
-    std::fill(weights, weights + std::size_t(w) * std::size_t(h), 0.0);
+    std::fill(weights, weights + texels, 0.0);
     double area = 0;
     std::uint64_t n = 0;
     bool inside = true;
-    const int tw = raster.width(), th = raster.height();
-    if ((tw & (tw - 1)) == 0 && (th & (th - 1)) == 0) {
-        // Power-of-two sides: the blocks of RasterSat's power-of-two axis path, inline (the
-        // same texels and weights: t n exact, partial extents rounded once, a span inside one
-        // texel from (t1 - t0) n), added to the weights texel by texel.
+    if (pow2) {
+        // Power-of-two sides: each fragment's texels from texel_span, added to the weights
+        // texel by texel.
         const double wd = double(tw), hd = double(th);
-        struct Span {
-            int first, last;       // texels, first <= last
-            double w_first, w_last;  // their covered fractions (one texel: w_first)
-        };
-        auto span = [](double t0, double t1, double nd, int texels) {
-            Span sp;
-            const double a = t0 * nd, b = t1 * nd;
-            sp.first = std::min(int(a), texels - 1);
-            sp.last = std::min(int(b), texels - 1);
-            if (sp.last > sp.first && double(sp.last) == b) --sp.last;
-            if (sp.first == sp.last) {
-                sp.w_first = sp.w_last = std::min((t1 - t0) * nd, 1.0);
-            } else {
-                sp.w_first = std::min(double(sp.first + 1) - a, 1.0);
-                sp.w_last = std::min(b - double(sp.last), 1.0);
-            }
-            return sp;
-        };
         fragments([&](double x0, double y0, double x1, double y1) {
             ++n;
             area += (x1 - x0) * (y1 - y0);
             // Inside the block: the fragment lies in the quad's bounding box (checked all the
             // same, so that no index can leave the array).
-            const Span u = span(x0, x1, wd, tw), v = span(y0, y1, hd, th);
+            const Span u = texel_span(x0, x1, wd, tw), v = texel_span(y0, y1, hd, th);
             if (u.first < i0 || u.last >= i0 + w || v.first < j0 || v.last >= j0 + h) {
                 inside = false;
                 return;
             }
+            const std::size_t first = std::size_t(u.first - i0), last = std::size_t(u.last - i0);
             for (int j = v.first; j <= v.last; ++j) {
                 const double wv = j == v.first ? v.w_first : j == v.last ? v.w_last : 1.0;
-                double* row = weights + std::size_t(j - j0) * std::size_t(w) - i0;
-                if (u.first == u.last) {
-                    row[u.first] += u.w_first * wv;
+                double* row = weights + std::size_t(j - j0) * std::size_t(w);
+                if (first == last) {
+                    row[first] += u.w_first * wv;
                     continue;
                 }
-                row[u.first] += u.w_first * wv;
-                for (int i = u.first + 1; i < u.last; ++i) row[i] += wv;
-                row[u.last] += u.w_last * wv;
+                row[first] += u.w_first * wv;
+                for (std::size_t i = first + 1; i < last; ++i) row[i] += wv;
+                row[last] += u.w_last * wv;
             }
         });
         if (!inside) return false;  // unreachable (see above); the caller redoes it
@@ -289,10 +307,10 @@ bool patch_integral(const detail::RasterSat& raster, const QuadGeometry& g, doub
         }
         for (int q = 0; q < v.count; ++q)
             for (int j = v.line[q]; j < v.line[q + 1]; ++j) {
-                double* row = weights + std::size_t(j - j0) * std::size_t(w) - i0;
+                double* row = weights + std::size_t(j - j0) * std::size_t(w);
                 for (int p = 0; p < u.count; ++p) {
                     const double wt = u.weight[p] * v.weight[q];
-                    for (int i = u.line[p]; i < u.line[p + 1]; ++i) row[i] += wt;
+                    for (int i = u.line[p]; i < u.line[p + 1]; ++i) row[i - i0] += wt;
                 }
             }
     });
@@ -320,41 +338,56 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
                              format::payload_kind(root->payload) == format::PayloadKind::raster &&
                              content.raster().valid();
     const detail::CoverAxis& axis = axes[plan.axis == detail::StripAxis::columns ? 0 : 1];
-    auto each_fragment = [&](auto&& f) { detail::for_each_fragment(axis, plan.level, plan.axis, f); };
-    if (raster_root &&
+    auto each_fragment = [&](auto&& f) {
+        detail::for_each_fragment(axis, plan.level, plan.axis, f);
+    };
+    // Inside tile 0 (reduced coordinates), which every wrap mode maps to itself, every
+    // fragment is its own single child fragment at its own coordinates (Fig. 2d).
+    const bool tile0 = g.x_min >= 0.0 && g.x_max <= 1.0 && g.y_min >= 0.0 && g.y_max <= 1.0;
+    if (raster_root && tile0 &&
         patch_integral(content.raster(), g, plan.strips, each_fragment, &sum, &cover_area,
                        &fragments)) {
         // Each fragment is one child fragment, answered by the one raster node.
         counters.child_fragments = fragments;
         counters.nodes_visited = fragments;
+    } else if (raster_root && tile0) {
+        const detail::RasterSat& raster = content.raster();
+        each_fragment([&](double x0, double y0, double x1, double y1) {
+            ++fragments;
+            cover_area += (x1 - x0) * (y1 - y0);
+            add(&sum, raster.integrate(detail::UnitRect{x0, y0, x1, y1}));
+        });
+        counters.child_fragments = fragments;
+        counters.nodes_visited = fragments;
     } else {
-    each_fragment([&](double x0, double y0, double x1, double y1) {
-        ++fragments;
-        cover_area += (x1 - x0) * (y1 - y0);
-        // A fragment inside one tile is its own single child fragment (Fig. 2d): its
-        // normalised coordinates are exact (x - t, Sterbenz) and it goes straight to the
-        // content walk; others are split at the tile borders by integrate_plane_rect.
-        detail::UnitRect local;
-        if (in_one_tile(x0, x1, options.wrap_u, &local.u0, &local.u1) &&
-            in_one_tile(y0, y1, options.wrap_v, &local.v0, &local.v1)) {
-            ++counters.child_fragments;
-            if (raster_root) {
-                ++counters.nodes_visited;
-                add(&sum, content.raster().integrate(local));
-            } else {
-                add(&sum, content.integrate_rect(local, &counters.nodes_visited));
+        each_fragment([&](double x0, double y0, double x1, double y1) {
+            ++fragments;
+            cover_area += (x1 - x0) * (y1 - y0);
+            // A fragment inside one tile is its own single child fragment (Fig. 2d): its
+            // normalised coordinates are exact (x - t, Sterbenz) and it goes straight to the
+            // content walk; others are split at the tile borders by integrate_plane_rect.
+            detail::UnitRect local;
+            if (in_one_tile(x0, x1, options.wrap_u, &local.u0, &local.u1) &&
+                in_one_tile(y0, y1, options.wrap_v, &local.v0, &local.v1)) {
+                ++counters.child_fragments;
+                if (raster_root) {
+                    ++counters.nodes_visited;
+                    add(&sum, content.raster().integrate(local));
+                } else {
+                    add(&sum, content.integrate_rect(local, &counters.nodes_visited));
+                }
+                return;
             }
-            return;
-        }
-        add(&sum, detail::integrate_plane_rect(content, x0, y0, x1, y1, options, &counters));
-    });
+            add(&sum, detail::integrate_plane_rect(content, x0, y0, x1, y1, options, &counters));
+        });
     }
     r->integral = sum;
     r->area = g.area;
     r->cover_area = cover_area;
     r->color = divided(sum, cover_area);  // eq. (4)
     r->stats.level = plan.level;
-    r->stats.set = plan.axis == detail::StripAxis::columns ? FragmentSet::columns : FragmentSet::rows;
+    r->stats.set =
+        plan.axis == detail::StripAxis::columns ? FragmentSet::columns : FragmentSet::rows;
     r->stats.fragments = fragments;
     r->stats.child_fragments += counters.child_fragments;
     r->stats.nodes_visited += counters.nodes_visited;
@@ -443,8 +476,8 @@ Status internal_error(Error* error, const char* where) noexcept {
 
 }  // namespace
 
-Status Texture::integrate_quad(const Vec2 corners[4], const QuadOptions& options,
-                               QuadResult* out, Error* error) const noexcept {
+Status Texture::integrate_quad(const Vec2 corners[4], const QuadOptions& options, QuadResult* out,
+                               Error* error) const noexcept {
     static const char* const WHERE = "integrate_quad";
     try {
         const Status s = check_common(corners, options, out, WHERE, error);
@@ -498,7 +531,8 @@ Status Texture::integrate_quads(const Vec2* corners, std::size_t count, const Qu
             if (s != Status::ok) {
                 if (error != nullptr) {
                     error->status = s;
-                    error->message = "integrate_quads: quad " + std::to_string(i) + ": " + e.message;
+                    error->message =
+                        "integrate_quads: quad " + std::to_string(i) + ": " + e.message;
                 }
                 return s;
             }

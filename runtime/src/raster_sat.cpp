@@ -126,34 +126,51 @@ RasterAxis axis_blocks(double t0, double t1, double s, int n) {
     return out;
 }
 
-/// Eq. (3) per block: the weighted colour of a block is the exact integer sum of its texels
-/// times the covered fraction on each axis. The sum is a difference of differences of table
-/// entries (wrapping): D[q][p] = F[line_v q][line_u p+1] - F[line_v q][line_u p] once per
-/// table row and u block, then block (p, q) = D[q+1][p] - D[q][p]. C is a template parameter
-/// so the channel loops unroll.
-template <int C>
-void block_sums(const std::int64_t* table, std::size_t row, const RasterAxis& u,
-                const RasterAxis& v, double* sum) {
-    std::uint64_t d[4][3][C];
-    for (int q = 0; q <= v.count; ++q) {
+/// block_sums for NU x NV blocks (see below).
+template <int C, int NU, int NV>
+void block_sums_fixed(const std::int64_t* table, std::size_t row, const RasterAxis& u,
+                      const RasterAxis& v, double* sum) {
+    std::uint64_t d[NV + 1][NU][C];
+    for (int q = 0; q <= NV; ++q) {
         const std::int64_t* line = table + std::size_t(v.line[q]) * row * C;
         const std::int64_t* e = line + std::size_t(u.line[0]) * C;
-        for (int p = 0; p < u.count; ++p) {
+        for (int p = 0; p < NU; ++p) {
             const std::int64_t* f = line + std::size_t(u.line[p + 1]) * C;
-#pragma GCC unroll 4
             for (int c = 0; c < C; ++c) d[q][p][c] = std::uint64_t(f[c]) - std::uint64_t(e[c]);
             e = f;
         }
     }
     double acc[C] = {};
-    for (int q = 0; q < v.count; ++q)
-        for (int p = 0; p < u.count; ++p) {
+    for (int q = 0; q < NV; ++q)
+        for (int p = 0; p < NU; ++p) {
             const double w = u.weight[p] * v.weight[q];
-#pragma GCC unroll 4
             for (int c = 0; c < C; ++c)  // two's complement conversion of the wrapped sum
                 acc[c] += w * double(std::int64_t(d[q + 1][p][c] - d[q][p][c]));
         }
     for (int c = 0; c < C; ++c) sum[c] = acc[c];
+}
+
+/// Eq. (3) per block: the weighted colour of a block is the exact integer sum of its texels
+/// times the covered fraction on each axis. The sum is a difference of differences of table
+/// entries (wrapping): D[q][p] = F[line_v q][line_u p+1] - F[line_v q][line_u p] once per
+/// table row and u block, then block (p, q) = D[q+1][p] - D[q][p]. The channel count and
+/// both block counts are template parameters, one instance per case, so that every loop
+/// unrolls: a fragment inside one texel reads its 2 x 2 entries per channel and does one
+/// product, one inside a texel row or column 2 x 3 or 2 x 4.
+template <int C>
+void block_sums(const std::int64_t* table, std::size_t row, const RasterAxis& u,
+                const RasterAxis& v, double* sum) {
+    switch (u.count * 4 + v.count) {
+        case 1 * 4 + 1: block_sums_fixed<C, 1, 1>(table, row, u, v, sum); break;
+        case 1 * 4 + 2: block_sums_fixed<C, 1, 2>(table, row, u, v, sum); break;
+        case 1 * 4 + 3: block_sums_fixed<C, 1, 3>(table, row, u, v, sum); break;
+        case 2 * 4 + 1: block_sums_fixed<C, 2, 1>(table, row, u, v, sum); break;
+        case 2 * 4 + 2: block_sums_fixed<C, 2, 2>(table, row, u, v, sum); break;
+        case 2 * 4 + 3: block_sums_fixed<C, 2, 3>(table, row, u, v, sum); break;
+        case 3 * 4 + 1: block_sums_fixed<C, 3, 1>(table, row, u, v, sum); break;
+        case 3 * 4 + 2: block_sums_fixed<C, 3, 2>(table, row, u, v, sum); break;
+        default: block_sums_fixed<C, 3, 3>(table, row, u, v, sum); break;  // counts <= 3
+    }
 }
 
 }  // namespace
@@ -181,7 +198,8 @@ std::int64_t RasterSat::block_sum(int i0, int j0, int i1, int j1, int c) const {
     j1 = std::clamp(j1, 0, m_height);
     const std::size_t row = std::size_t(m_width) + 1, ch = std::size_t(m_channels);
     auto at = [&](int x, int y) {
-        return std::uint64_t(m_table[(std::size_t(y) * row + std::size_t(x)) * ch + std::size_t(c)]);
+        return std::uint64_t(
+            m_table[(std::size_t(y) * row + std::size_t(x)) * ch + std::size_t(c)]);
     };
     const std::uint64_t s = at(i1, j1) - at(i0, j1) - at(i1, j0) + at(i0, j0);
     return std::int64_t(s);  // two's complement (wrapping) conversion
@@ -196,8 +214,8 @@ namespace {
 /// inside of the cover) is one exact block sum of the same form, so the cost follows the
 /// texels the cover's boundary crosses, not the block's area.
 template <int C>
-void weighted_sums(const std::int64_t* table, std::size_t row_entries, int i0, int j0, int w,
-                   int h, const double* weights, double* sum) {
+void weighted_sums(const std::int64_t* table, std::size_t row_entries, int i0, int j0, int w, int h,
+                   const double* weights, double* sum) {
     double acc[C] = {};
     for (int j = 0; j < h; ++j) {
         const std::int64_t* top = table + std::size_t(j0 + j) * row_entries + std::size_t(i0) * C;
@@ -215,8 +233,9 @@ void weighted_sums(const std::int64_t* table, std::size_t row_entries, int i0, i
             const std::size_t a = std::size_t(i) * C, b = std::size_t(end) * C;
 #pragma GCC unroll 4
             for (int c = 0; c < C; ++c) {  // two's complement conversion of the wrapped sum
-                const std::uint64_t v = (std::uint64_t(bottom[b + c]) - std::uint64_t(bottom[a + c])) -
-                                        (std::uint64_t(top[b + c]) - std::uint64_t(top[a + c]));
+                const std::uint64_t v =
+                    (std::uint64_t(bottom[b + c]) - std::uint64_t(bottom[a + c])) -
+                    (std::uint64_t(top[b + c]) - std::uint64_t(top[a + c]));
                 acc[c] += wt * double(std::int64_t(v));
             }
             i = end;
@@ -229,8 +248,8 @@ void weighted_sums(const std::int64_t* table, std::size_t row_entries, int i0, i
 
 bool RasterSat::integrate_weighted(int i0, int j0, int w, int h, const double* weights,
                                    Rgba* out) const {
-    if (!valid() || w < 1 || w > PATCH_MAX_WIDTH || h < 1 || i0 < 0 || j0 < 0 ||
-        i0 > m_width - w || j0 > m_height - h)
+    if (!valid() || w < 1 || w > PATCH_MAX_WIDTH || h < 1 || i0 < 0 || j0 < 0 || i0 > m_width - w ||
+        j0 > m_height - h)
         return false;
     const std::size_t row = (std::size_t(m_width) + 1) * std::size_t(m_channels);
     double sum[4] = {0, 0, 0, 0};

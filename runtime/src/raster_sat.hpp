@@ -4,6 +4,7 @@
 #include <areal/areal.hpp>
 #include <areal/format/layout.hpp>
 
+#include <cstddef>
 #include <cstdint>
 
 namespace areal::detail {
@@ -77,6 +78,22 @@ class RasterSat {
 
     /// 1 / (width * height): the area of one texel in the unit texture.
     double texel_area() const { return m_texel_area; }
+
+    /// The prefix sums of texel row j at column line i, all channels: out[c] = F[j+1][i] -
+    /// F[j][i] (wrapping), the sum of texels [0, i) of row j up to a constant per row that
+    /// cancels in any difference of two of them. i is clamped into [0, width], j into
+    /// [0, height - 1]. (Green's theorem in polygon_exact.cpp takes only such differences.)
+    void row_prefix(int i, int j, std::int64_t* out) const {
+        if (!valid()) return;
+        i = i < 0 ? 0 : (i > m_width ? m_width : i);
+        j = j < 0 ? 0 : (j > m_height - 1 ? m_height - 1 : j);
+        const std::size_t ch = std::size_t(m_channels);
+        const std::int64_t* top =
+            m_table + (std::size_t(j) * (std::size_t(m_width) + 1) + std::size_t(i)) * ch;
+        const std::int64_t* bottom = top + (std::size_t(m_width) + 1) * ch;
+        for (std::size_t c = 0; c < ch; ++c)
+            out[c] = std::int64_t(std::uint64_t(bottom[c]) - std::uint64_t(top[c]));
+    }
 
     /// 2^-fraction_bits: the value of one stored unit.
     double unit() const { return m_unit; }

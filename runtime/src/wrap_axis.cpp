@@ -19,7 +19,7 @@ struct TileSplit {
 };
 
 TileSplit split_tile(double x) {
-    const double tile = std::floor(x);
+    const double tile = floor_exact(x);
     return {tile, x - tile};
 }
 
@@ -85,8 +85,8 @@ AxisPieces periodic(double a, double b) {
     return out;
 }
 
-/// True when tile index t (an integer-valued double) is odd. fmod is exact.
-bool odd_tile(double t) { return std::fabs(std::fmod(t, 2.0)) == 1.0; }
+/// True when tile index t (an integer-valued double) is odd (exactly: odd_integer).
+bool odd_tile(double t) { return odd_integer(t); }
 
 /// Mirror: period 2; even tiles are the texture, odd tiles its reflection x -> 1 - x. Whole
 /// tiles are [0,1] either way. In an odd tile t the reflected coordinate is (t + 1) - x from

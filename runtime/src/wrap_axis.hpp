@@ -9,12 +9,32 @@
 
 #include <areal/areal.hpp>
 
+#include <cmath>
+#include <cstdint>
+
 namespace areal::detail {
+
+/// std::floor without a library call (on baseline x86-64 the compiler may call floor): the
+/// truncation of x is exact for |x| < 2^52, and every double beyond is an integer already.
+/// The same value as std::floor for every double, the sign of zero included.
+inline double floor_exact(double x) {
+    if (!(std::fabs(x) < 4503599627370496.0)) return x;  // |x| >= 2^52, inf, NaN
+    const double t = double(static_cast<std::int64_t>(x));
+    return t > x ? t - 1.0 : (t == x ? x : t);
+}
+
+/// std::ceil likewise.
+inline double ceil_exact(double x) { return -floor_exact(-x); }
+
+/// Whether an integer-valued double is odd, without fmod (a library call): t - 2 floor(t/2)
+/// is exact (a power-of-two scaling, then an exact difference of nearby integers).
+inline bool odd_integer(double t) { return std::fabs(t - 2.0 * floor_exact(t * 0.5)) == 1.0; }
 
 struct AxisPiece {
     double lo = 0, hi = 0;  ///< inside [0,1], lo <= hi
     double weight = 1;      ///< copies of this piece (whole tiles; clamp's stretched edge band)
-    bool outside = false;   ///< Wrap::border: this piece lies outside the texture (length weight*(hi-lo))
+    /// Wrap::border: this piece lies outside the texture (length weight * (hi - lo)).
+    bool outside = false;
     /// Periodic pieces in tile -1: the tile-local coordinate 1 + x of -1/2 < x < 0 is not a
     /// double, so lo and hi are rounded (up to 2^-54 off) and weight restores the length.
     /// Consumers that can take it use the exact form instead: the piece is precisely

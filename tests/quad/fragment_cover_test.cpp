@@ -140,10 +140,11 @@ TEST(Level, Cap) {
     const QuadGeometry near = geometry({{{0.1, 0.1}, {0.2, 0.1}, {0.2, 0.2}, {0.1, 0.2}}});
     EXPECT_EQ(level_cap(near, 10, -1), 34);
     EXPECT_EQ(level_cap(near, 10, 7), 7);
-    EXPECT_EQ(level_cap(near, 30, -1), 40);   // 52 - 12 for coordinates below 2
+    EXPECT_EQ(level_cap(near, 30, -1), 40);  // 52 - 12 for coordinates below 2
     EXPECT_EQ(level_cap(near, 10, 100), 40);
     // Clamp wrap is not reduced: at 1e7 (2^23.25) the ulp is 2^-29, so k <= 52 - 12 - 23.
-    const QuadGeometry far = geometry({{{1e7, 0.1}, {1e7 + 0.1, 0.1}, {1e7 + 0.1, 0.2}, {1e7, 0.2}}});
+    const QuadGeometry far =
+        geometry({{{1e7, 0.1}, {1e7 + 0.1, 0.1}, {1e7 + 0.1, 0.2}, {1e7, 0.2}}});
     EXPECT_EQ(level_cap(far, 10, -1), 17);
 }
 
@@ -173,7 +174,8 @@ void check_cover(const Quad& q, int k, StripAxis axis, std::mt19937_64& rng) {
     for (int s = 0; s < 4000; ++s) {
         const double x = g.x_min + (g.x_max - g.x_min) * u01(rng);
         const double y = g.y_min + (g.y_max - g.y_min) * u01(rng);
-        if (!test::inside_quad({{g.corner[0], g.corner[1], g.corner[2], g.corner[3]}}, x, y)) continue;
+        if (!test::inside_quad({{g.corner[0], g.corner[1], g.corner[2], g.corner[3]}}, x, y))
+            continue;
         ++inside;
         bool covered = false;
         for (const Frag& r : f)
@@ -221,17 +223,20 @@ TEST(Cover, FragmentsEqualTheSweep) {
                     swept.push_back({a, lo, b, hi});
                     return true;
                 });
-                for_each_strip(make_cover_axis(g, axis), k, [&](double a, double b, double lo, double hi) {
-                    built.push_back({a, lo, b, hi});
-                    return true;
-                });
+                for_each_strip(make_cover_axis(g, axis), k,
+                               [&](double a, double b, double lo, double hi) {
+                                   built.push_back({a, lo, b, hi});
+                                   return true;
+                               });
                 ASSERT_EQ(swept.size(), built.size()) << test::describe(q) << " level " << k;
                 const double tol = 8 * DBL_EPSILON * std::max(g.max_abs, 1.0);
                 for (std::size_t i = 0; i < swept.size(); ++i) {
                     ASSERT_EQ(swept[i].x0, built[i].x0) << test::describe(q) << " level " << k;
                     ASSERT_EQ(swept[i].x1, built[i].x1) << test::describe(q) << " level " << k;
-                    ASSERT_NEAR(swept[i].y0, built[i].y0, tol) << test::describe(q) << " level " << k;
-                    ASSERT_NEAR(swept[i].y1, built[i].y1, tol) << test::describe(q) << " level " << k;
+                    ASSERT_NEAR(swept[i].y0, built[i].y0, tol)
+                        << test::describe(q) << " level " << k;
+                    ASSERT_NEAR(swept[i].y1, built[i].y1, tol)
+                        << test::describe(q) << " level " << k;
                 }
                 compared += int(swept.size());
             }
@@ -290,8 +295,8 @@ TEST(Plan, AchievedErrorWithinDelta) {
             // The search starts from eq. (9) (or the floor) and either refines (finer) or
             // coarsens, never both.
             EXPECT_TRUE(plan.refinements == 0 || plan.coarsenings == 0);
-            EXPECT_EQ(plan.level, std::max(plan.level_eq9, level_floor(g)) +
-                                      int(plan.refinements) - int(plan.coarsenings));
+            EXPECT_EQ(plan.level, std::max(plan.level_eq9, level_floor(g)) + int(plan.refinements) -
+                                      int(plan.coarsenings));
             // The coarsest level within the searched range: one level coarser fails delta
             // (measured independently, by the sweep), unless the search stopped at its bound
             // or the floor. (1e-12: the closed form and the sweep round differently.)
@@ -326,15 +331,17 @@ TEST(Cover, ClosedFormAreaEqualsTheSweep) {
         const int k9 = std::max(level_floor(g), level_eq9(g.perimeter, g.area, 0.05));
         for (StripAxis axis : {StripAxis::columns, StripAxis::rows}) {
             const CoverAxis a = make_cover_axis(g, axis);
-            const double extent = axis == StripAxis::columns ? g.x_max - g.x_min : g.y_max - g.y_min;
+            const double extent =
+                axis == StripAxis::columns ? g.x_max - g.x_min : g.y_max - g.y_min;
             for (int k = level_floor(g); k <= k9 + 3; ++k) {
                 const double sweep = cover_area(g, k, axis, HUGE_VAL);
                 const double closed = cover_area_closed(a, k);
                 const double strips = strip_count(g, k, axis);
                 const double tol = (strips + 16) * DBL_EPSILON * sweep +
                                    4 * DBL_EPSILON * std::max(g.max_abs, 1.0) * extent;
-                ASSERT_NEAR(closed, sweep, tol) << test::describe(q) << " level " << k
-                                                << (axis == StripAxis::columns ? " columns" : " rows");
+                ASSERT_NEAR(closed, sweep, tol)
+                    << test::describe(q) << " level " << k
+                    << (axis == StripAxis::columns ? " columns" : " rows");
                 ++checked;
             }
         }
@@ -349,13 +356,13 @@ TEST(Cover, ClosedFormAreaEqualsTheSweep) {
 // (these quads have at most a few hundred strips of binary-fraction coordinates).
 TEST(Cover, ClosedFormAreaOnGridLines) {
     const Quad cases[] = {
-        {{{0.5, 0.25}, {0.75, 0.5}, {0.5, 0.75}, {0.25, 0.5}}},        // diamond, corners on lines
-        {{{0.25, 0.25}, {0.75, 0.25}, {0.75, 0.5}, {0.25, 0.75}}},     // vertical and horizontal sides
-        {{{0.25, 0.125}, {0.5, 0.375}, {0.5, 0.625}, {0.375, 0.875}}}, // vertical side on x = 0.5
-        {{{0.25, 0.25}, {0.75, 0.75}, {0.75, 0.25}, {0.25, 0.75}}},    // bow-tie, crossing (0.5, 0.5)
-        {{{0.5, 0.25}, {0.5, 0.75}, {0.3, 0.5}, {0.5, 0.5}}},          // concave, spike on x = 0.5
-        {{{0.1, 0.1}, {0.4, 0.2}, {0.5, 0.5}, {0.2, 0.3}}},            // generic
-        {{{0.51, 0.52}, {0.52, 0.51}, {0.53, 0.52}, {0.52, 0.53}}},    // one strip at coarse levels
+        {{{0.5, 0.25}, {0.75, 0.5}, {0.5, 0.75}, {0.25, 0.5}}},     // diamond, corners on lines
+        {{{0.25, 0.25}, {0.75, 0.25}, {0.75, 0.5}, {0.25, 0.75}}},  // vertical and horizontal sides
+        {{{0.25, 0.125}, {0.5, 0.375}, {0.5, 0.625}, {0.375, 0.875}}},  // vertical side on x = 0.5
+        {{{0.25, 0.25}, {0.75, 0.75}, {0.75, 0.25}, {0.25, 0.75}}},  // bow-tie, crossing (0.5, 0.5)
+        {{{0.5, 0.25}, {0.5, 0.75}, {0.3, 0.5}, {0.5, 0.5}}},        // concave, spike on x = 0.5
+        {{{0.1, 0.1}, {0.4, 0.2}, {0.5, 0.5}, {0.2, 0.3}}},          // generic
+        {{{0.51, 0.52}, {0.52, 0.51}, {0.53, 0.52}, {0.52, 0.53}}},  // one strip at coarse levels
     };
     for (const Quad& q : cases) {
         const QuadGeometry g = geometry(q);
@@ -379,7 +386,8 @@ Quad chevron45() {
     const double a = 0.7853981633974483;
     Quad q;
     for (int i = 0; i < 4; ++i)
-        q[i] = {0.3 + c[i].x * std::cos(a) - c[i].y * std::sin(a), 0.1 + c[i].x * std::sin(a) + c[i].y * std::cos(a)};
+        q[i] = {0.3 + c[i].x * std::cos(a) - c[i].y * std::sin(a),
+                0.1 + c[i].x * std::sin(a) + c[i].y * std::cos(a)};
     return q;
 }
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -44,8 +45,10 @@ TEST(ExactVsSupersampling, RandomQuadsPeriodic) {
         expect_supersampled(b, *tb.texture, random_quad(rng, 2.0, 0.05, 1.5), {}, 17 + n, "37x23");
     }
     // Always one bow-tie and one concave quad, whatever the random shapes drew.
-    expect_supersampled(a, *ta.texture, {{{-0.3, 0.2}, {0.9, 0.9}, {0.8, 0.1}, {-0.2, 1.1}}}, {}, 3, "bow-tie");
-    expect_supersampled(b, *tb.texture, {{{0.2, 0.1}, {1.4, 0.5}, {0.3, 1.2}, {0.6, 0.55}}}, {}, 4, "concave");
+    expect_supersampled(a, *ta.texture, {{{-0.3, 0.2}, {0.9, 0.9}, {0.8, 0.1}, {-0.2, 1.1}}}, {}, 3,
+                        "bow-tie");
+    expect_supersampled(b, *tb.texture, {{{0.2, 0.1}, {1.4, 0.5}, {0.3, 1.2}, {0.6, 0.55}}}, {}, 4,
+                        "concave");
 }
 
 TEST(ExactVsSupersampling, WrapModes) {
@@ -72,13 +75,46 @@ TEST(ExactVsSupersampling, WrapModes) {
     expect_supersampled(img, *t.texture, quads[2], o, 50, "clamp x mirror");
 }
 
+/// Rounding bound of the exact mode on a constant texture: Green's theorem sums the signed
+/// pieces of the boundary in each texel cell crossed, de * R with |R| <= |c| * (width of the
+/// bounding box), so the sum's rounding is a few eps per piece of the pieces' magnitudes,
+/// which add up to about 2 |c| * (bounding box area); relative to the integral |c| * S that
+/// is (pieces + 8) * 8 eps * (box / S). Pieces: the texel lines the sides cross (|dx| W +
+/// |dy| H per side) plus the corners.
+double exact_rounding(const Quad& q, int w, int h) {
+    double x0 = q[0].x, x1 = q[0].x, y0 = q[0].y, y1 = q[0].y, pieces = 4;
+    for (int i = 0; i < 4; ++i) {
+        const Vec2& a = q[i];
+        const Vec2& b = q[(i + 1) % 4];
+        pieces += std::fabs(b.x - a.x) * w + std::fabs(b.y - a.y) * h;
+        x0 = std::min(x0, a.x), x1 = std::max(x1, a.x), y0 = std::min(y0, a.y),
+        y1 = std::max(y1, a.y);
+    }
+    const double area = 0.5 * std::fabs((q[2].x - q[0].x) * (q[3].y - q[1].y) -
+                                        (q[3].x - q[1].x) * (q[2].y - q[0].y));
+    const double box = (x1 - x0) * (y1 - y0);
+    return (pieces + 8) * 8 * DBL_EPSILON * (area > 0 ? std::max(1.0, box / area) : 1e6);
+}
+
 TEST(ClosedForm, ConstantTexture) {
     // A constant texture integrates to colour * area over any region. Expected: every quad,
-    // every delta, exact mode and cover, every wrap: colour = the constant to 1e-13 (sums of
-    // a few thousand terms at most), integral = colour * S_PP to 1e-12 relative in exact mode.
+    // every delta, exact mode and cover, every wrap: colour = the constant, and integral =
+    // colour * S_PP in exact mode, to the rounding of the sums involved (no fixed tolerance:
+    // the number of terms grows with the quad's size and the cover's fragments):
+    //  - exact mode: exact_rounding above;
+    //  - cover: colour = (sum of the fragments' integrals) / (sum of their areas); each
+    //    fragment's integral is c times products of its extents, rounded a few times (<= 8
+    //    eps), and the areas are the same extents multiplied in another order; the sums of N
+    //    fragments (or of the patch path's texels, at most 4 N + 64 of them, or of up to 9
+    //    child fragments per fragment across tiles) add (N - 1) eps each. So the relative
+    //    error is at most (6 N + 2 child fragments + 64) * 4 eps.
+    // (With fixed tolerances of 1e-13 this test failed in Release at δ = 0.01, where covers
+    // of thousands of fragments reach 1.1e-12; the bound scales with what is summed.) The
+    // worst error seen, as a share of its bound, is printed.
     const Rgba c{0.25, 0.5, 0.125, 0.75};
     const PackedTexture t = make_texture(constant_image(5, 3, c));
     std::mt19937_64 rng(2);
+    double worst_exact = 0, worst_cover = 0, worst_rel_cover = 0;
     for (int n = 0; n < 40; ++n) {
         const Quad q = random_quad(rng, 3.0, 1e-4, 3.0);
         for (Wrap w : {Wrap::periodic, Wrap::clamp, Wrap::mirror}) {
@@ -87,9 +123,13 @@ TEST(ClosedForm, ConstantTexture) {
             QuadResult x;
             exact(*t.texture, q, so, &x);
             if (x.stats.flags & QUAD_DEGENERATE) continue;
+            const double bound = exact_rounding(q, 5, 3);
             for (int k = 0; k < 4; ++k) {
-                EXPECT_NEAR(channel(x.color, k), channel(c, k), 1e-13) << describe(q);
-                EXPECT_NEAR(channel(x.integral, k), channel(c, k) * x.area, 1e-12 * x.area);
+                const double tol = bound * std::fabs(channel(c, k));
+                EXPECT_NEAR(channel(x.color, k), channel(c, k), tol) << describe(q);
+                EXPECT_NEAR(channel(x.integral, k), channel(c, k) * x.area, tol * x.area);
+                worst_exact =
+                    std::max(worst_exact, std::fabs(channel(x.color, k) - channel(c, k)) / tol);
             }
             for (double delta : {0.5, 0.05, 0.01}) {
                 QuadOptions o;
@@ -97,11 +137,25 @@ TEST(ClosedForm, ConstantTexture) {
                 o.delta = delta;
                 QuadResult r;
                 cover(*t.texture, q, o, &r);
-                for (int k = 0; k < 4; ++k)
-                    EXPECT_NEAR(channel(r.color, k), channel(c, k), 1e-13) << describe(q);
+                const double terms = r.stats.flags & QUAD_FALLBACK_EXACT
+                                         ? bound / (4 * DBL_EPSILON)
+                                         : 6.0 * double(r.stats.fragments) +
+                                               2.0 * double(r.stats.child_fragments) + 64.0;
+                for (int k = 0; k < 4; ++k) {
+                    const double tol = terms * 4 * DBL_EPSILON * std::fabs(channel(c, k));
+                    const double err = std::fabs(channel(r.color, k) - channel(c, k));
+                    EXPECT_LE(err, tol) << describe(q) << " delta " << delta << ", "
+                                        << r.stats.fragments << " fragments";
+                    worst_cover = std::max(worst_cover, err / tol);
+                    worst_rel_cover = std::max(worst_rel_cover, err / std::fabs(channel(c, k)));
+                }
             }
         }
     }
+    std::printf(
+        "[ const ] worst error: exact %.3g of its bound, cover %.3g of its bound "
+        "(%.3g relative)\n",
+        worst_exact, worst_cover, worst_rel_cover);
 }
 
 TEST(ClosedForm, CheckerParallelogram) {
@@ -245,8 +299,10 @@ TEST(DeltaProperty, AchievedErrorAndColourErrorWithinDelta) {
             }
         }
     }
-    std::printf("[ delta ] %d covers: worst colour error %.3f of delta * range; %d refined, "
-                "%d capped, %d exact fallbacks\n", total, worst, refined, capped, fallbacks);
+    std::printf(
+        "[ delta ] %d covers: worst colour error %.3f of delta * range; %d refined, "
+        "%d capped, %d exact fallbacks\n",
+        total, worst, refined, capped, fallbacks);
     EXPECT_GT(refined, 0);    // eq. (8) underestimates sometimes: the refinement is exercised
     EXPECT_GT(fallbacks, 0);  // ... and stalled covers fall back to the exact integral
 }

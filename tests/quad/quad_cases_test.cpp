@@ -30,7 +30,8 @@ Rgba image_mean(const Image& img) {
     Rgba m;
     for (int j = 0; j < img.height; ++j)
         for (int i = 0; i < img.width; ++i) {
-            m.r += img.at(i, j, 0), m.g += img.at(i, j, 1), m.b += img.at(i, j, 2), m.a += img.at(i, j, 3);
+            m.r += img.at(i, j, 0), m.g += img.at(i, j, 1), m.b += img.at(i, j, 2),
+                m.a += img.at(i, j, 3);
         }
     const double n = double(img.width) * img.height;
     return {m.r / n, m.g / n, m.b / n, m.a / n};
@@ -111,7 +112,8 @@ void expect_point_sample(const Quad& q, const Rgba& expected, const SampleOption
 
 TEST(Degenerate, AllCornersEqual) {
     // (0.3, 0.7) is in texel (4, 11) of the 16 x 16 image; 1e7 tiles away, the same texel.
-    expect_point_sample({{{0.3, 0.7}, {0.3, 0.7}, {0.3, 0.7}, {0.3, 0.7}}}, texel(image16(), 4, 11));
+    expect_point_sample({{{0.3, 0.7}, {0.3, 0.7}, {0.3, 0.7}, {0.3, 0.7}}},
+                        texel(image16(), 4, 11));
     expect_point_sample({{{1e7 + 0.3, 0.7}, {1e7 + 0.3, 0.7}, {1e7 + 0.3, 0.7}, {1e7 + 0.3, 0.7}}},
                         texel(image16(), 4, 11));
 }
@@ -275,9 +277,11 @@ TEST(Far, TenMillionPlusFractionEqualsNearOrigin) {
     std::uniform_int_distribution<std::int64_t> frac(0, (std::int64_t(1) << 30) - 1);
     for (int n = 0; n < 25; ++n) {
         Quad near;
-        const double cx = std::ldexp(double(frac(rng) >> 1), -29), cy = std::ldexp(double(frac(rng) >> 1), -29);
+        const double cx = std::ldexp(double(frac(rng) >> 1), -29),
+                     cy = std::ldexp(double(frac(rng) >> 1), -29);
         for (Vec2& p : near)
-            p = {cx + std::ldexp(double(frac(rng) >> 8), -29), cy + std::ldexp(double(frac(rng) >> 8), -29)};
+            p = {cx + std::ldexp(double(frac(rng) >> 8), -29),
+                 cy + std::ldexp(double(frac(rng) >> 8), -29)};
         Quad far = near;
         for (Vec2& p : far) p.x += 1e7, p.y += 4194304.0;
         for (Wrap w : {Wrap::periodic, Wrap::mirror}) {
@@ -297,11 +301,14 @@ TEST(Tiny, InsideOneTexel) {
     // A square of side 2^-34 (~0.93e-9 texel of a 16 x 16 texture) rotated by 0.3 rad, inside
     // texel (4, 11). Expected: the colour is that texel's (1e-12: the integral is the texel
     // value times the area, computed with full relative precision), area = the corners'
-    // shoelace area (long double, relative to corner a) to 1e-12 relative; the cover mode gives the same colour (its level is capped well below the
-    // quad's size, the cap flag may be set, but every fragment lies in the same texel).
+    // shoelace area (long double, relative to corner a) to 1e-12 relative; the cover mode gives the
+    // same colour (its level is capped well below the quad's size, the cap flag may be set, but
+    // every fragment lies in the same texel).
     const double s = std::ldexp(1.0, -34), c = std::cos(0.3), sn = std::sin(0.3);
     const Vec2 o{0.3, 0.7};
-    const Quad q{{o, {o.x + s * c, o.y + s * sn}, {o.x + s * c - s * sn, o.y + s * sn + s * c},
+    const Quad q{{o,
+                  {o.x + s * c, o.y + s * sn},
+                  {o.x + s * c - s * sn, o.y + s * sn + s * c},
                   {o.x - s * sn, o.y + s * c}}};
     const Rgba t = texel(image16(), 4, 11);
     QuadResult x;
@@ -309,8 +316,10 @@ TEST(Tiny, InsideOneTexel) {
     expect_near(x.color, t, 1e-12, "exact");
     long double ref = 0;
     for (int k = 1; k < 3; ++k)
-        ref += (static_cast<long double>(q[k].x) - q[0].x) * (static_cast<long double>(q[k + 1].y) - q[0].y) -
-               (static_cast<long double>(q[k + 1].x) - q[0].x) * (static_cast<long double>(q[k].y) - q[0].y);
+        ref += (static_cast<long double>(q[k].x) - q[0].x) *
+                   (static_cast<long double>(q[k + 1].y) - q[0].y) -
+               (static_cast<long double>(q[k + 1].x) - q[0].x) *
+                   (static_cast<long double>(q[k].y) - q[0].y);
     EXPECT_NEAR(x.area / double(0.5L * ref), 1.0, 1e-12);
     for (double delta : {0.5, 0.05, 0.01}) {
         QuadResult cv;
@@ -352,13 +361,16 @@ TEST(Tiny, StraddlingANonRepresentableTexelLine) {
     const Image img = random_image(37, 23, 4);
     const PackedTexture t = make_texture(img);
     const double line = 5.0 / 37.0, w = 1e-9 / 37.0, y0 = 10.5 / 23.0, h = 1e-9 / 23.0;
-    const Quad q{{{line - w / 4, y0}, {line + 3 * w / 4, y0}, {line + 3 * w / 4, y0 + h},
+    const Quad q{{{line - w / 4, y0},
+                  {line + 3 * w / 4, y0},
+                  {line + 3 * w / 4, y0 + h},
                   {line - w / 4, y0 + h}}};
     const Rgba a = texel(img, 4, 10), b = texel(img, 5, 10);
     QuadResult x;
     exact(*t.texture, q, {}, &x);
-    expect_near(x.color, {0.25 * a.r + 0.75 * b.r, 0.25 * a.g + 0.75 * b.g, 0.25 * a.b + 0.75 * b.b,
-                          0.25 * a.a + 0.75 * b.a},
+    expect_near(x.color,
+                {0.25 * a.r + 0.75 * b.r, 0.25 * a.g + 0.75 * b.g, 0.25 * a.b + 0.75 * b.b,
+                 0.25 * a.a + 0.75 * b.a},
                 4e-6, "exact");
 }
 
@@ -371,7 +383,8 @@ TEST(Lines, WholeTileOnTileBorders) {
     // the unit tile (P/S = 4, delta 0.01), 16 columns; k = 7 - 4 for the 2 x 2 tiles
     // (P/S = 2), 2 * 8 columns.
     const Rgba mean = image_mean(image16());
-    for (const Quad& q : {Quad{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, Quad{{{1, -2}, {3, -2}, {3, 0}, {1, 0}}}}) {
+    for (const Quad& q :
+         {Quad{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, Quad{{{1, -2}, {3, -2}, {3, 0}, {1, 0}}}}) {
         QuadResult x, c;
         exact(tex16(), q, {}, &x);
         cover(tex16(), q, with_delta(0.01), &c);
@@ -455,7 +468,9 @@ TEST(Anisotropy, Rotated) {
     //  - max_fragments = 1000 at delta 0.2: the same fallback.
     const double L = 0.5, W = 5e-6, c = std::cos(0.5), s = std::sin(0.5);
     const Vec2 o{0.2, 0.1};
-    const Quad q{{o, {o.x + L * c, o.y + L * s}, {o.x + L * c - W * s, o.y + L * s + W * c},
+    const Quad q{{o,
+                  {o.x + L * c, o.y + L * s},
+                  {o.x + L * c - W * s, o.y + L * s + W * c},
                   {o.x - W * s, o.y + W * c}}};
     const auto range = value_range(image16());
     QuadResult x;
@@ -492,7 +507,9 @@ TEST(Levels, MagnifiedQuadRefinesPastTheTreeDepth) {
     // <= delta, no cap flag, and the colour is the texel's.
     const double s = 1e-3 / 16, c = std::cos(1.0), sn = std::sin(1.0);
     const Vec2 o{0.53, 0.21};
-    const Quad q{{o, {o.x + s * c, o.y + s * sn}, {o.x + s * c - 0.5 * s * sn, o.y + s * sn + 0.5 * s * c},
+    const Quad q{{o,
+                  {o.x + s * c, o.y + s * sn},
+                  {o.x + s * c - 0.5 * s * sn, o.y + s * sn + 0.5 * s * c},
                   {o.x - 0.5 * s * sn, o.y + 0.5 * s * c}}};
     for (double delta : {0.1, 0.01}) {
         QuadResult r;
@@ -573,7 +590,8 @@ TEST(BadInput, NonFiniteCorners) {
                 EXPECT_EQ(tex16().integrate_quad_exact(q.data(), SampleOptions{}, &r, &e),
                           Status::invalid_argument);
                 std::vector<Vec2> batch(12, Vec2{0.2, 0.2});
-                batch[0] = {0.1, 0.1}, batch[1] = {0.4, 0.1}, batch[2] = {0.4, 0.4}, batch[3] = {0.1, 0.4};
+                batch[0] = {0.1, 0.1}, batch[1] = {0.4, 0.1}, batch[2] = {0.4, 0.4},
+                batch[3] = {0.1, 0.4};
                 for (int k = 0; k < 4; ++k) batch[8 + k] = q[k];
                 QuadResult rs[3];
                 EXPECT_EQ(tex16().integrate_quads(batch.data(), 3, QuadOptions{}, rs, &e),
@@ -590,8 +608,10 @@ TEST(BadInput, OptionsAndPointers) {
     QuadResult r;
     Error e;
     EXPECT_EQ(tex16().integrate_quad(nullptr, QuadOptions{}, &r, &e), Status::invalid_argument);
-    EXPECT_EQ(tex16().integrate_quad(q.data(), QuadOptions{}, nullptr, &e), Status::invalid_argument);
-    EXPECT_EQ(tex16().integrate_quad_exact(q.data(), SampleOptions{}, nullptr, &e), Status::invalid_argument);
+    EXPECT_EQ(tex16().integrate_quad(q.data(), QuadOptions{}, nullptr, &e),
+              Status::invalid_argument);
+    EXPECT_EQ(tex16().integrate_quad_exact(q.data(), SampleOptions{}, nullptr, &e),
+              Status::invalid_argument);
     EXPECT_EQ(tex16().integrate_quads(nullptr, 2, QuadOptions{}, &r, &e), Status::invalid_argument);
     EXPECT_EQ(tex16().integrate_quads(q.data(), 0, QuadOptions{}, nullptr, &e), Status::ok);
     for (double d : {std::nan(""), -0.5, HUGE_VAL}) {
@@ -613,7 +633,8 @@ TEST(BadInput, OptionsAndPointers) {
     EXPECT_EQ(tex16().integrate_quad(huge.data(), QuadOptions{}, &r, &e), Status::invalid_argument);
     EXPECT_NE(e.message.find("overflows"), std::string::npos) << e.message;
     // Null error pointer: the status alone, no crash.
-    EXPECT_EQ(tex16().integrate_quad(huge.data(), QuadOptions{}, &r, nullptr), Status::invalid_argument);
+    EXPECT_EQ(tex16().integrate_quad(huge.data(), QuadOptions{}, &r, nullptr),
+              Status::invalid_argument);
 }
 
 TEST(BadInput, ExactModeWorkBound) {
@@ -646,7 +667,8 @@ TEST(Batch, EqualsOneByOneAndIsThreadSafe) {
     const QuadOptions o = with_delta(0.05);
     std::vector<QuadResult> batch(n);
     Error e;
-    ASSERT_EQ(tex16().integrate_quads(corners.data(), n, o, batch.data(), &e), Status::ok) << e.message;
+    ASSERT_EQ(tex16().integrate_quads(corners.data(), n, o, batch.data(), &e), Status::ok)
+        << e.message;
     for (int i = 0; i < n; ++i) {
         QuadResult one;
         ASSERT_EQ(tex16().integrate_quad(&corners[4 * std::size_t(i)], o, &one, &e), Status::ok);
@@ -657,7 +679,8 @@ TEST(Batch, EqualsOneByOneAndIsThreadSafe) {
     for (int t = 0; t < 4; ++t)
         threads.emplace_back([&, t] {
             for (int rep = 0; rep < 3; ++rep)
-                tex16().integrate_quads(corners.data(), n, o, per_thread[std::size_t(t)].data(), nullptr);
+                tex16().integrate_quads(corners.data(), n, o, per_thread[std::size_t(t)].data(),
+                                        nullptr);
         });
     for (std::thread& t : threads) t.join();
     for (int t = 0; t < 4; ++t)

@@ -3,6 +3,7 @@
 // error bound), textures with closed-form integrals, random quads.
 #pragma once
 
+#include "../runtime/reference.hpp"  // reference_rect (brute force in long double), channel()
 #include "packed_texture_fixture.hpp"
 
 #include <areal/areal.hpp>
@@ -24,13 +25,10 @@ using Quad = std::array<Vec2, 4>;
 
 inline std::string describe(const Quad& q) {
     char buf[400];
-    std::snprintf(buf, sizeof buf, "quad (%.17g, %.17g) (%.17g, %.17g) (%.17g, %.17g) (%.17g, %.17g)",
-                  q[0].x, q[0].y, q[1].x, q[1].y, q[2].x, q[2].y, q[3].x, q[3].y);
+    std::snprintf(buf, sizeof buf,
+                  "quad (%.17g, %.17g) (%.17g, %.17g) (%.17g, %.17g) (%.17g, %.17g)", q[0].x,
+                  q[0].y, q[1].x, q[1].y, q[2].x, q[2].y, q[3].x, q[3].y);
     return buf;
-}
-
-inline double channel(const Rgba& c, int k) {
-    return k == 0 ? c.r : k == 1 ? c.g : k == 2 ? c.b : c.a;
 }
 
 /// Per-channel max - min over the image: the "value range" the delta bounds refer to.
@@ -195,7 +193,8 @@ inline Image constant_image(int w, int h, Rgba c) {
     Image img(w, h);
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
-            img.at(i, j, 0) = c.r, img.at(i, j, 1) = c.g, img.at(i, j, 2) = c.b, img.at(i, j, 3) = c.a;
+            img.at(i, j, 0) = c.r, img.at(i, j, 1) = c.g, img.at(i, j, 2) = c.b,
+                         img.at(i, j, 3) = c.a;
         }
     return img;
 }
@@ -241,7 +240,8 @@ inline Quad random_quad(std::mt19937_64& rng, double range, double smin, double 
     for (int k = 0; k < 4; ++k) {
         const double jx = base[k][0] + (u01(rng) - 0.5) * 0.6 * hw;
         const double jy = base[k][1] + (u01(rng) - 0.5) * 0.6 * hh;
-        q[k] = {cx + jx * std::cos(ang) - jy * std::sin(ang), cy + jx * std::sin(ang) + jy * std::cos(ang)};
+        q[k] = {cx + jx * std::cos(ang) - jy * std::sin(ang),
+                cy + jx * std::sin(ang) + jy * std::cos(ang)};
     }
     const double shape = u01(rng);
     if (shape < 0.2) {

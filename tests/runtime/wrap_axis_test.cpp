@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace areal::detail {
 namespace {
@@ -132,6 +133,43 @@ TEST(WrapAxis, EmptyAndInvalidIntervalsHaveNoPieces) {
         EXPECT_EQ(wrap_axis(0.5, 0.25, w, 1).count, 0);
         EXPECT_EQ(wrap_axis(std::nan(""), 1, w, 1).count, 0);
         EXPECT_EQ(wrap_axis(0, HUGE_VAL, w, 1).count, 0);
+    }
+}
+
+}  // namespace
+}  // namespace areal::detail
+
+namespace areal::detail {
+namespace {
+
+// floor_exact, ceil_exact and odd_integer (the library-call-free forms the hot paths use)
+// against std::floor, std::ceil and std::fmod: bit-identical results (the sign of zero
+// included) on the values where they could differ: zeros, halves, integers and their
+// neighbours, the ends of the exactly-truncated range (2^52), beyond it, infinities, and
+// random values of every magnitude.
+TEST(ExactRounding, FloorCeilParityEqualTheLibrary) {
+    std::vector<double> xs = {0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 2.5, -2.5, 1e-300, -1e-300,
+                              4503599627370495.5, -4503599627370495.5, 4503599627370496.0,
+                              -4503599627370496.0, 9007199254740993.0, 1e300, -1e300,
+                              HUGE_VAL, -HUGE_VAL};
+    for (double k : {1.0, 2.0, 3.0, 1e7, 2147483648.0, 9.2e18}) {
+        for (double x : {k, -k}) {
+            xs.push_back(x);
+            xs.push_back(std::nextafter(x, HUGE_VAL));
+            xs.push_back(std::nextafter(x, -HUGE_VAL));
+        }
+    }
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int n = 0; n < 20000; ++n) xs.push_back(u(rng) * std::ldexp(1.0, int(n % 140) - 70));
+    auto same = [](double a, double b) { return a == b && std::signbit(a) == std::signbit(b); };
+    for (double x : xs) {
+        EXPECT_TRUE(same(floor_exact(x), std::floor(x))) << x;
+        EXPECT_TRUE(same(ceil_exact(x), std::ceil(x))) << x;
+        const double t = std::floor(x);
+        if (std::isfinite(t)) {
+            EXPECT_EQ(odd_integer(t), std::fabs(std::fmod(t, 2.0)) == 1.0) << t;
+        }
     }
 }
 
