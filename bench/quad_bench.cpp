@@ -16,12 +16,14 @@
 // For every scene x texture, against the reference Texture::integrate_quad_exact:
 //   - areal integrate_quad at delta in {0.5, 0.2, 0.1, 0.05, 0.02, 0.01}, and exact mode;
 //   - N x N supersampling, N in {1, 2, 4, 8, 16}: point samples of the in-memory image at
-//     the centres of an N x N grid in the quad's bilinear parameterisation;
+//     the centres of an N x N grid in the quad's bilinear parameterisation (Jacobian-weighted);
 //   - OpenImageIO TextureSystem: trilinear, anisotropic 4, 16, 32, fed the quad's centre and
 //     derivatives.
-// Each quad is timed on its own with steady_clock (one thread, scanline order, after one
-// untimed warm-up pass over the same quads); the timer's own cost, measured at start-up, is
-// subtracted. Output: a table on stdout, and quad_table.md and quad_results.csv in --out-dir.
+// Each quad is timed on its own with steady_clock (one thread, scanline order): ROUNDS rounds
+// of every method, each an untimed warm-up pass then a timed pass; a quad keeps its fastest
+// round; the harness's own cost, measured at start-up, is subtracted (see run_methods).
+// Output: a table on stdout, and quad_table.md and quad_results.csv in --out-dir; then
+// bench/plot_quad.py draws the error-against-time plot from the CSV.
 //
 // Usage: areal_quad_bench [--out-dir DIR] [--data-dir DIR] [--width W --height H] [--quick]
 
