@@ -84,6 +84,7 @@ bool to_cpp(const areal_quad_options* in, areal::QuadOptions* out, const char* f
     out->delta = in->delta;
     out->max_level = in->max_level;
     out->max_fragments = in->max_fragments;
+    out->cover_only = in->cover_only != 0;
     return true;
 }
 
@@ -154,6 +155,7 @@ void areal_quad_options_default(areal_quad_options* options) {
     options->delta = d.delta;
     options->max_level = d.max_level;
     options->max_fragments = d.max_fragments;
+    options->cover_only = d.cover_only ? 1 : 0;
 }
 
 areal_status areal_open_file(const char* path, int verify_checksums, areal_texture** out) {

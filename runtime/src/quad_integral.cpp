@@ -146,6 +146,10 @@ void point_sample(const detail::Content& content, const QuadGeometry& g,
     r->stats.flags |= QUAD_DEGENERATE;
 }
 
+/// exact_is_cheaper's allowance: crossings <= BASE + PER_FRAGMENT * fragments(eq. 9).
+constexpr double EXACT_SWITCH_BASE = 32.0;
+constexpr double EXACT_SWITCH_PER_FRAGMENT = 1.0;
+
 /// The region's exact integral (exact mode and the cover's fallback). Returns false when
 /// the work estimate is beyond EXACT_WORK_LIMIT.
 bool exact_integral(const detail::Content& content, const QuadGeometry& g,
@@ -168,6 +172,29 @@ bool exact_integral(const detail::Content& content, const QuadGeometry& g,
     r->stats.nodes_visited += counters.nodes_visited;
     r->stats.area_error = 0;
     return true;
+}
+
+/// Our design beyond the article: the cover exists to make the integral cheap, and on raster
+/// content the exact integral (Green's theorem, quad_exact.hpp) costs a few ns per texel-line
+/// crossing of the quad's sides after a fixed ~0.3 us, while the cover costs ~9 ns per
+/// fragment after a fixed ~0.5 us, and eq. (9) asks for dozens of fragments whatever the
+/// footprint's size (the count depends on delta and the quad's shape, not its scale). So a
+/// footprint that crosses few texel lines (magnified or small: most pixels of a typical view)
+/// is integrated exactly, which meets any delta with zero error; large and anisotropic
+/// footprints (horizon, minification), where crossings grow with the footprint but the cover
+/// does not, keep the article's cover. The rule compares texel-line crossings with the
+/// fragment count eq. (9) gives before coarsening (about twice the count built), with an
+/// allowance for the cover's larger fixed cost; measured in bench/quad_micro.cpp (lead's
+/// note in docs/BENCHMARKS.md). Uniform content is always cheaper exactly (mean * area).
+bool exact_is_cheaper(const detail::Content& content, const QuadGeometry& g, double delta) {
+    if (!content.raster_root()) return content.nodes() != nullptr && content.nodes()[0].first_child == 0;
+    const double w = 1.0 / content.edge_width_u(), h = 1.0 / content.edge_width_v();
+    const double ex = g.x_max - g.x_min, ey = g.y_max - g.y_min;
+    // Texel-line crossings of the boundary: at most 2 per texel column and row it spans.
+    const double crossings = 2.0 * (ex * w + ey * h) + 4.0;
+    const int k9 = detail::level_eq9(g.perimeter, g.area, delta);
+    const double fragments = std::min(ex, ey) * std::ldexp(1.0, std::clamp(k9, -60, 60)) + 1.0;
+    return crossings <= EXACT_SWITCH_BASE + EXACT_SWITCH_PER_FRAGMENT * fragments;
 }
 
 /// [a, b] (a < b) inside one tile whose mapping into the unit texture is a translation or
@@ -417,6 +444,14 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
         point_sample(impl.content, g, options, &r);
         *out = r;
         return Status::ok;
+    }
+    if (!exact && !options.cover_only && exact_is_cheaper(impl.content, g, options.delta)) {
+        if (exact_integral(impl.content, g, options, &r)) {
+            r.stats.level_eq9 = detail::level_eq9(g.perimeter, g.area, options.delta);
+            r.stats.flags |= QUAD_EXACT_CHEAPER;
+            *out = r;
+            return Status::ok;
+        }
     }
     if (!exact) {
         const int cap = detail::level_cap(g, impl.info.tree_depth, options.max_level);

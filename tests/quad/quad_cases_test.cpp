@@ -60,8 +60,10 @@ void expect_identical(const QuadResult& a, const QuadResult& b, const std::strin
     EXPECT_EQ(a.stats.flags, b.stats.flags) << what;
 }
 
+/// Options for the article's cover (cover_only: these tests check the cover itself).
 QuadOptions with_delta(double delta, Wrap w = Wrap::periodic) {
     QuadOptions o;
+    o.cover_only = true;
     o.delta = delta;
     o.wrap_u = o.wrap_v = w;
     return o;

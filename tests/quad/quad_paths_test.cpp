@@ -86,6 +86,7 @@ TEST(CoverPaths, IntegralEqualsTheSumOfItsFragments) {
                 QuadOptions o;
                 static_cast<SampleOptions&>(o) = so;
                 o.delta = delta;
+                o.cover_only = true;
                 QuadResult r;
                 ASSERT_EQ(cover(*t.texture, q, o, &r), Status::ok);
                 if (r.stats.set == FragmentSet::none) continue;  // degenerate or exact fallback

@@ -261,9 +261,13 @@ inline Status exact(const Texture& t, const Quad& q, const SampleOptions& o, Qua
     return s;
 }
 
+/// integrate_quad through the article's cover (QuadOptions::cover_only), which these tests
+/// check; the exact-when-cheaper switch has its own tests.
 inline Status cover(const Texture& t, const Quad& q, const QuadOptions& o, QuadResult* r) {
     Error e;
-    const Status s = t.integrate_quad(q.data(), o, r, &e);
+    QuadOptions co = o;
+    co.cover_only = true;
+    const Status s = t.integrate_quad(q.data(), co, r, &e);
     EXPECT_EQ(s, Status::ok) << e.message << " for " << describe(q);
     return s;
 }

@@ -45,7 +45,8 @@ enum {
     AREAL_QUAD_DEGENERATE = 1u << 0,
     AREAL_QUAD_SELF_INTERSECTING = 1u << 1,
     AREAL_QUAD_LEVEL_CAPPED = 1u << 2,
-    AREAL_QUAD_FALLBACK_EXACT = 1u << 3
+    AREAL_QUAD_FALLBACK_EXACT = 1u << 3,
+    AREAL_QUAD_EXACT_CHEAPER = 1u << 4
 };
 
 typedef struct areal_texture areal_texture;
@@ -87,6 +88,7 @@ typedef struct areal_quad_options {
     double delta;           /* eq. (5) bound; 0 = exact */
     int max_level;          /* -1 = automatic */
     uint64_t max_fragments; /* work bound, see areal.hpp */
+    int cover_only;         /* != 0: always the article's cover, see areal.hpp */
 } areal_quad_options;
 
 typedef struct areal_area_integral {

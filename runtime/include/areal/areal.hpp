@@ -115,6 +115,10 @@ enum QuadFlags : std::uint32_t {
     /// The cover would exceed max_fragments, or would not converge to delta (a concave quad
     /// whose strips cross it twice); the exact integral was used instead.
     QUAD_FALLBACK_EXACT = 1u << 3,
+    /// The exact integral was cheaper than the cover delta asks for (a footprint crossing
+    /// few texel lines), so it was used: zero error, which meets any delta. Never set with
+    /// QuadOptions::cover_only.
+    QUAD_EXACT_CHEAPER = 1u << 4,
 };
 
 /// What a quad query did.
@@ -145,6 +149,10 @@ struct QuadOptions : SampleOptions {
     /// Work bound: a cover with more fragments than this is not built; the exact integral is
     /// used instead and QUAD_FALLBACK_EXACT set.
     std::uint64_t max_fragments = std::uint64_t(1) << 22;
+    /// Always integrate the article's cover, even where the exact integral costs less (small
+    /// footprints on raster: a few texel-line crossings against the dozens of fragments eq.
+    /// (9) asks for). For studying the method; the default picks the cheaper of the two.
+    bool cover_only = false;
 };
 
 /// The integral colour of a quad (article eq. 4).
