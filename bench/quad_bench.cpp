@@ -462,7 +462,7 @@ struct MethodResult {
     bool has_stats = false;  ///< areal rows: the QuadStats aggregates below are set
     double mean_fragments = 0, mean_child_fragments = 0, mean_nodes = 0;
     double mean_area_error = 0, max_area_error = 0;
-    std::uint64_t refinements = 0, refined_quads = 0, fallbacks = 0, capped = 0;
+    std::uint64_t refinements = 0, refined_quads = 0, fallbacks = 0, capped = 0, exact_cheaper = 0;
     std::uint64_t degenerate = 0, self_intersecting = 0;
     std::vector<float> quad_ns;         ///< per quad, the timed call
     std::vector<float> quad_fragments;  ///< per quad, QuadStats::fragments (areal rows)
@@ -685,8 +685,8 @@ std::string strf_err(double v) { return v == 0 ? "0" : strf("%.2e", v); }
 std::string table_header() {
     return "| method | median ns | p99 ns | mean ns | RMSE | max abs | max abs / range | "
            "frags/quad | child frags/quad | nodes/quad | refined quads (refinements) | fallbacks | "
-           "capped |\n"
-           "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+           "capped | exact (cheaper) |\n"
+           "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
 }
 
 std::string table_row(const MethodResult& r, double range) {
@@ -697,8 +697,9 @@ std::string table_row(const MethodResult& r, double range) {
     if (r.has_stats)
         o << strf("%.1f", r.mean_fragments) << " | " << strf("%.1f", r.mean_child_fragments)
           << " | " << strf("%.1f", r.mean_nodes) << " | " << r.refined_quads << " ("
-          << r.refinements << ") | " << r.fallbacks << " | " << r.capped << " |";
-    else o << "- | - | - | - | - | - |";
+          << r.refinements << ") | " << r.fallbacks << " | " << r.capped << " | "
+          << r.exact_cheaper << " |";
+    else o << "- | - | - | - | - | - | - |";
     if (r.failures) o << " (" << r.failures << " failed)";
     return o.str();
 }
@@ -828,6 +829,10 @@ std::string targets_section(const std::vector<Combo>& combos, bool* all_met) {
                 if (a && ss && a->rmse < ss->rmse && a->median_ns < ss->median_ns)
                     which += (which.empty() ? "" : ", ") + strf("%g", d);
             }
+            // delta = 0 is the exact mode (issue 3: "an exact mode (delta = 0, or its own call)").
+            const MethodResult* ex0 = find(c, "exact", 0);
+            if (ex0 && ss && ex0->rmse < ss->rmse && ex0->median_ns < ss->median_ns)
+                which += (which.empty() ? "" : ", ") + std::string("0 = exact");
             if (which.empty()) *all_met = false;
             o << (which.empty() ? std::string("**not met**") : "met (delta " + which + ")")
               << " | ";
@@ -1120,6 +1125,17 @@ int main(int argc, char** argv) {
                 m.stats.resize(n);
                 methods.push_back(std::move(m));
             }
+            // The article's cover alone (cover_only), beside the default that takes the exact
+            // integral where it is cheaper.
+            for (double delta : DELTAS) {
+                Method m;
+                m.row.family = "areal-cover";
+                m.row.param = delta;
+                m.row.label = "areal cover-only delta=" + strf("%g", delta);
+                m.row.has_stats = true;
+                m.stats.resize(n);
+                methods.push_back(std::move(m));
+            }
             {
                 Method m;
                 m.row.family = "exact";
@@ -1129,6 +1145,7 @@ int main(int argc, char** argv) {
             for (Method& m : methods) {
                 areal::QuadOptions qopt;
                 qopt.delta = m.row.param;
+                qopt.cover_only = m.row.family == "areal-cover";
                 areal::QuadStats* stats = m.row.has_stats ? m.stats.data() : nullptr;
                 m.eval = [&texture, &quads, qopt, stats](std::size_t i, Rgb& o) {
                     areal::QuadResult res;
@@ -1206,6 +1223,7 @@ int main(int argc, char** argv) {
                         r.refined_quads += st.refinements > 0;
                         r.fallbacks += (st.flags & areal::QUAD_FALLBACK_EXACT) != 0;
                         r.capped += (st.flags & areal::QUAD_LEVEL_CAPPED) != 0;
+                        r.exact_cheaper += (st.flags & areal::QUAD_EXACT_CHEAPER) != 0;
                         r.degenerate += (st.flags & areal::QUAD_DEGENERATE) != 0;
                         r.self_intersecting += (st.flags & areal::QUAD_SELF_INTERSECTING) != 0;
                     }
