@@ -1116,26 +1116,19 @@ int main(int argc, char** argv) {
             }
 
             std::vector<Method> methods;
-            for (double delta : DELTAS) {
-                Method m;
-                m.row.family = "areal";
-                m.row.param = delta;
-                m.row.label = "areal delta=" + strf("%g", delta);
-                m.row.has_stats = true;
-                m.stats.resize(n);
-                methods.push_back(std::move(m));
-            }
-            // The article's cover alone (cover_only), beside the default that takes the exact
-            // integral where it is cheaper.
-            for (double delta : DELTAS) {
-                Method m;
-                m.row.family = "areal-cover";
-                m.row.param = delta;
-                m.row.label = "areal cover-only delta=" + strf("%g", delta);
-                m.row.has_stats = true;
-                m.stats.resize(n);
-                methods.push_back(std::move(m));
-            }
+            // "areal": integrate_quad as shipped; "areal-cover": the article's cover alone
+            // (cover_only), beside it.
+            for (const std::string family : {"areal", "areal-cover"})
+                for (double delta : DELTAS) {
+                    Method m;
+                    m.row.family = family;
+                    m.row.param = delta;
+                    m.row.label = (family == "areal" ? "areal delta=" : "areal cover-only delta=") +
+                                  strf("%g", delta);
+                    m.row.has_stats = true;
+                    m.stats.resize(n);
+                    methods.push_back(std::move(m));
+                }
             {
                 Method m;
                 m.row.family = "exact";

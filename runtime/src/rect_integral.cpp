@@ -10,6 +10,16 @@ namespace areal::detail {
 
 namespace {
 
+/// sum += c * wx * wy, as (c * wx) * wy, not c * (wx * wy): clamp's stretch weights
+/// L / edge_width can be huge on both axes while the piece's own integral is small.
+inline void add_weighted(Rgba* sum, const Rgba& c, double wx, double wy) {
+    sum->r += c.r * wx * wy;
+    sum->g += c.g * wx * wy;
+    sum->b += c.b * wx * wy;
+    sum->a += c.a * wx * wy;
+}
+
+
 /// A raster root: every child fragment is a product of one u piece and one v piece, so each
 /// axis piece is turned into texel blocks once (at most 3 + 3 instead of 9 + 9 times).
 Rgba integrate_raster(const Content& content, const AxisPieces& pu, const AxisPieces& pv,
@@ -54,12 +64,7 @@ Rgba integrate_raster(const Content& content, const AxisPieces& pu, const AxisPi
                 wy = wv[j];
                 ++visited;
             }
-            // (c * wx) * wy, not c * (wx * wy): clamp's stretch weights L / edge_width can be
-            // huge on both axes while the piece's own integral is small.
-            sum.r += c.r * wx * wy;
-            sum.g += c.g * wx * wy;
-            sum.b += c.b * wx * wy;
-            sum.a += c.a * wx * wy;
+            add_weighted(&sum, c, wx, wy);
         }
     }
     if (counters != nullptr) {
@@ -95,10 +100,7 @@ Rgba integrate_plane_rect(const Content& content, double u0, double v0, double u
             } else {
                 c = content.integrate_rect(UnitRect{x.lo, y.lo, x.hi, y.hi}, &visited);
             }
-            sum.r += c.r * wx * wy;
-            sum.g += c.g * wx * wy;
-            sum.b += c.b * wx * wy;
-            sum.a += c.a * wx * wy;
+            add_weighted(&sum, c, wx, wy);
         }
     }
     if (counters != nullptr) {
