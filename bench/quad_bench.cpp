@@ -697,8 +697,8 @@ std::string table_row(const MethodResult& r, double range) {
     if (r.has_stats)
         o << strf("%.1f", r.mean_fragments) << " | " << strf("%.1f", r.mean_child_fragments)
           << " | " << strf("%.1f", r.mean_nodes) << " | " << r.refined_quads << " ("
-          << r.refinements << ") | " << r.fallbacks << " | " << r.capped << " | "
-          << r.exact_cheaper << " |";
+          << r.refinements << ") | " << r.fallbacks << " | " << r.capped << " | " << r.exact_cheaper
+          << " |";
     else o << "- | - | - | - | - | - | - |";
     if (r.failures) o << " (" << r.failures << " failed)";
     return o.str();

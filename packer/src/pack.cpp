@@ -10,9 +10,9 @@
 // Determinism: every parallel step writes disjoint slots and its results do not depend on
 // how the work is split (integer sums are associative; per-row reductions are combined in row
 // order), so any thread count gives the same bytes.
-#include "one_line.hpp"
 #include <areal/packer/colour.hpp>
 #include <areal/packer/pack.hpp>
+#include "one_line.hpp"
 
 #include <areal/format/layout.hpp>
 #include <areal/format/writer.hpp>
@@ -86,7 +86,6 @@ const char* source_alpha_name(std::uint32_t code) noexcept {
 }
 
 namespace {
-
 
 /// How the source's channels map onto the stored channels, and how to decode them.
 struct SourceLayout {
@@ -361,8 +360,8 @@ void read_and_convert(OIIO::ImageInput& in, const SourceLayout& l, const std::st
         }
         tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& r) {
             for (int k = r.begin(); k < r.end(); ++k)
-                convert_row<T>(l, l.width, dec, raw.data() + std::size_t(k) * row_samples, y + k, table,
-                               reference, &stats[std::size_t(y + k)]);
+                convert_row<T>(l, l.width, dec, raw.data() + std::size_t(k) * row_samples, y + k,
+                               table, reference, &stats[std::size_t(y + k)]);
         });
     }
 }

@@ -1,9 +1,9 @@
 // `areal-pack render`: every output pixel is the runtime's exact integral over its square of
 // the unit texture divided by the square's area -- an exact box-filtered resize.
-#include "one_line.hpp"
 #include <areal/packer/colour.hpp>
 #include <areal/packer/pack.hpp>
 #include <areal/packer/render.hpp>
+#include "one_line.hpp"
 
 #include <areal/areal.hpp>
 
@@ -27,7 +27,6 @@ namespace areal::packer {
 namespace fs = std::filesystem;
 
 namespace {
-
 
 struct RowError {
     int x = -1;

@@ -36,8 +36,8 @@ areal_status fail(areal_status status, const char* message) noexcept {
 
 areal_status fail(const areal::Error& e) noexcept {
     // A failed C++ call always carries a message; keep one anyway if it ever does not.
-    return fail(to_c(e.status), e.message.empty() ? areal::status_name(e.status)
-                                                  : e.message.c_str());
+    return fail(to_c(e.status),
+                e.message.empty() ? areal::status_name(e.status) : e.message.c_str());
 }
 
 areal_status finish(areal::Status s, const areal::Error& e) noexcept {
@@ -63,8 +63,8 @@ bool to_cpp(const areal_sample_options* in, areal::SampleOptions* out, const cha
     const int wu = raw_wrap(in->wrap_u), wv = raw_wrap(in->wrap_v);
     if (!valid_wrap(wu) || !valid_wrap(wv)) {
         fail(AREAL_INVALID_ARGUMENT,
-             (std::string(fn) + ": " + (valid_wrap(wu) ? "wrap_v " + std::to_string(wv)
-                                                       : "wrap_u " + std::to_string(wu)) +
+             (std::string(fn) + ": " +
+              (valid_wrap(wu) ? "wrap_v " + std::to_string(wv) : "wrap_u " + std::to_string(wu)) +
               " is not an areal_wrap value (0..3)")
                  .c_str());
         return false;
@@ -124,11 +124,11 @@ areal_status open_common(std::shared_ptr<const areal::Texture> t, const areal::E
 
 }  // namespace
 
-#define AREAL_C_BOUNDARY(fn)                                                         \
-    catch (const std::bad_alloc&) {                                                  \
-        return fail(AREAL_OUT_OF_MEMORY, fn ": out of memory");                      \
-    }                                                                                \
-    catch (...) {                                                                    \
+#define AREAL_C_BOUNDARY(fn)                                                             \
+    catch (const std::bad_alloc&) {                                                      \
+        return fail(AREAL_OUT_OF_MEMORY, fn ": out of memory");                          \
+    }                                                                                    \
+    catch (...) {                                                                        \
         return fail(AREAL_INTERNAL_ERROR, fn ": internal error (unexpected exception)"); \
     }
 
@@ -196,7 +196,8 @@ void areal_release(areal_texture* texture) {
 
 areal_status areal_get_info(const areal_texture* texture, areal_texture_info* out) {
     try {
-        if (texture == nullptr) return fail(AREAL_INVALID_ARGUMENT, "areal_get_info: texture is NULL");
+        if (texture == nullptr)
+            return fail(AREAL_INVALID_ARGUMENT, "areal_get_info: texture is NULL");
         if (out == nullptr) return fail(AREAL_INVALID_ARGUMENT, "areal_get_info: out is NULL");
         const areal::TextureInfo& i = texture->texture->info();
         out->kind = static_cast<int>(i.kind);
@@ -225,7 +226,8 @@ areal_status areal_integrate_rect(const areal_texture* texture, double u0, doubl
     try {
         if (texture == nullptr)
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_rect: texture is NULL");
-        if (out == nullptr) return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_rect: out is NULL");
+        if (out == nullptr)
+            return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_rect: out is NULL");
         areal::SampleOptions o;
         if (!to_cpp(options, &o, "areal_integrate_rect")) return AREAL_INVALID_ARGUMENT;
         areal::AreaIntegral r;
@@ -247,7 +249,8 @@ areal_status areal_integrate_quad(const areal_texture* texture, const areal_vec2
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad: texture is NULL");
         if (corners == nullptr)
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad: corners is NULL");
-        if (out == nullptr) return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad: out is NULL");
+        if (out == nullptr)
+            return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad: out is NULL");
         areal::QuadOptions o;
         if (!to_cpp(options, &o, "areal_integrate_quad")) return AREAL_INVALID_ARGUMENT;
         areal::Vec2 c[4];
@@ -261,8 +264,7 @@ areal_status areal_integrate_quad(const areal_texture* texture, const areal_vec2
     AREAL_C_BOUNDARY("areal_integrate_quad")
 }
 
-areal_status areal_integrate_quad_exact(const areal_texture* texture,
-                                        const areal_vec2 corners[4],
+areal_status areal_integrate_quad_exact(const areal_texture* texture, const areal_vec2 corners[4],
                                         const areal_sample_options* options,
                                         areal_quad_result* out) {
     try {

@@ -31,20 +31,18 @@ constexpr int STACK_SIZE = 4 * (int(format::MAX_TREE_DEPTH) + 1);
 }  // namespace
 
 Rgba node_mean(const format::Node& node) {
-    return {double(node.mean[0]), double(node.mean[1]), double(node.mean[2]),
-            double(node.mean[3])};
+    return {double(node.mean[0]), double(node.mean[1]), double(node.mean[2]), double(node.mean[3])};
 }
 
 Content::Content(const format::TextureView& view)
-    : m_nodes(view.nodes), m_node_count(view.node_count),
-      m_raster(view.raster, view.raster_table) {
+    : m_nodes(view.nodes), m_node_count(view.node_count), m_raster(view.raster, view.raster_table) {
     if (m_raster.valid()) {
         m_edge_u = 1.0 / double(m_raster.width());
         m_edge_v = 1.0 / double(m_raster.height());
     } else {
         // Tree content: the finest squares are the smallest band with one colour across.
-        m_edge_u = m_edge_v = std::ldexp(1.0, -int(std::min(view.max_node_level,
-                                                               format::MAX_TREE_DEPTH)));
+        m_edge_u = m_edge_v =
+            std::ldexp(1.0, -int(std::min(view.max_node_level, format::MAX_TREE_DEPTH)));
     }
     m_raster_root = m_raster.valid() && m_nodes != nullptr && m_node_count >= 1 &&
                     m_nodes[0].first_child == 0 &&
@@ -94,8 +92,7 @@ Rgba Content::integrate_rect(const UnitRect& r, std::uint64_t* nodes_visited) co
         }
         // The reader guarantees first_child + 3 < node_count and levels <= 48; recheck the
         // stack bound anyway so a logic slip cannot write past it.
-        if (sq.node >= m_node_count || node.first_child + 3 >= m_node_count ||
-            top + 4 > STACK_SIZE)
+        if (sq.node >= m_node_count || node.first_child + 3 >= m_node_count || top + 4 > STACK_SIZE)
             continue;
         const double half = sq.side * 0.5;
         for (std::uint32_t c = 0; c < 4; ++c) {

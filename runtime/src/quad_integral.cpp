@@ -187,7 +187,8 @@ bool exact_integral(const detail::Content& content, const QuadGeometry& g,
 /// allowance for the cover's larger fixed cost; measured in bench/quad_micro.cpp (lead's
 /// note in docs/BENCHMARKS.md). Uniform content is always cheaper exactly (mean * area).
 bool exact_is_cheaper(const detail::Content& content, const QuadGeometry& g, double delta) {
-    if (!content.raster_root()) return content.nodes() != nullptr && content.nodes()[0].first_child == 0;
+    if (!content.raster_root())
+        return content.nodes() != nullptr && content.nodes()[0].first_child == 0;
     const double w = 1.0 / content.edge_width_u(), h = 1.0 / content.edge_width_v();
     const double ex = g.x_max - g.x_min, ey = g.y_max - g.y_min;
     // Texel-line crossings of the boundary: at most 2 per texel column and row it spans.

@@ -19,7 +19,6 @@ inline void add_weighted(Rgba* sum, const Rgba& c, double wx, double wy) {
     sum->a += c.a * wx * wy;
 }
 
-
 /// A raster root: every child fragment is a product of one u piece and one v piece, so each
 /// axis piece is turned into texel blocks once (at most 3 + 3 instead of 9 + 9 times).
 Rgba integrate_raster(const Content& content, const AxisPieces& pu, const AxisPieces& pv,

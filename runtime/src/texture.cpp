@@ -71,7 +71,8 @@ Status finish_open(Texture::Impl* impl, const void* data, std::size_t size,
     format::ReadOptions ro;
     ro.verify_checksums = options.verify_checksums;
     std::string message;
-    if (size == 0) return fail(error, Status::format_error, where + "empty (0 bytes), not a packed texture");
+    if (size == 0)
+        return fail(error, Status::format_error, where + "empty (0 bytes), not a packed texture");
     if (!format::read_texture(data, size, ro, &impl->view, &message)) {
         if (message.empty()) message = "not a valid packed texture";
         return fail(error, classify_reader_error(data, size, message), where + message);
@@ -158,7 +159,8 @@ Status Texture::integrate_rect(double u0, double v0, double u1, double v1,
                                const SampleOptions& options, AreaIntegral* out,
                                Error* error) const noexcept {
     try {
-        if (out == nullptr) return fail(error, Status::invalid_argument, "integrate_rect: out is null");
+        if (out == nullptr)
+            return fail(error, Status::invalid_argument, "integrate_rect: out is null");
         const double c[4] = {u0, v0, u1, v1};
         static const char* const NAMES[4] = {"u0", "v0", "u1", "v1"};
         for (int i = 0; i < 4; ++i)
@@ -168,12 +170,12 @@ Status Texture::integrate_rect(double u0, double v0, double u1, double v1,
                                 (std::isnan(c[i]) ? "NaN" : "infinite"));
         if (u0 > u1)
             return fail(error, Status::invalid_argument,
-                        "integrate_rect: inverted rectangle, u0 " + std::to_string(u0) +
-                            " > u1 " + std::to_string(u1));
+                        "integrate_rect: inverted rectangle, u0 " + std::to_string(u0) + " > u1 " +
+                            std::to_string(u1));
         if (v0 > v1)
             return fail(error, Status::invalid_argument,
-                        "integrate_rect: inverted rectangle, v0 " + std::to_string(v0) +
-                            " > v1 " + std::to_string(v1));
+                        "integrate_rect: inverted rectangle, v0 " + std::to_string(v0) + " > v1 " +
+                            std::to_string(v1));
         const double area = (u1 - u0) * (v1 - v0);
         if (!std::isfinite(area))
             return fail(error, Status::invalid_argument,

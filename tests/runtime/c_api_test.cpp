@@ -4,9 +4,9 @@
 
 #include <areal/areal.h>
 
+#include <unistd.h>
 #include <cstring>
 #include <fstream>
-#include <unistd.h>
 
 namespace areal::test {
 namespace {
@@ -167,8 +167,8 @@ TEST(CApi, NullArguments) {
     expect_invalid_with_message(areal_integrate_quads(c.h, quad, 1, nullptr, nullptr),
                                 "quads results");
     EXPECT_EQ(areal_integrate_quads(c.h, nullptr, 0, nullptr, nullptr), AREAL_OK);  // nothing to do
-    areal_release(nullptr);  // a no-op
-    areal_retain(nullptr);   // a no-op
+    areal_release(nullptr);                                                         // a no-op
+    areal_retain(nullptr);                                                          // a no-op
     areal_sample_options_default(nullptr);
     areal_quad_options_default(nullptr);
 }
@@ -257,7 +257,8 @@ TEST(CApi, QuadsMirrorCpp) {
     std::vector<Vec2> cq(4 * N);
     for (int k = 0; k < N; ++k) {
         const double x = u(rng), y = u(rng), s = std::exp(u(rng) * 2);
-        const double pts[4][2] = {{x, y}, {x + s, y + 0.1 * s}, {x + 0.9 * s, y + s}, {x - 0.1 * s, y + 0.8 * s}};
+        const double pts[4][2] = {
+            {x, y}, {x + s, y + 0.1 * s}, {x + 0.9 * s, y + s}, {x - 0.1 * s, y + 0.8 * s}};
         for (int i = 0; i < 4; ++i) {
             cc[std::size_t(4 * k + i)] = {pts[i][0], pts[i][1]};
             cq[std::size_t(4 * k + i)] = {pts[i][0], pts[i][1]};

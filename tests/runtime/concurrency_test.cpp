@@ -52,11 +52,10 @@ TEST(Concurrency, ParallelQueriesMatchSerial) {
             for (std::size_t n = 0; n < q.size(); ++n) {
                 const std::size_t k = (n + std::size_t(t) * 509) % q.size();
                 AreaIntegral out;
-                if (p.texture->integrate_rect(q[k].r.u0, q[k].r.v0, q[k].r.u1, q[k].r.v1,
-                                              q[k].o, &out) != Status::ok)
+                if (p.texture->integrate_rect(q[k].r.u0, q[k].r.v0, q[k].r.u1, q[k].r.v1, q[k].o,
+                                              &out) != Status::ok)
                     ++failures;
-                else if (!same(out, serial[k]))
-                    ++mismatches;
+                else if (!same(out, serial[k])) ++mismatches;
             }
         });
     for (auto& th : threads) th.join();
@@ -92,7 +91,8 @@ TEST(Concurrency, CApiHandleSharedAcrossThreads) {
                 // A failing call on this thread sets this thread's message only.
                 if (n % 500 == 0) {
                     const double nan = std::nan("");
-                    if (areal_integrate_rect(h, nan, 0, 1, 1, nullptr, &c) != AREAL_INVALID_ARGUMENT ||
+                    if (areal_integrate_rect(h, nan, 0, 1, 1, nullptr, &c) !=
+                            AREAL_INVALID_ARGUMENT ||
                         std::string(areal_last_error()).find("u0 is NaN") == std::string::npos)
                         ++bad;
                 }

@@ -4,10 +4,10 @@
 
 #include <areal/format/writer.hpp>
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <unistd.h>
 
 namespace areal::test {
 namespace {
@@ -18,7 +18,8 @@ using format::Node;
 class TempFile {
   public:
     explicit TempFile(const std::string& name)
-        : m_path(::testing::TempDir() + "areal_runtime_" + std::to_string(::getpid()) + "_" + name) {}
+        : m_path(::testing::TempDir() + "areal_runtime_" + std::to_string(::getpid()) + "_" +
+                 name) {}
     ~TempFile() { std::remove(m_path.c_str()); }
     const std::string& path() const { return m_path; }
     void write(const void* data, std::size_t size) const {
@@ -89,8 +90,8 @@ std::vector<std::uint8_t> tree_file(std::uint32_t kind, std::uint32_t depth,
     std::memcpy(info.data(), &ir, sizeof ir);
     std::memcpy(info.data() + sizeof ir, name.data(), name.size());
     std::memcpy(info.data() + sizeof ir + name.size(), gen.data(), gen.size());
-    return assemble_file({{TAG_INFO, info.data(), info.size()},
-                          {TAG_TREE, tree.data(), tree.size()}});
+    return assemble_file(
+        {{TAG_INFO, info.data(), info.size()}, {TAG_TREE, tree.data(), tree.size()}});
 }
 
 Node leaf(float r, float g, float b, float a) {
@@ -226,7 +227,8 @@ void expect_open_fails(const std::vector<std::uint8_t>& bytes, Status expected,
 }
 
 TEST(OpenErrors, MissingFileIsIoError) {
-    const std::string path = ::testing::TempDir() + "areal_no_such_file_" + std::to_string(::getpid());
+    const std::string path =
+        ::testing::TempDir() + "areal_no_such_file_" + std::to_string(::getpid());
     Error e;
     EXPECT_FALSE(Texture::open(path, &e));
     EXPECT_EQ(e.status, Status::io_error);
@@ -242,9 +244,10 @@ TEST(OpenErrors, DirectoryIsIoError) {
 }
 
 TEST(OpenErrors, NotAPackedTextureIsFormatError) {
-    const std::string text = "P3\n2 2\n255\n0 0 0 255 255 255 0 0 0 255 255 255\n"
-                             "this is a PPM image, not a packed texture, padded to be longer "
-                             "than a header\n";
+    const std::string text =
+        "P3\n2 2\n255\n0 0 0 255 255 255 0 0 0 255 255 255\n"
+        "this is a PPM image, not a packed texture, padded to be longer "
+        "than a header\n";
     TempFile f("not_packed.ppm");
     f.write(text.data(), text.size());
     Error e;

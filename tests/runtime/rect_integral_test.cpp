@@ -20,7 +20,8 @@ class RectVsBruteForce : public ::testing::TestWithParam<Shape> {};
 // random image of the parameter's shape (non-power-of-two, 1x1, 1xN, Nx1 among them).
 TEST_P(RectVsBruteForce, RandomRectanglesMatchBruteForce) {
     const Shape shape = GetParam();
-    const Image img = random_image(shape.w, shape.h, 1000u + std::uint32_t(shape.w * 131 + shape.h));
+    const Image img =
+        random_image(shape.w, shape.h, 1000u + std::uint32_t(shape.w * 131 + shape.h));
     const PackedTexture p = make_texture(img);
     std::mt19937_64 rng(42u + std::uint64_t(shape.w) * 7 + std::uint64_t(shape.h));
     double worst = 0;
@@ -41,8 +42,8 @@ TEST_P(RectVsBruteForce, RandomRectanglesMatchBruteForce) {
 
 INSTANTIATE_TEST_SUITE_P(Shapes, RectVsBruteForce,
                          ::testing::Values(Shape{1, 1}, Shape{1, 9}, Shape{9, 1}, Shape{1, 64},
-                                           Shape{64, 1}, Shape{2, 2}, Shape{13, 17},
-                                           Shape{64, 64}, Shape{100, 37}, Shape{255, 129}),
+                                           Shape{64, 1}, Shape{2, 2}, Shape{13, 17}, Shape{64, 64},
+                                           Shape{100, 37}, Shape{255, 129}),
                          [](const ::testing::TestParamInfo<Shape>& param_info) {
                              return std::to_string(param_info.param.w) + "x" +
                                     std::to_string(param_info.param.h);
@@ -242,8 +243,8 @@ TEST(ClosedForm, LinearRamp) {
     for (int i0 = 0; i0 < W; ++i0)
         for (int i1 = i0 + 1; i1 <= W; ++i1) {
             const int j0 = (i0 * 3) % H, j1 = std::min(H, j0 + 1 + i1 % 4);
-            const AreaIntegral got =
-                lib_rect(*p.texture, {double(i0) / W, double(j0) / H, double(i1) / W, double(j1) / H});
+            const AreaIntegral got = lib_rect(
+                *p.texture, {double(i0) / W, double(j0) / H, double(i1) / W, double(j1) / H});
             EXPECT_NEAR(got.integral.r / got.area, (i0 + i1) / (2.0 * W), 1e-12) << i0 << " " << i1;
             EXPECT_NEAR(got.integral.g / got.area, (j0 + j1) / (2.0 * H), 1e-12) << j0 << " " << j1;
             EXPECT_NEAR(got.integral.a / got.area, 1.0, 1e-12);
@@ -275,8 +276,9 @@ TEST(ClosedForm, Checkerboard) {
         for (int by = -4; by < 4; ++by) {
             const Rect r{bx * 2 * t, by * 2 * t, bx * 2 * t + 2 * t * (1 + (bx & 3)),
                          by * 2 * t + 2 * t * (1 + (by & 1))};
-            EXPECT_NEAR(lib_rect(*p.texture, r).integral.r / ((r.u1 - r.u0) * (r.v1 - r.v0)),
-                        0.5, 1e-14) << describe(r);
+            EXPECT_NEAR(lib_rect(*p.texture, r).integral.r / ((r.u1 - r.u0) * (r.v1 - r.v0)), 0.5,
+                        1e-14)
+                << describe(r);
         }
     for (int i = -N; i < 2 * N; ++i) {
         const int j = ((i * 5 + 3) % N + N) % N;
@@ -284,8 +286,7 @@ TEST(ClosedForm, Checkerboard) {
         const AreaIntegral one = lib_rect(*p.texture, {i * t, j * t, (i + 1) * t, (j + 1) * t});
         EXPECT_NEAR(one.integral.g / one.area, expect, 1e-14) << i << "," << j;
         // One and a half texels: [i, i + 1.5] -> (v_i + v_{i+1} / 2) / 1.5.
-        const AreaIntegral half =
-            lib_rect(*p.texture, {i * t, j * t, (i + 1.5) * t, (j + 1) * t});
+        const AreaIntegral half = lib_rect(*p.texture, {i * t, j * t, (i + 1.5) * t, (j + 1) * t});
         EXPECT_NEAR(half.integral.b / half.area, (expect + (1 - expect) * 0.5) / 1.5, 1e-14);
     }
     // Any number of whole tiles (N even): 1/2.

@@ -48,8 +48,8 @@ inline std::string describe(const Rect& r) {
 /// One interval of an axis with `n` texels: log-uniform length from 1e-9 texel to
 /// `max_tiles` tiles, starting in [-lo_range, lo_range]; one in five straddles a texel line
 /// (the case where a careless partial-texel weight loses its precision).
-inline void random_interval(std::mt19937_64& rng, int n, double max_tiles, double range,
-                            double* a, double* b) {
+inline void random_interval(std::mt19937_64& rng, int n, double max_tiles, double range, double* a,
+                            double* b) {
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     const double lmin = std::log(1e-9 / n), lmax = std::log(max_tiles);
     const double len = std::exp(lmin + (lmax - lmin) * u01(rng));

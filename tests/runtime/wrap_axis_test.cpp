@@ -148,10 +148,25 @@ namespace {
 // neighbours, the ends of the exactly-truncated range (2^52), beyond it, infinities, and
 // random values of every magnitude.
 TEST(ExactRounding, FloorCeilParityEqualTheLibrary) {
-    std::vector<double> xs = {0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 2.5, -2.5, 1e-300, -1e-300,
-                              4503599627370495.5, -4503599627370495.5, 4503599627370496.0,
-                              -4503599627370496.0, 9007199254740993.0, 1e300, -1e300,
-                              HUGE_VAL, -HUGE_VAL};
+    std::vector<double> xs = {0.0,
+                              -0.0,
+                              0.5,
+                              -0.5,
+                              1.0,
+                              -1.0,
+                              2.5,
+                              -2.5,
+                              1e-300,
+                              -1e-300,
+                              4503599627370495.5,
+                              -4503599627370495.5,
+                              4503599627370496.0,
+                              -4503599627370496.0,
+                              9007199254740993.0,
+                              1e300,
+                              -1e300,
+                              HUGE_VAL,
+                              -HUGE_VAL};
     for (double k : {1.0, 2.0, 3.0, 1e7, 2147483648.0, 9.2e18}) {
         for (double x : {k, -k}) {
             xs.push_back(x);

@@ -41,10 +41,10 @@ TEST_P(WrapVsBruteForce, RandomRectanglesMatchBruteForce) {
         const AreaIntegral got = lib_rect(*p.texture, r, o);
         const RefResult ref = reference_rect(img, 4, r.u0, r.v0, r.u1, r.v1, o);
         const double err = mean_error(got, ref);
-        EXPECT_LE(err, MEAN_TOLERANCE) << wrap_name(wu) << "/" << wrap_name(wv) << " "
-                                       << describe(r);
-        EXPECT_LE(err, fixed_point_bound(W, H)) << wrap_name(wu) << "/" << wrap_name(wv) << " "
-                                                << describe(r);
+        EXPECT_LE(err, MEAN_TOLERANCE)
+            << wrap_name(wu) << "/" << wrap_name(wv) << " " << describe(r);
+        EXPECT_LE(err, fixed_point_bound(W, H))
+            << wrap_name(wu) << "/" << wrap_name(wv) << " " << describe(r);
         worst = std::max(worst, err);
     }
     std::printf("[ info ] %s/%s: largest mean-colour error %.3g\n", wrap_name(wu), wrap_name(wv),
@@ -93,8 +93,8 @@ TEST_F(WrapClosedForm, Mirror) {
     // Tile -1 is the reflection: its last quarter [-0.25, 0] is column 0.
     EXPECT_NEAR(mean_red(-0.25, 0.0, Wrap::mirror), 0.1, 1e-12);
     EXPECT_NEAR(mean_red(-1.0, -0.75, Wrap::mirror), 0.4, 1e-12);
-    EXPECT_NEAR(mean_red(1.0, 1.25, Wrap::mirror), 0.4, 1e-12);  // tile 1 starts at column 3
-    EXPECT_NEAR(mean_red(2.0, 2.25, Wrap::mirror), 0.1, 1e-12);  // tile 2 is the texture again
+    EXPECT_NEAR(mean_red(1.0, 1.25, Wrap::mirror), 0.4, 1e-12);   // tile 1 starts at column 3
+    EXPECT_NEAR(mean_red(2.0, 2.25, Wrap::mirror), 0.1, 1e-12);   // tile 2 is the texture again
     EXPECT_NEAR(mean_red(0.75, 1.25, Wrap::mirror), 0.4, 1e-12);  // seamless across the edge
     EXPECT_NEAR(mean_red(-6.0, 6.0, Wrap::mirror), 0.25, 1e-12);
 }

@@ -93,14 +93,16 @@ inline std::vector<std::uint8_t> pack_bytes(const Image& img, int channels = 4) 
                 F[at] = q + F[at - C] + F[at - row] - F[at - row - C];
             }
     for (int c = 0; c < C; ++c)
-        total[c] = double(F[std::size_t(h) * row + std::size_t(w) * C + c]) / scale / (double(w) * h);
+        total[c] =
+            double(F[std::size_t(h) * row + std::size_t(w) * C + c]) / scale / (double(w) * h);
 
     Node root{};
     double mean[4];
     if (C == 1) mean[0] = mean[1] = mean[2] = total[0], mean[3] = 1;
     else if (C == 2) mean[0] = mean[1] = mean[2] = total[0], mean[3] = total[1];
     else if (C == 3) mean[0] = total[0], mean[1] = total[1], mean[2] = total[2], mean[3] = 1;
-    else for (int c = 0; c < 4; ++c) mean[c] = total[c];
+    else
+        for (int c = 0; c < 4; ++c) mean[c] = total[c];
     for (int c = 0; c < 4; ++c) root.mean[c] = float(mean[c]);
     root.first_child = 0;
     root.payload = make_payload(PayloadKind::raster, 0);
@@ -125,7 +127,8 @@ inline std::vector<std::uint8_t> pack_bytes(const Image& img, int channels = 4) 
     ir.source_channels = std::uint32_t(C);
     ir.source_format = std::uint32_t(SourceFormat::f32);
     ir.source_transfer = std::uint32_t(SourceTransfer::linear);
-    ir.source_alpha = std::uint32_t(C == 2 || C == 4 ? SourceAlpha::premultiplied : SourceAlpha::none);
+    ir.source_alpha =
+        std::uint32_t(C == 2 || C == 4 ? SourceAlpha::premultiplied : SourceAlpha::none);
     ir.source_bytes = std::uint64_t(w) * h * C * 4;
     ir.source_extent[0] = w;
     ir.source_extent[1] = h;

@@ -126,8 +126,7 @@ AREAL_API void areal_quad_options_default(areal_quad_options* options);
 
 /* Open a packed file (memory-mapped) or a caller's buffer (used in place: it must outlive
  * the handle and be 8-byte aligned). verify_checksums != 0 checks every section's CRC. */
-AREAL_API areal_status areal_open_file(const char* path, int verify_checksums,
-                                       areal_texture** out);
+AREAL_API areal_status areal_open_file(const char* path, int verify_checksums, areal_texture** out);
 AREAL_API areal_status areal_open_memory(const void* data, size_t size, int verify_checksums,
                                          areal_texture** out);
 AREAL_API void areal_retain(areal_texture* texture);
@@ -135,10 +134,10 @@ AREAL_API void areal_release(areal_texture* texture); /* NULL is a no-op */
 
 AREAL_API areal_status areal_get_info(const areal_texture* texture, areal_texture_info* out);
 
-AREAL_API areal_status areal_integrate_rect(const areal_texture* texture, double u0, double v0,
-                                            double u1, double v1,
-                                            const areal_sample_options* options, /* NULL: defaults */
-                                            areal_area_integral* out);
+AREAL_API areal_status
+areal_integrate_rect(const areal_texture* texture, double u0, double v0, double u1, double v1,
+                     const areal_sample_options* options, /* NULL: defaults */
+                     areal_area_integral* out);
 
 /* corners: 4 points a, b, c, d in order around the quad. */
 AREAL_API areal_status areal_integrate_quad(const areal_texture* texture,

@@ -64,7 +64,7 @@ enum class TextureKind : int { raster = 1, vector = 2 };
 /// Metadata of an opened texture (the INFO section, SPEC.md 3.1).
 struct TextureInfo {
     TextureKind kind = TextureKind::raster;
-    int tree_depth = 0;           ///< finest level with detail; raster: ceil(log2(max(W,H)))
+    int tree_depth = 0;  ///< finest level with detail; raster: ceil(log2(max(W,H)))
     std::uint32_t node_count = 0;
     std::uint32_t leaf_count = 0;
     std::uint32_t source_width = 0;
@@ -109,9 +109,9 @@ enum class FragmentSet : int {
 
 /// Flags in QuadStats::flags.
 enum QuadFlags : std::uint32_t {
-    QUAD_DEGENERATE = 1u << 0,        ///< zero area: the colour is a point sample (see integrate_quad)
-    QUAD_SELF_INTERSECTING = 1u << 1, ///< bow-tie: integrated over both lobes
-    QUAD_LEVEL_CAPPED = 1u << 2,      ///< k hit max_level before the area error met delta
+    QUAD_DEGENERATE = 1u << 0,  ///< zero area: the colour is a point sample (see integrate_quad)
+    QUAD_SELF_INTERSECTING = 1u << 1,  ///< bow-tie: integrated over both lobes
+    QUAD_LEVEL_CAPPED = 1u << 2,       ///< k hit max_level before the area error met delta
     /// The cover would exceed max_fragments, or would not converge to delta (a concave quad
     /// whose strips cross it twice); the exact integral was used instead.
     QUAD_FALLBACK_EXACT = 1u << 3,
@@ -127,14 +127,15 @@ struct QuadStats {
     /// 2^-k tiles, so a quad over thousands of tiles still gets a few dozen fragments.
     /// Meaningless when set == FragmentSet::none (no cover was built).
     int level = -1;
-    int level_eq9 = -1;                 ///< k as eq. (9) gave it, before clamping and refinement
+    int level_eq9 = -1;  ///< k as eq. (9) gave it, before clamping and refinement
     FragmentSet set = FragmentSet::none;
-    std::uint64_t fragments = 0;        ///< fragments in the chosen set
-    std::uint64_t child_fragments = 0;  ///< fragment pieces inside one unit tile (whole tiles counted once)
-    std::uint64_t nodes_visited = 0;    ///< tree nodes the walk touched
-    std::uint32_t refinements = 0;      ///< times k was increased because eq. (5) exceeded delta
-    double area_error = 0;              ///< achieved relative area error, eq. (5)
-    std::uint32_t flags = 0;            ///< QuadFlags
+    std::uint64_t fragments = 0;  ///< fragments in the chosen set
+    std::uint64_t child_fragments =
+        0;  ///< fragment pieces inside one unit tile (whole tiles counted once)
+    std::uint64_t nodes_visited = 0;  ///< tree nodes the walk touched
+    std::uint32_t refinements = 0;    ///< times k was increased because eq. (5) exceeded delta
+    double area_error = 0;            ///< achieved relative area error, eq. (5)
+    std::uint32_t flags = 0;          ///< QuadFlags
 };
 
 /// Options of a quad query.
@@ -157,9 +158,9 @@ struct QuadOptions : SampleOptions {
 
 /// The integral colour of a quad (article eq. 4).
 struct QuadResult {
-    Rgba color{};        ///< mean colour over the quad: integral / area
-    Rgba integral{};     ///< weighted colour summed over the cover (exact mode: over the quad)
-    double area = 0;     ///< area of the quad itself (S_PP), not of the cover
+    Rgba color{};           ///< mean colour over the quad: integral / area
+    Rgba integral{};        ///< weighted colour summed over the cover (exact mode: over the quad)
+    double area = 0;        ///< area of the quad itself (S_PP), not of the cover
     double cover_area = 0;  ///< total fragment area S_fr (= area in exact mode)
     QuadStats stats{};
 };

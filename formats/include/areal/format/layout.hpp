@@ -92,7 +92,7 @@ static_assert(sizeof(TreeRecord) == 16);
 
 /// One classification square.
 struct Node {
-    float mean[4];            ///< linear premultiplied RGBA, mean over the square
+    float mean[4];              ///< linear premultiplied RGBA, mean over the square
     std::uint32_t first_child;  ///< 0 = leaf; else index of the first of four children
     std::uint32_t payload;      ///< 0 = none; else kind << 28 | index
 };
@@ -107,7 +107,9 @@ constexpr std::uint32_t make_payload(PayloadKind kind, std::uint32_t index) {
 constexpr PayloadKind payload_kind(std::uint32_t payload) {
     return PayloadKind(payload >> PAYLOAD_KIND_SHIFT);
 }
-constexpr std::uint32_t payload_index(std::uint32_t payload) { return payload & PAYLOAD_INDEX_MASK; }
+constexpr std::uint32_t payload_index(std::uint32_t payload) {
+    return payload & PAYLOAD_INDEX_MASK;
+}
 
 struct RasterSatRecord {
     std::uint32_t width;
