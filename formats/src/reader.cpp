@@ -62,6 +62,14 @@ struct Located {
     bool present = false;
 };
 
+/// SPEC.md 5: reserved bytes are zero (no CRC protects their meaning, so they carry none).
+/// Returns the offset of the first non-zero byte of [p, p + n), or -1.
+long long first_nonzero(const std::uint8_t* p, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k)
+        if (p[k] != 0) return (long long)k;
+    return -1;
+}
+
 bool check_info(const Located& s, TextureView* view, std::string* error) {
     const unsigned long long at = s.offset;
     if (s.size < sizeof(InfoRecord))
@@ -69,6 +77,9 @@ bool check_info(const Located& s, TextureView* view, std::string* error) {
                     "INFO section (offset %llu): size %llu is smaller than the %zu-byte record", at,
                     (unsigned long long)s.size, sizeof(InfoRecord));
     const auto* info = reinterpret_cast<const InfoRecord*>(s.data);
+    if (const long long k = first_nonzero(info->reserved, sizeof info->reserved); k >= 0)
+        return fail(error, "INFO section (offset %llu): reserved byte at offset %llu is not zero",
+                    at, at + offsetof(InfoRecord, reserved) + (unsigned long long)k);
     if (info->kind != std::uint32_t(TextureKind::raster) &&
         info->kind != std::uint32_t(TextureKind::vector))
         return fail(error,
@@ -131,6 +142,9 @@ bool check_tree(const Located& s, TextureView* view, bool* has_raster, std::stri
                     "TREE section (offset %llu): size %llu is smaller than the %zu-byte record", at,
                     (unsigned long long)s.size, sizeof(TreeRecord));
     const auto* rec = reinterpret_cast<const TreeRecord*>(s.data);
+    if (rec->reserved[0] != 0 || rec->reserved[1] != 0 || rec->reserved[2] != 0)
+        return fail(error, "TREE section (offset %llu): reserved words at offset %llu are not zero",
+                    at, at + 4);
     const std::uint32_t n = rec->node_count;
     if (n < 1) return fail(error, "TREE section (offset %llu): node_count is 0", at);
     const std::uint64_t expected = sizeof(TreeRecord) + std::uint64_t(sizeof(Node)) * n;
@@ -210,6 +224,13 @@ bool check_tree(const Located& s, TextureView* view, bool* has_raster, std::stri
                 const PayloadKind kind = payload_kind(node.payload);
                 const std::uint32_t index = payload_index(node.payload);
                 if (kind == PayloadKind::raster) {
+                    // SPEC.md 3.2: the raster payload answers the whole unit texture, so
+                    // only a root leaf may carry it.
+                    if (i != 0)
+                        return fail(error,
+                                    "TREE section (offset %llu): node %" PRIu32
+                                    ": raster payload on a node other than the root",
+                                    at, i);
                     if (index != 0)
                         return fail(error,
                                     "TREE section (offset %llu): node %" PRIu32
@@ -255,6 +276,9 @@ bool check_rsat(const Located& s, std::string* error, const RasterSatRecord** ou
                     "RSAT section (offset %llu): size %llu is smaller than the %zu-byte record", at,
                     (unsigned long long)s.size, sizeof(RasterSatRecord));
     const auto* r = reinterpret_cast<const RasterSatRecord*>(s.data);
+    if (const long long k = first_nonzero(r->reserved, sizeof r->reserved); k >= 0)
+        return fail(error, "RSAT section (offset %llu): reserved byte at offset %llu is not zero",
+                    at, at + offsetof(RasterSatRecord, reserved) + (unsigned long long)k);
     if (r->width < 1 || r->width > MAX_RASTER_SIDE)
         return fail(error,
                     "RSAT section (offset %llu): width %" PRIu32 " at byte %llu is not 1..%" PRIu32,
@@ -317,6 +341,10 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
                     h->header_size);
     if (h->flags != 0)
         return fail(error, "header: unknown flags 0x%08" PRIX32 " at offset 24", h->flags);
+    for (std::size_t k = 0; k < sizeof h->reserved; ++k)
+        if (h->reserved[k] != 0)
+            return fail(error, "header: reserved byte at offset %llu is not zero",
+                        (unsigned long long)(48 + k));
 
     // 2. Truncation (or trailing bytes) before anything else is read.
     if (h->file_size != size)
@@ -366,6 +394,12 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
                         "section %" PRIu32
                         " '%s' (table entry at offset %llu): unknown flags 0x%08" PRIX32,
                         i, tag.text, entry_at, e.flags);
+        if (e.reserved != 0)
+            return fail(error,
+                        "section %" PRIu32
+                        " '%s' (table entry at offset %llu): reserved field "
+                        "at offset %llu is not zero",
+                        i, tag.text, entry_at, entry_at + 28);
         if (e.offset % SECTION_ALIGNMENT != 0)
             return fail(error,
                         "section %" PRIu32
@@ -448,14 +482,23 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     if (!check_tree(tree, &view, &has_raster, error)) return false;
     const RasterSatRecord* raster = nullptr;
     if (rsat.present && !check_rsat(rsat, error, &raster)) return false;
+    if (raster && !has_raster)
+        return fail(error,
+                    "RSAT section (offset %llu): present, but no tree node carries a raster "
+                    "payload (SPEC.md 2.2: RSAT exactly when one does)",
+                    (unsigned long long)rsat.offset);
     if (has_raster) {
         if (!raster)
             return fail(error,
                         "TREE section (offset %llu): a node carries a raster payload but the file "
                         "has no RSAT section",
                         (unsigned long long)tree.offset);
-        if (view.info->kind == std::uint32_t(TextureKind::raster) &&
-            (view.info->source_width != raster->width ||
+        if (view.info->kind != std::uint32_t(TextureKind::raster))
+            return fail(error,
+                        "INFO section (offset %llu): kind %" PRIu32
+                        " but the tree carries a raster payload",
+                        (unsigned long long)info.offset, view.info->kind);
+        if ((view.info->source_width != raster->width ||
              view.info->source_height != raster->height))
             return fail(error,
                         "INFO section (offset %llu): source size %" PRIu32 "x%" PRIu32

@@ -835,6 +835,14 @@ double exact_work_estimate(const Content& content, const Vec2* points, int count
         ymax = std::max(ymax, a.y);
     }
     work += ymax - ymin + 1.0;
+    // The tile walk steps by whole tiles in double: past 2^52 a step of 1 is lost (j + 1 == j)
+    // and it would never end. Periodic and mirror quads arrive reduced near the origin; clamp
+    // and border ones keep their coordinates, so such a quad is refused here (integrate_quad
+    // then takes the cover, whose level is capped by the coordinates' magnitude).
+    constexpr double MAX_WALKABLE = 4503599627370496.0;  // 2^52
+    for (int i = 0; i < count; ++i)
+        if (!(std::fabs(points[i].x) < MAX_WALKABLE && std::fabs(points[i].y) < MAX_WALKABLE))
+            return HUGE_VAL;
     return std::isnan(work) ? HUGE_VAL : work;
 }
 

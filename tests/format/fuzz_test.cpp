@@ -45,10 +45,8 @@ std::vector<Bytes> seeds() {
     std::vector<Bytes> out;
     out.push_back(raster_file(4, 3, 4, 5));
     out.push_back(raster_file(1, 7, 1, 6));
-    TreeFile t;
+    TreeFile t;  // a deep tree of uniform leaves (vector-like shape) with an unknown section
     t.nodes = TreeFile::bfs_tree({0, 2, 4, 7, 9, 14});
-    t.nodes[5].payload = make_payload(PayloadKind::raster, 0);
-    t.rsat = zero_rsat(2, 2, 2);
     t.extra.push_back({make_tag('M', 'E', 'T', 'A'), Bytes(70, 3)});
     out.push_back(t.build());
     return out;

@@ -2,9 +2,12 @@
 #include "format_test_util.hpp"
 
 #include <areal/format/crc32.hpp>
+#include <areal/format/writer.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cstddef>
+#include <cstring>
 #include <limits>
 
 namespace areal::format::test {
@@ -343,6 +346,53 @@ TEST(Reader, SkippingCrcsStillChecksStructure) {
     no_crc.verify_checksums = false;
     EXPECT_TRUE(contains(read_error(f, no_crc), "channels 5"));
     EXPECT_TRUE(contains(read_error(f), "CRC-32"));
+}
+
+}  // namespace
+}  // namespace areal::format::test
+
+namespace areal::format::test {
+namespace {
+
+/// The offset of section `tag` in a file built by the writer (independent of the reader:
+/// reads the section table straight from the bytes, SPEC.md 2.1-2.2).
+std::uint64_t section_offset(const Bytes& b, std::uint32_t tag) {
+    FileHeader h;
+    std::memcpy(&h, b.data(), sizeof h);
+    for (std::uint32_t i = 0; i < h.section_count; ++i) {
+        SectionEntry e;
+        std::memcpy(&e, b.data() + 64 + 32 * i, sizeof e);
+        if (e.tag == tag) return e.offset;
+    }
+    return 0;
+}
+
+// Expected: a non-zero reserved byte anywhere SPEC.md reserves one is a format error naming
+// its offset, even with every CRC recomputed (no CRC protects their meaning).
+TEST(Reader, ReservedBytesMustBeZero) {
+    const Bytes good = raster_file(4, 3, 4, 5);
+    std::string error;
+    ASSERT_TRUE(read_bytes(good, &error)) << error;
+    struct Case {
+        std::uint64_t offset;
+        const char* what;
+    };
+    const Case cases[] = {
+        {48, "header: reserved byte at offset 48"},
+        {63, "header: reserved byte at offset 63"},
+        {64 + 28, "reserved field at offset 92"},
+        {section_offset(good, TAG_INFO) + offsetof(InfoRecord, reserved) + 3, "INFO section"},
+        {section_offset(good, TAG_TREE) + 8, "TREE section"},
+        {section_offset(good, TAG_RSAT) + offsetof(RasterSatRecord, reserved) + 47, "RSAT section"},
+    };
+    for (const Case& c : cases) {
+        Bytes b = good;
+        b[c.offset] = 1;
+        refresh_checksums(b);
+        EXPECT_FALSE(read_bytes(b, &error)) << c.what;
+        EXPECT_NE(error.find(c.what), std::string::npos) << error;
+        EXPECT_NE(error.find("not zero"), std::string::npos) << error;
+    }
 }
 
 }  // namespace

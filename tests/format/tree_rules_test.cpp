@@ -146,16 +146,37 @@ TEST(TreeRules, Payloads) {
     t.nodes[0].payload = make_payload(PayloadKind::raster, 0);
     EXPECT_TRUE(contains(error_of(t), "node 0: an internal node carries payload"));
 
+    // A raster payload answers the whole unit texture (SPEC.md 3.2): only the root leaf may
+    // carry one, whether or not an RSAT section is there.
     t.nodes = TreeFile::bfs_tree({0});
     t.nodes[2].payload = make_payload(PayloadKind::raster, 0);
+    EXPECT_TRUE(contains(error_of(t), "node 2: raster payload on a node other than the root"));
+    t.rsat = zero_rsat(1, 1, 4);
+    EXPECT_TRUE(contains(error_of(t), "node 2: raster payload on a node other than the root"));
+
+    t.rsat.clear();
+    t.info.kind = std::uint32_t(TextureKind::raster);
+    t.info.source_width = t.info.source_height = 1;
+    t.nodes = TreeFile::bfs_tree({});
+    t.nodes[0].payload = make_payload(PayloadKind::raster, 0);
     EXPECT_TRUE(contains(error_of(t), "raster payload but the file has no RSAT section"));
     t.rsat = zero_rsat(1, 1, 4);
     TextureView v;
     expect_ok(t, &v);
     EXPECT_NE(v.raster, nullptr);
 
-    t.nodes[2].payload = make_payload(PayloadKind::raster, 1);
-    EXPECT_TRUE(contains(error_of(t), "node 2: raster payload index 1"));
+    t.nodes[0].payload = make_payload(PayloadKind::raster, 1);
+    EXPECT_TRUE(contains(error_of(t), "node 0: raster payload index 1"));
+    // An RSAT section that no payload uses, and a raster payload in a file of kind vector.
+    t.nodes[0].payload = 0;
+    EXPECT_TRUE(contains(error_of(t), "RSAT section")) << error_of(t);
+    t.nodes[0].payload = make_payload(PayloadKind::raster, 0);
+    t.info.kind = std::uint32_t(TextureKind::vector);
+    EXPECT_TRUE(contains(error_of(t), "kind 2 but the tree carries a raster payload"));
+    t.info.kind = std::uint32_t(TextureKind::raster);
+    // Vector and unknown kinds, on a leaf below the root.
+    t.rsat.clear();
+    t.nodes = TreeFile::bfs_tree({0});
     t.nodes[2].payload = make_payload(PayloadKind::vector, 0);
     std::string e = error_of(t);
     EXPECT_TRUE(contains(e, "unsupported: vector payload")) << e;

@@ -75,5 +75,30 @@ TEST(ExactWhenCheaper, ConstantImageIsExactOnEitherPath) {
     EXPECT_NEAR(r.color.g, 0.5, 1e-12);
 }
 
+// Expected: clamp and border keep a quad's coordinates (no periodic reduction), and past 2^52
+// a step of one tile is lost in double. Such a quad must not hang the exact integral's tile
+// walk: integrate_quad answers through the cover (clamp: the edge row's colour, to rounding),
+// integrate_quad_exact refuses with Status::unsupported. (A regression hung here forever.)
+TEST(ExactWhenCheaper, HugeClampedCoordinatesDoNotHang) {
+    const Texture& t = *noise64().texture;
+    for (double y : {1e16, -1e16, 1e17}) {
+        // 64 tiles tall: representable at 1e17 (an ulp there is 16), so not degenerate.
+        const Quad q = {Vec2{0.25, y}, Vec2{0.75, y}, Vec2{0.75, y + 64}, Vec2{0.25, y + 64}};
+        for (Wrap w : {Wrap::clamp, Wrap::border}) {
+            QuadOptions o;
+            o.wrap_v = w;
+            o.border = {0.1, 0.2, 0.3, 0.4};
+            QuadResult r;
+            Error e;
+            ASSERT_EQ(t.integrate_quad(q.data(), o, &r, &e), Status::ok) << e.message;
+            EXPECT_FALSE(r.stats.flags & QUAD_EXACT_CHEAPER);
+            if (w == Wrap::border) EXPECT_NEAR(r.color.g, 0.2, 1e-9);
+            else EXPECT_TRUE(r.color.g >= 0.0 && r.color.g <= 1.0);
+            EXPECT_EQ(t.integrate_quad_exact(q.data(), o, &r, &e), Status::unsupported) << y;
+            EXPECT_FALSE(e.message.empty());
+        }
+    }
+}
+
 }  // namespace
 }  // namespace areal::test
