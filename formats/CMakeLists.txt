@@ -8,7 +8,7 @@ set_target_properties(areal_format_reader PROPERTIES POSITION_INDEPENDENT_CODE O
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(areal_format_reader PRIVATE areal_warnings)
 
-add_library(areal_format_writer STATIC src/writer.cpp)
+add_library(areal_format_writer STATIC src/writer.cpp src/temporary_files.cpp)
 target_include_directories(areal_format_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(areal_format_writer PUBLIC areal_format_reader PRIVATE areal_warnings)
 add_library(areal::format_writer ALIAS areal_format_writer)

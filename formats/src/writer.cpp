@@ -2,6 +2,7 @@
 #include <areal/format/writer.hpp>
 
 #include <areal/format/crc32.hpp>
+#include <areal/format/temporary_files.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -204,6 +205,7 @@ bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& 
         set_error(error, "cannot create temporary file '" + tmp + "': " + errno_text(errno));
         return false;
     }
+    const TemporaryFile guard(tmp);  // unlinked if a signal interrupts the write
     auto fail = [&](const std::string& what) {
         const int err = errno;
         ::close(fd);

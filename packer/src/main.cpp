@@ -1,5 +1,6 @@
 // areal-pack: parses arguments, calls the packer library, reports. Errors: one line on
 // stderr, "areal-pack: error: ...", exit 1 (2 for usage errors).
+#include <areal/format/temporary_files.hpp>
 #include <areal/packer/inspect.hpp>
 #include <areal/packer/pack.hpp>
 #include <areal/packer/render.hpp>
@@ -55,6 +56,9 @@ int fail(const std::string& message, int code) {
 
 int main(int argc, char** argv) {
     using namespace areal::packer;
+    // A run interrupted by a signal leaves neither a partial output (rename) nor its
+    // temporary file (SPEC.md 4).
+    areal::format::remove_temporary_files_on_signal();
     CLI::App app{"areal-pack: packs images into areal textures (exact area-integral filtering)"};
     app.set_version_flag("--version", std::string("areal-pack ") + version_string());
     app.require_subcommand(1);

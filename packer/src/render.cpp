@@ -5,6 +5,8 @@
 #include <areal/packer/render.hpp>
 #include "one_line.hpp"
 
+#include <areal/format/temporary_files.hpp>
+
 #include <areal/areal.hpp>
 
 #include <OpenImageIO/imageio.h>
@@ -70,11 +72,12 @@ void render_file(const std::string& input, const std::string& output,
     const std::shared_ptr<const areal::Texture> tex = areal::Texture::open(input, &err);
     if (!tex) throw PackError("cannot open '" + input + "': " + one_line(err.message));
     const areal::TextureInfo& info = tex->info();
-    const int C = info.kind == areal::TextureKind::raster && info.source_channels >= 1 &&
-                          info.source_channels <= 4
-                      ? int(info.source_channels)
-                      : 4;
-    const bool has_alpha = C == 2 || C == 4;
+    // Alpha iff the source had one (wherever it stood among the source's channels); grey iff
+    // the source had no colour channels besides it.
+    const bool has_alpha = info.kind != areal::TextureKind::raster || info.source_alpha != 0;
+    const bool grey = info.kind == areal::TextureKind::raster &&
+                      (info.source_channels == 1 || (info.source_channels == 2 && has_alpha));
+    const int C = grey ? (has_alpha ? 2 : 1) : (has_alpha ? 4 : 3);
 
     // Means, linear premultiplied RGBA, row 0 = v in [0, 1/H) (the top of the source).
     std::vector<double> mean(std::size_t(W) * std::size_t(H) * 4);
@@ -165,6 +168,7 @@ void render_file(const std::string& input, const std::string& output,
     // is how OIIO picks the format) and renamed into place.
     const fs::path tmp =
         parent / ("." + out.filename().string() + ".tmp-" + std::to_string(::getpid()) + ext);
+    const areal::format::TemporaryFile guard(tmp.string());  // unlinked on SIGINT/SIGTERM
     auto fail = [&](const std::string& what) {
         std::error_code ignored;
         fs::remove(tmp, ignored);

@@ -43,8 +43,10 @@ void refresh_checksums(std::vector<std::uint8_t>& bytes);
 /// flushes it (fsync, unless `sync` is false) and renames it over `path`. On any failure
 /// removes the temporary file, leaves `path` untouched, sets *error to one line and returns
 /// false. The rename makes the replacement atomic either way (a killed run leaves the old
-/// file or none); `sync` additionally makes it durable across an OS crash or power loss, at
-/// the price of waiting for the disk.
+/// output or none, never a partial one; its temporary file is removed on SIGINT/SIGTERM/
+/// SIGHUP when the tool called remove_temporary_files_on_signal(), and is left behind only by
+/// SIGKILL or a crash); `sync` additionally makes it durable across an OS crash or power
+/// loss, at the price of waiting for the disk.
 bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& sections,
                        std::string* error, bool sync = true);
 
