@@ -320,6 +320,7 @@ bool is_unsupported_version(const void* data, std::size_t size) {
 bool read_texture(const void* data, std::size_t size, const ReadOptions& options, TextureView* out,
                   std::string* error) {
     if (out == nullptr) return fail(error, "read_texture: null output view");
+    if (size == 0) return fail(error, "file is 0 bytes, shorter than the 64-byte header");
     if (data == nullptr) return fail(error, "read_texture: null data");
     if ((reinterpret_cast<std::uintptr_t>(data) & 7u) != 0)
         return fail(error, "read_texture: buffer is not 8-byte aligned");

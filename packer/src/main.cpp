@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 1024));
     pack->add_option("--max-output-gib", max_output_gib,
                      "refuse to write a packed file larger than this (GiB, default 4)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(1.0 / 1024, 1024.0 * 1024));  // converted to bytes: keep it finite
 
     bool sync = false;
     pack->add_flag("--sync", sync,

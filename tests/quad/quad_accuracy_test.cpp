@@ -281,6 +281,11 @@ TEST(DeltaProperty, AchievedErrorAndColourErrorWithinDelta) {
             fallbacks += (c.stats.flags & QUAD_FALLBACK_EXACT) != 0;
             if (!(c.stats.flags & QUAD_LEVEL_CAPPED)) {
                 EXPECT_LE(c.stats.area_error, delta) << describe(q);
+                // And from the areas the result reports, not only the planner's own figure
+                // (eq. 5: (S_fr - S_PP) / S_PP; rounding allowance 1e-12 relative).
+                if (!(c.stats.flags & QUAD_FALLBACK_EXACT)) {
+                    EXPECT_LE((c.cover_area - c.area) / c.area, delta + 1e-12) << describe(q);
+                }
             }
             for (int k = 0; k < 4; ++k) {
                 // Border colours lie outside the texture's range on some channels: widen the

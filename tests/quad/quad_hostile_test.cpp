@@ -1,0 +1,90 @@
+// Robustness of the quad and rectangle paths: a file that passes every structural check but
+// whose summed-area table holds garbage (checksums skipped, as a trusting caller may), and
+// concurrent quad queries on one texture.
+#include "quad_test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+#include <thread>
+
+namespace areal::test {
+namespace {
+
+// Expected: garbage sums give garbage colours but every call returns a status (ok or a
+// documented error) and never reads out of bounds or hits undefined behaviour: the table is
+// read with wrapping unsigned arithmetic and clamped indices (raster_sat.cpp). Run under the
+// asan preset this test is the check; here it checks the calls return.
+TEST(Hostile, GarbageTableNeverCrashes) {
+    std::vector<std::uint8_t> bytes = pack_bytes(random_image(13, 7, 5));
+    // The table starts 64 bytes into RSAT, which assemble_file places last.
+    const std::size_t table_words = std::size_t(14) * 8 * 4;
+    const std::size_t table_at = bytes.size() - 8 * table_words;
+    std::mt19937_64 rng(99);
+    const std::int64_t extremes[] = {std::numeric_limits<std::int64_t>::min(),
+                                     std::numeric_limits<std::int64_t>::max(), -1, 0};
+    for (std::size_t k = 0; k < table_words; ++k) {
+        const std::int64_t v = (k % 3 == 0) ? extremes[rng() % 4] : std::int64_t(rng());
+        std::memcpy(bytes.data() + table_at + 8 * k, &v, 8);
+    }
+    std::vector<std::uint64_t> storage((bytes.size() + 7) / 8);
+    std::memcpy(storage.data(), bytes.data(), bytes.size());
+    OpenOptions trusting;
+    trusting.verify_checksums = false;
+    Error e;
+    const auto t = Texture::open_memory(storage.data(), bytes.size(), &e, trusting);
+    ASSERT_TRUE(t) << e.message;
+    std::mt19937_64 qrng(7);
+    for (int i = 0; i < 300; ++i) {
+        const Quad q = random_quad(qrng, 3.0, 1e-4, 2.0);
+        for (Wrap w : {Wrap::periodic, Wrap::clamp, Wrap::mirror, Wrap::border}) {
+            QuadOptions o;
+            o.wrap_u = o.wrap_v = w;
+            o.delta = i % 2 ? 0.05 : 0.5;
+            QuadResult r;
+            const Status s1 = t->integrate_quad(q.data(), o, &r, &e);
+            EXPECT_TRUE(s1 == Status::ok || s1 == Status::unsupported) << e.message;
+            const Status s2 = t->integrate_quad_exact(q.data(), o, &r, &e);
+            EXPECT_TRUE(s2 == Status::ok || s2 == Status::unsupported) << e.message;
+            AreaIntegral a;
+            EXPECT_EQ(t->integrate_rect(q[0].x, q[0].y, q[0].x + 0.3, q[0].y + 0.2, o, &a, &e),
+                      Status::ok);
+        }
+    }
+}
+
+// Expected: integrate_quads from four threads at once on one texture gives bit-identical
+// results to one thread (the texture is immutable; queries keep no state).
+TEST(Concurrency, QuadsFromManyThreadsMatchSerial) {
+    const PackedTexture t = make_texture(random_image(64, 48, 3));
+    std::mt19937_64 rng(11);
+    std::vector<Vec2> corners;
+    for (int i = 0; i < 400; ++i) {
+        const Quad q = random_quad(rng, 4.0, 1e-3, 0.5);
+        corners.insert(corners.end(), q.begin(), q.end());
+    }
+    const std::size_t n = corners.size() / 4;
+    QuadOptions o;
+    o.delta = 0.05;
+    std::vector<QuadResult> serial(n);
+    ASSERT_EQ(t.texture->integrate_quads(corners.data(), n, o, serial.data()), Status::ok);
+    std::vector<std::vector<QuadResult>> parallel(4, std::vector<QuadResult>(n));
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 4; ++k)
+        threads.emplace_back([&, k] {
+            for (int rep = 0; rep < 3; ++rep)
+                t.texture->integrate_quads(corners.data(), n, o, parallel[std::size_t(k)].data());
+        });
+    for (std::thread& th : threads) th.join();
+    for (int k = 0; k < 4; ++k)
+        for (std::size_t i = 0; i < n; ++i) {
+            const QuadResult& a = serial[i];
+            const QuadResult& b = parallel[std::size_t(k)][i];
+            ASSERT_EQ(std::memcmp(&a.color, &b.color, sizeof a.color), 0) << i;
+            ASSERT_EQ(a.stats.fragments, b.stats.fragments) << i;
+        }
+}
+
+}  // namespace
+}  // namespace areal::test
