@@ -98,6 +98,19 @@ const char* check_sample_options(const SampleOptions& options) {
     return nullptr;
 }
 
+/// Runs an open function, turning exceptions into statuses: nothing throws across the API.
+template <class OpenFn>
+std::shared_ptr<const Texture> guarded_open(Error* error, OpenFn&& open_fn) noexcept {
+    try {
+        return open_fn();
+    } catch (const std::bad_alloc&) {
+        fail(error, Status::out_of_memory, "out of memory opening a texture");
+    } catch (...) {
+        fail(error, Status::internal_error, "internal error opening a texture");
+    }
+    return nullptr;
+}
+
 }  // namespace
 
 Texture::Texture(std::unique_ptr<Impl> impl) : m_impl(std::move(impl)) {}
@@ -107,7 +120,7 @@ const TextureInfo& Texture::info() const noexcept { return m_impl->info; }
 
 std::shared_ptr<const Texture> Texture::open(const std::string& path, Error* error,
                                              const OpenOptions& options) {
-    try {
+    return guarded_open(error, [&]() -> std::shared_ptr<const Texture> {
         auto impl = std::make_unique<Impl>();
         std::string message;
         if (!impl->file.open(path, &message)) {
@@ -120,17 +133,12 @@ std::shared_ptr<const Texture> Texture::open(const std::string& path, Error* err
         std::shared_ptr<const Texture> t(new Texture(std::move(impl)));
         if (error != nullptr) *error = Error{};
         return t;
-    } catch (const std::bad_alloc&) {
-        fail(error, Status::out_of_memory, "out of memory opening a texture");
-    } catch (...) {
-        fail(error, Status::internal_error, "internal error opening a texture");
-    }
-    return nullptr;
+    });
 }
 
 std::shared_ptr<const Texture> Texture::open_memory(const void* data, std::size_t size,
                                                     Error* error, const OpenOptions& options) {
-    try {
+    return guarded_open(error, [&]() -> std::shared_ptr<const Texture> {
         if (data == nullptr) {
             fail(error, Status::invalid_argument, "open_memory: data is null");
             return nullptr;
@@ -147,12 +155,7 @@ std::shared_ptr<const Texture> Texture::open_memory(const void* data, std::size_
         std::shared_ptr<const Texture> t(new Texture(std::move(impl)));
         if (error != nullptr) *error = Error{};
         return t;
-    } catch (const std::bad_alloc&) {
-        fail(error, Status::out_of_memory, "out of memory opening a texture");
-    } catch (...) {
-        fail(error, Status::internal_error, "internal error opening a texture");
-    }
-    return nullptr;
+    });
 }
 
 Status Texture::integrate_rect(double u0, double v0, double u1, double v1,
