@@ -20,6 +20,7 @@ option(AREAL_SHARED "Build libareal as a shared library (OFF: a static archive)"
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)  # CMAKE_INSTALL_LIBDIR etc. for every directory's install rules
 include(AREALWarnings)
+include(AREALInstall)  # relocatable tool run path, pkg-config file
 
 if(AREAL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -19,4 +19,4 @@ target_link_libraries(areal_packer_render
 add_executable(areal-pack src/main.cpp)
 target_link_libraries(areal-pack PRIVATE areal_packer areal_packer_render CLI11::CLI11
   areal_warnings)
-install(TARGETS areal-pack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+areal_install_tool(areal-pack)  # cmake/AREALInstall.cmake: $ORIGIN run path

@@ -43,3 +43,4 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/arealConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/arealConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/arealConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/areal)
+areal_install_pkgconfig(areal)

@@ -3,7 +3,9 @@
 #   build.link_check_rejects_oiio   ...and that check does fail on a library that needs more
 #   build.runtime_exported_symbols  the C API is exported, internals are hidden
 #   build.install_consumer          cmake --install, then a C and a C++ program build and run
-#                                   against the installed package (find_package(areal))
+#                                   against the installed package (find_package(areal) and
+#                                   pkg-config areal.pc); the installed areal-pack runs
+#                                   (pack, info, render) from a moved copy of the prefix
 
 set(_sanitizer_flags "")
 set(_sanitizer_libs "")
@@ -40,6 +42,9 @@ else()
     "shared library and are skipped (the consumer test still runs)")
 endif()
 
+# pkg-config and ldd are optional: without them the pkg-config and run-path checks are skipped.
+find_program(AREAL_PKG_CONFIG NAMES pkgconf pkg-config)
+find_program(AREAL_LDD NAMES ldd)
 add_test(NAME build.install_consumer
   COMMAND ${CMAKE_COMMAND}
           -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -49,6 +54,8 @@ add_test(NAME build.install_consumer
           -DGENERATOR=${CMAKE_GENERATOR}
           -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
           "-DEXTRA_FLAGS=${_sanitizer_flags}"
+          -DPKG_CONFIG=${AREAL_PKG_CONFIG} -DLDD=${AREAL_LDD}
+          -DSAMPLE=${PROJECT_SOURCE_DIR}/samples/checker.png
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(build.install_consumer PROPERTIES TIMEOUT 300)
 
