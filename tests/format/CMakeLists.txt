@@ -6,7 +6,8 @@ add_executable(format_test
   tree_rules_test.cpp
   fuzz_test.cpp
   fixture_compat_test.cpp
-  temporary_files_test.cpp)
+  temporary_files_test.cpp
+  builder_test.cpp)
 # fixture_compat_test includes the runtime tests' fixture, which names the runtime's public
 # types (header only: the runtime library is not linked).
 target_include_directories(format_test PRIVATE
