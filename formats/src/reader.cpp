@@ -7,6 +7,7 @@
 #include <areal/format/reader.hpp>
 
 #include <areal/format/crc32.hpp>
+#include <areal/format/meta.hpp>
 
 #include <cinttypes>
 #include <cmath>
@@ -386,6 +387,7 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     TextureView view;
     view.header = h;
     Located info, tree, rsat;
+    Located meta;  // SPEC.md 3.4, validated in meta_reader.cpp
     for (std::uint32_t i = 0; i < n; ++i) {
         const SectionEntry& e = table[i];
         const TagText tag(e.tag);
@@ -450,6 +452,7 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
         if (e.tag == TAG_INFO) info = loc;
         else if (e.tag == TAG_TREE) tree = loc;
         else if (e.tag == TAG_RSAT) rsat = loc;
+        else if (e.tag == TAG_META) meta = loc;
         // Unknown tags (META, a newer minor's sections) are skipped.
     }
 
@@ -483,6 +486,8 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     if (!check_tree(tree, &view, &has_raster, error)) return false;
     const RasterSatRecord* raster = nullptr;
     if (rsat.present && !check_rsat(rsat, error, &raster)) return false;
+    if (meta.present && !check_meta_section(meta.data, meta.offset, meta.size, error))
+        return false;
     if (raster && !has_raster)
         return fail(error,
                     "RSAT section (offset %llu): present, but no tree node carries a raster "
