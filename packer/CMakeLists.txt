@@ -10,6 +10,7 @@ target_link_libraries(areal_packer
   PUBLIC areal_format_writer
   PRIVATE OpenImageIO::OpenImageIO TBB::tbb areal_warnings)
 add_library(areal::packer ALIAS areal_packer)
+include(${CMAKE_CURRENT_SOURCE_DIR}/src/svg/sources.cmake)  # the SVG front end (svg.hpp)
 
 add_library(areal_packer_render STATIC src/render.cpp)
 target_link_libraries(areal_packer_render

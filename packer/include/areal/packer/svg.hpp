@@ -1,0 +1,35 @@
+// The SVG front end: SVG bytes -> VectorScene (vector_scene.hpp), the flattened filled
+// outlines of the document in painter's order. The supported subset and every limit are
+// listed in packer/src/svg/README (kept beside the sources) and in the notes of issue 7.
+#pragma once
+
+#include <areal/packer/vector_scene.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace areal::packer::svg {
+
+struct ParseOptions {
+    /// Largest distance between a curve (Bezier, arc, round join or cap) and the polyline
+    /// that replaces it, in unit-texture units (the viewport is [0,1]^2). Must be > 0.
+    double flatten_tolerance = 1e-4;
+    /// Unsupported content (text, filters, masks, ...) is an error instead of a warning.
+    bool strict = false;
+    /// Most flattened points in the whole scene; more is an error (bounds memory).
+    std::uint64_t max_points = std::uint64_t(1) << 26;
+    /// Most nested <use> references (a deeper chain is an error).
+    std::uint32_t max_use_depth = 32;
+    /// Most <use> instances expanded in the whole document (billion-laughs guard).
+    std::uint64_t max_use_instances = std::uint64_t(1) << 20;
+};
+
+/// Reads and parses the SVG file at `path`. Throws PackError (pack.hpp) with
+/// "FILE:LINE: what" on malformed XML, an exceeded limit, or (strict) unsupported content.
+VectorScene parse_file(const std::string& path, const ParseOptions& options = {});
+
+/// Parses SVG text; `name` stands for the file in messages.
+VectorScene parse_string(const std::string& text, const std::string& name,
+                         const ParseOptions& options = {});
+
+}  // namespace areal::packer::svg

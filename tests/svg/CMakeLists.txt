@@ -1,0 +1,12 @@
+# SVG front end tests (packer/src/svg): each grammar item, element, transform, colour and
+# style rule, stroke outlines against closed-form areas, flattening against the exact
+# curves, and the hostile inputs. Test SVGs are under tests/data/svg (ours, CC0).
+add_executable(svg_test
+  area_support.cpp
+  parse_basics_test.cpp)
+target_include_directories(svg_test PRIVATE ${PROJECT_SOURCE_DIR}/packer/src/svg)
+target_link_libraries(svg_test PRIVATE areal_packer pugixml::pugixml GTest::gtest_main
+  areal_warnings)
+target_compile_definitions(svg_test PRIVATE
+  AREAL_SVG_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/svg")
+gtest_discover_tests(svg_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,57 @@
+#include "area_support.hpp"
+
+namespace areal::packer::svg::test {
+
+double signed_area(const SceneRing& r) {
+    double a = 0;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        const ScenePoint& p = r[i];
+        const ScenePoint& q = r[(i + 1) % r.size()];
+        a += p.x * q.y - q.x * p.y;
+    }
+    return a / 2;
+}
+
+double signed_area(const SceneShape& s) {
+    double a = 0;
+    for (const SceneRing& r : s.rings) a += signed_area(r);
+    return a;
+}
+
+int winding(const SceneShape& s, double x, double y) {
+    int w = 0;
+    for (const SceneRing& r : s.rings) {
+        for (std::size_t i = 0; i < r.size(); ++i) {
+            const ScenePoint& a = r[i];
+            const ScenePoint& b = r[(i + 1) % r.size()];
+            // Upward crossing of the horizontal ray to +x, counted +1 when the point is to
+            // the left of the edge; downward, -1 (Sunday's winding number algorithm).
+            const double side = (b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y);
+            if (a.y <= y) {
+                if (b.y > y && side > 0) ++w;
+            } else if (b.y <= y && side < 0) {
+                --w;
+            }
+        }
+    }
+    return w;
+}
+
+bool inside(const SceneShape& s, double x, double y) {
+    const int w = winding(s, x, y);
+    return s.rule == FillRule::nonzero ? w != 0 : (w % 2) != 0;
+}
+
+double filled_area(const SceneShape& s, double x0, double y0, double x1, double y1, int n) {
+    const double dx = (x1 - x0) / n, dy = (y1 - y0) / n;
+    long count = 0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) count += inside(s, x0 + (i + 0.5) * dx, y0 + (j + 0.5) * dy);
+    return double(count) * dx * dy;
+}
+
+std::string data_path(const std::string& name) {
+    return std::string(AREAL_SVG_DATA_DIR) + "/" + name;
+}
+
+}  // namespace areal::packer::svg::test
