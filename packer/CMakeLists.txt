@@ -3,6 +3,7 @@
 add_library(areal_packer STATIC
   src/colour.cpp
   src/pack.cpp
+  src/raster_blocked_build.cpp
   src/inspect.cpp)
 target_include_directories(areal_packer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(areal_packer PRIVATE AREAL_PACKER_VERSION="${PROJECT_VERSION}")

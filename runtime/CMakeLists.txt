@@ -4,6 +4,7 @@ add_library(areal
   src/mapped_file.cpp
   src/texture.cpp
   src/raster_sat.cpp
+  src/raster_blocked.cpp
   src/content.cpp
   src/wrap_axis.cpp
   src/rect_integral.cpp

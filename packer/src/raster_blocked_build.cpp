@@ -1,0 +1,324 @@
+// Building the RBLK section (formats/SPEC.md 3.6), one row of 16 x 16 blocks at a time.
+//
+// Per block row: (A, parallel over blocks) quantise each block's texels onto its grid, pick
+// its bias and shift, and compute its local prefix sums and its column and row totals;
+// (B, in block order) the exact corner, top and left sums from the running column totals of
+// every row above and the row totals of the blocks to the left; (C, parallel) bit-pack each
+// block. Every step is integer arithmetic whose result does not depend on how the work is
+// split, so any thread count writes the same bytes. Working memory: 16 rows of values, one
+// i64 per column and channel, and the output.
+#include "raster_blocked_build.hpp"
+
+#include <areal/packer/pack.hpp>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+namespace areal::packer {
+
+namespace fmt = areal::format;
+
+namespace {
+
+constexpr int SIDE = int(fmt::RBLK_BLOCK_SIDE);
+
+/// Bits of the smallest two's complement field holding v.
+unsigned signed_bits(std::int64_t v) {
+    const std::uint64_t m = v < 0 ? ~std::uint64_t(v) : std::uint64_t(v);
+    unsigned n = 1;
+    while (n < 64 && (m >> (n - 1)) != 0) ++n;
+    return n;
+}
+
+/// One block's channel after step A (and B for the edges).
+struct BlockChannel {
+    unsigned shift = 0, local_bits = 1, edge_bits = 1;
+    std::int64_t corner = 0;
+    std::int64_t bias = 0, slope_x = 0, slope_y = 0;  ///< planar predictor, block units
+    std::int64_t top_slope = 0, left_slope = 0;       ///< edge predictors, global units
+    std::array<std::int64_t, 256> local{};   ///< (y - 1) * 16 + (x - 1)
+    std::array<std::int64_t, 32> edge{};     ///< top(1..16), left(1..16), global units
+    std::array<std::int64_t, 16> column{};   ///< per block column: sum of its texels, global
+    std::array<std::int64_t, 16> row{};      ///< per block row: sum of its texels, global
+};
+
+struct BlockWork {
+    int width = 0, height = 0;  ///< texels of the block inside the image
+    std::array<BlockChannel, 4> ch;
+    double max_deviation = 0;
+    std::vector<std::uint8_t> bytes;
+};
+
+/// The integer plane bias + slope_x i + slope_y j closest (least squares, then rounded) to
+/// the block's quantised values: for a smooth block the locals then sum only what a plane
+/// cannot follow, a few bits instead of the full range.
+void fit_plane(const std::array<std::int64_t, 256>& q, int wb, int hb, BlockChannel& b) {
+    double mean = 0, cx = 0, cy = 0;
+    const double mi = (wb - 1) / 2.0, mj = (hb - 1) / 2.0, n = double(wb) * double(hb);
+    for (int j = 0; j < hb; ++j)
+        for (int i = 0; i < wb; ++i) mean += double(q[std::size_t(j * SIDE + i)]);
+    mean /= n;
+    for (int j = 0; j < hb; ++j)
+        for (int i = 0; i < wb; ++i) {
+            const double d = double(q[std::size_t(j * SIDE + i)]) - mean;
+            cx += (i - mi) * d;
+            cy += (j - mj) * d;
+        }
+    const double vx = n * (double(wb) * wb - 1) / 12.0, vy = n * (double(hb) * hb - 1) / 12.0;
+    b.slope_x = wb > 1 ? std::llround(cx / vx) : 0;
+    b.slope_y = hb > 1 ? std::llround(cy / vy) : 0;
+    b.bias = std::llround(mean - double(b.slope_x) * mi - double(b.slope_y) * mj);
+}
+
+/// Quantises one channel of a block at shift k and fills the predictor, locals, local_bits.
+void quantise(const std::vector<double>& rows, int W, int C, int X0, int c, double scale,
+              BlockWork& w, BlockChannel& b, std::array<std::int64_t, 256>& q) {
+    for (int j = 0; j < w.height; ++j)
+        for (int i = 0; i < w.width; ++i) {
+            const double v = rows[(std::size_t(j) * std::size_t(W) + std::size_t(X0 + i)) *
+                                      std::size_t(C) +
+                                  std::size_t(c)];
+            const std::int64_t x = std::llround(v * scale);
+            q[std::size_t(j * SIDE + i)] = x;
+        }
+    fit_plane(q, w.width, w.height, b);
+    b.local.fill(0);
+    unsigned bits = 1;
+    for (int y = 1; y <= w.height; ++y) {
+        std::int64_t run = 0;  // this row's prefix of (q - bias)
+        for (int x = 1; x <= w.width; ++x) {
+            run += q[std::size_t((y - 1) * SIDE + x - 1)] -
+                   (b.bias + b.slope_x * (x - 1) + b.slope_y * (y - 1));
+            const std::size_t e = std::size_t((y - 1) * SIDE + x - 1);
+            b.local[e] = run + (y > 1 ? b.local[e - SIDE] : 0);
+            bits = std::max(bits, signed_bits(b.local[e]));
+        }
+    }
+    b.local_bits = bits;
+}
+
+/// Step A for one block.
+void analyse_block(const std::vector<double>& rows, int W, int C, int X0,
+                   const BlockedGrid& grid, BlockWork& w) {
+    std::array<std::int64_t, 256> q{};
+    for (int c = 0; c < C; ++c) {
+        BlockChannel& b = w.ch[std::size_t(c)];
+        unsigned k = 0;
+        for (;;) {
+            const double scale = std::ldexp(1.0, grid.fraction_bits - int(k));
+            quantise(rows, W, C, X0, c, scale, w, b, q);
+            if (grid.grid == fmt::RblkGrid::fixed16 ||
+                b.local_bits <= unsigned(grid.max_local_bits) || k >= fmt::RBLK_MAX_SHIFT)
+                break;
+            k += b.local_bits - unsigned(grid.max_local_bits);  // each bit of shift halves them
+            k = std::min<unsigned>(k, fmt::RBLK_MAX_SHIFT);
+        }
+        b.shift = k;
+        const std::int64_t unit = std::int64_t(1) << k;
+        const double step = std::ldexp(1.0, int(k) - grid.fraction_bits);
+        b.column.fill(0);
+        b.row.fill(0);
+        for (int j = 0; j < w.height; ++j)
+            for (int i = 0; i < w.width; ++i) {
+                const std::int64_t qv = q[std::size_t(j * SIDE + i)];
+                const std::int64_t g = qv * unit;  // global units
+                b.column[std::size_t(i)] += g;
+                b.row[std::size_t(j)] += g;
+                const double v = rows[(std::size_t(j) * std::size_t(W) + std::size_t(X0 + i)) *
+                                          std::size_t(C) +
+                                      std::size_t(c)];
+                w.max_deviation = std::max(w.max_deviation, std::fabs(double(qv) * step - v));
+            }
+    }
+}
+
+/// Writes the low n bits of v at bit `bit` (the buffer is zeroed and has slack).
+void put_field(std::uint8_t* bits, std::uint64_t bit, unsigned n, std::int64_t v) {
+    std::uint64_t word;
+    std::memcpy(&word, bits + (bit >> 3), sizeof word);
+    const std::uint64_t mask = n >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << n) - 1;
+    word |= (std::uint64_t(v) & mask) << (bit & 7u);
+    std::memcpy(bits + (bit >> 3), &word, sizeof word);
+}
+
+/// Step C for one block: header, corners, biases, edge entries, local entries.
+void encode_block(int C, BlockWork& w) {
+    unsigned edge_sum = 0, local_sum = 0;
+    for (int c = 0; c < C; ++c) {
+        edge_sum += w.ch[std::size_t(c)].edge_bits;
+        local_sum += w.ch[std::size_t(c)].local_bits;
+    }
+    w.bytes.assign(fmt::rblk_block_bytes(std::uint32_t(C), edge_sum, local_sum), 0);
+    fmt::RasterBlockHeader h{};
+    for (int c = 0; c < C; ++c) {
+        h.shift[c] = std::uint8_t(w.ch[std::size_t(c)].shift);
+        h.local_bits[c] = std::uint8_t(w.ch[std::size_t(c)].local_bits);
+        h.edge_bits[c] = std::uint8_t(w.ch[std::size_t(c)].edge_bits);
+    }
+    std::uint8_t* p = w.bytes.data();
+    std::memcpy(p, &h, sizeof h);
+    for (int c = 0; c < C; ++c) {
+        const BlockChannel& b = w.ch[std::size_t(c)];
+        const std::int64_t words[fmt::RBLK_HEADER_WORDS] = {b.corner,  b.bias,      b.slope_x,
+                                                            b.slope_y, b.top_slope, b.left_slope};
+        for (std::size_t k = 0; k < fmt::RBLK_HEADER_WORDS; ++k)
+            std::memcpy(p + sizeof h + 8 * (k * std::size_t(C) + std::size_t(c)), &words[k], 8);
+    }
+    std::uint8_t* bits = p + fmt::rblk_header_bytes(std::uint32_t(C));
+    std::uint64_t at = 0;
+    for (std::size_t e = 0; e < fmt::RBLK_EDGE_ENTRIES; ++e)
+        for (int c = 0; c < C; ++c) {
+            const BlockChannel& b = w.ch[std::size_t(c)];
+            put_field(bits, at, b.edge_bits, b.edge[e]);
+            at += b.edge_bits;
+        }
+    for (std::size_t e = 0; e < fmt::RBLK_BLOCK_ENTRIES; ++e)
+        for (int c = 0; c < C; ++c) {
+            const BlockChannel& b = w.ch[std::size_t(c)];
+            put_field(bits, at, b.local_bits, b.local[e]);
+            at += b.local_bits;
+        }
+}
+
+}  // namespace
+
+BlockedGrid blocked_grid_for(fmt::SourceFormat source, std::uint64_t texels, double max_abs) {
+    BlockedGrid g;
+    if (source != fmt::SourceFormat::half && source != fmt::SourceFormat::f32) return g;
+    g.grid = fmt::RblkGrid::block_shift;
+    g.max_local_bits = source == fmt::SourceFormat::half ? 24 : 32;
+    g.fraction_bits = -1;
+    for (int s = fmt::RBLK_MAX_FRACTION_BITS; s >= 0; --s)
+        if (double(texels) * std::ceil(std::ldexp(max_abs, s)) < std::ldexp(1.0, 55)) {
+            g.fraction_bits = s;
+            break;
+        }
+    return g;
+}
+
+BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& grid,
+                                  const std::vector<std::uint8_t>& present) {
+    const int W = image.width, H = image.height, C = image.channels;
+    if (W < 1 || H < 1 || W > 65536 || H > 65536 || C < 1 || C > 4 || grid.fraction_bits < 0 ||
+        grid.fraction_bits > fmt::RBLK_MAX_FRACTION_BITS)
+        throw PackError("blocked raster payload: bad image shape or grid");
+    const int bw = (W + SIDE - 1) / SIDE, bh = (H + SIDE - 1) / SIDE;
+    const std::size_t blocks = std::size_t(bw) * std::size_t(bh);
+    if (!present.empty() && present.size() != blocks)
+        throw PackError("blocked raster payload: presence mask of the wrong size");
+
+    BlockedTable out;
+    out.fraction_bits = grid.fraction_bits;
+    std::vector<std::uint64_t> directory(blocks, fmt::RBLK_ABSENT);
+    std::vector<std::vector<std::uint8_t>> chunks;  // per block row, in order
+    std::vector<std::int64_t> column_above(std::size_t(W) * std::size_t(C), 0);
+    std::vector<double> rows(std::size_t(SIDE) * std::size_t(W) * std::size_t(C));
+    std::vector<BlockWork> work{std::size_t(bw)};
+    std::uint64_t data_size = 0;
+    for (int by = 0; by < bh; ++by) {
+        const int Y0 = by * SIDE, hb = std::min(SIDE, H - Y0);
+        for (int j = 0; j < hb; ++j)
+            image.row(Y0 + j, rows.data() + std::size_t(j) * std::size_t(W) * std::size_t(C));
+        tbb::parallel_for(tbb::blocked_range<int>(0, bw), [&](const tbb::blocked_range<int>& r) {
+            for (int bx = r.begin(); bx < r.end(); ++bx) {
+                BlockWork& w = work[std::size_t(bx)];
+                w.width = std::min(SIDE, W - bx * SIDE);
+                w.height = hb;
+                w.max_deviation = 0;
+                analyse_block(rows, W, C, bx * SIDE, grid, w);
+            }
+        });
+        // Step B, in block order: corner = F(X0, Y0), top(x), left(y) (SPEC.md 3.6).
+        for (int c = 0; c < C; ++c) {
+            std::int64_t corner = 0;
+            std::array<std::int64_t, 16> left{};  // sum over blocks to the left, rows < y
+            for (int bx = 0; bx < bw; ++bx) {
+                BlockChannel& b = work[std::size_t(bx)].ch[std::size_t(c)];
+                const int wb = work[std::size_t(bx)].width;
+                b.corner = corner;
+                b.edge.fill(0);
+                std::int64_t top = 0, rows_sum = 0;
+                unsigned bits = 1;
+                for (int x = 1; x <= wb; ++x) {
+                    top += column_above[std::size_t(bx * SIDE + x - 1) * std::size_t(C) +
+                                        std::size_t(c)];
+                    b.edge[std::size_t(x - 1)] = top;
+                }
+                for (int y = 1; y <= hb; ++y) b.edge[std::size_t(SIDE + y - 1)] = left[std::size_t(y - 1)];
+                // Edge predictors: the mean step along each edge; the fields keep the rest.
+                b.top_slope = std::llround(double(top) / wb);
+                b.left_slope = std::llround(double(left[std::size_t(hb - 1)]) / hb);
+                for (int x = 1; x <= wb; ++x) b.edge[std::size_t(x - 1)] -= x * b.top_slope;
+                for (int y = 1; y <= hb; ++y)
+                    b.edge[std::size_t(SIDE + y - 1)] -= y * b.left_slope;
+                for (std::int64_t e : b.edge) bits = std::max(bits, signed_bits(e));
+                b.edge_bits = bits;
+                corner += top;
+                for (int y = 1; y <= hb; ++y) {
+                    rows_sum += b.row[std::size_t(y - 1)];
+                    left[std::size_t(y - 1)] += rows_sum;
+                }
+            }
+        }
+        tbb::parallel_for(tbb::blocked_range<int>(0, bw), [&](const tbb::blocked_range<int>& r) {
+            for (int bx = r.begin(); bx < r.end(); ++bx) {
+                const std::size_t id = std::size_t(by) * std::size_t(bw) + std::size_t(bx);
+                if (present.empty() || present[id]) encode_block(C, work[std::size_t(bx)]);
+                else work[std::size_t(bx)].bytes.clear();
+            }
+        });
+        std::vector<std::uint8_t> chunk;
+        for (int bx = 0; bx < bw; ++bx) {
+            BlockWork& w = work[std::size_t(bx)];
+            out.max_deviation = std::max(out.max_deviation, w.max_deviation);
+            for (int c = 0; c < C; ++c)
+                for (int i = 0; i < w.width; ++i)
+                    column_above[std::size_t(bx * SIDE + i) * std::size_t(C) + std::size_t(c)] +=
+                        w.ch[std::size_t(c)].column[std::size_t(i)];
+            const std::size_t id = std::size_t(by) * std::size_t(bw) + std::size_t(bx);
+            if (!present.empty() && !present[id]) continue;
+            directory[id] = data_size;
+            data_size += w.bytes.size();
+            chunk.insert(chunk.end(), w.bytes.begin(), w.bytes.end());
+            ++out.present_blocks;
+        }
+        chunks.push_back(std::move(chunk));
+    }
+
+    // The whole image's sums: the column totals of every row.
+    std::int64_t total[4] = {0, 0, 0, 0};
+    for (std::size_t i = 0; i < std::size_t(W); ++i)
+        for (int c = 0; c < C; ++c) total[c] += column_above[i * std::size_t(C) + std::size_t(c)];
+    for (int c = 0; c < C; ++c)
+        out.mean[c] = std::ldexp(double(total[c]), -grid.fraction_bits) / (double(W) * double(H));
+
+    fmt::RasterBlockedRecord rec{};
+    rec.width = std::uint32_t(W);
+    rec.height = std::uint32_t(H);
+    rec.channels = std::uint32_t(C);
+    rec.block_side = fmt::RBLK_BLOCK_SIDE;
+    rec.fraction_bits = grid.fraction_bits;
+    rec.grid = std::uint32_t(grid.grid);
+    rec.blocks_x = std::uint32_t(bw);
+    rec.blocks_y = std::uint32_t(bh);
+    rec.present_blocks = std::uint32_t(out.present_blocks);
+    rec.data_size = data_size;
+    out.section.resize(sizeof rec + 8 * blocks + data_size);
+    std::memcpy(out.section.data(), &rec, sizeof rec);
+    std::memcpy(out.section.data() + sizeof rec, directory.data(), 8 * blocks);
+    std::size_t at = sizeof rec + 8 * blocks;
+    for (std::vector<std::uint8_t>& chunk : chunks) {
+        if (!chunk.empty()) std::memcpy(out.section.data() + at, chunk.data(), chunk.size());
+        at += chunk.size();
+        std::vector<std::uint8_t>().swap(chunk);
+    }
+    return out;
+}
+
+}  // namespace areal::packer

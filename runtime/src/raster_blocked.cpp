@@ -1,0 +1,297 @@
+// Exact rectangle integrals from the blocked RBLK table (formats/SPEC.md 3.6).
+//
+// A rectangle of whole texels [i0, i1) x [j0, j1) is F(i1, j1) - F(i0, j1) - F(i1, j0) +
+// F(i0, j0), as for RSAT; each F is evaluated in one block with five field reads per channel
+// (corner, bias, top, left, local). A lattice point on a block line belongs to two blocks
+// (x = 16 of the left one is x = 0 of the right one, both stored); we always evaluate it in
+// the block holding the rectangle's own corner texel, so a query never needs a block outside
+// the texels it covers (the blocks of a collapsed tree's uniform squares may be absent).
+#include "raster_blocked.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace areal::detail {
+
+namespace fmt = areal::format;
+
+namespace {
+
+constexpr int SIDE = int(fmt::RBLK_BLOCK_SIDE);
+
+/// The signed n-bit field (1 <= n <= 57) at bit `bit` of a little-endian bit stream, as a
+/// two's complement u64. One unaligned 8-byte load: the block's slack keeps it inside.
+inline std::uint64_t field(const std::uint8_t* bits, std::uint64_t bit, unsigned n) {
+    std::uint64_t w;
+    std::memcpy(&w, bits + (bit >> 3), sizeof w);
+    w >>= (bit & 7u);
+    const std::uint64_t sign = std::uint64_t(1) << (n - 1);
+    const std::uint64_t mask = (sign << 1) - 1;  // n <= 57: no shift by 64
+    return ((w & mask) ^ sign) - sign;           // sign extension in unsigned arithmetic
+}
+
+/// Only the texel split of RasterSat is used; it needs a non-null table to be valid.
+const std::int64_t AXES_DUMMY_TABLE = 0;
+
+}  // namespace
+
+RasterBlocked::RasterBlocked(const void* section, std::uint64_t size) {
+    if (section == nullptr || size < sizeof(fmt::RasterBlockedRecord)) return;
+    fmt::RasterBlockedRecord rec;
+    std::memcpy(&rec, section, sizeof rec);
+    const std::uint64_t blocks = std::uint64_t(rec.blocks_x) * rec.blocks_y;
+    if (rec.width < 1 || rec.height < 1 || rec.width > 65536 || rec.height > 65536 ||
+        rec.channels < 1 || rec.channels > 4 || rec.blocks_x != (rec.width + SIDE - 1) / SIDE ||
+        rec.blocks_y != (rec.height + SIDE - 1) / SIDE ||
+        size != sizeof rec + 8 * blocks + rec.data_size)
+        return;  // the reader rejects all of this; stay invalid rather than index with it
+    const auto* base = static_cast<const std::uint8_t*>(section);
+    m_directory = reinterpret_cast<const std::uint64_t*>(base + sizeof rec);
+    m_data = base + sizeof rec + 8 * blocks;
+    m_data_size = rec.data_size;
+    m_width = int(rec.width);
+    m_height = int(rec.height);
+    m_channels = int(rec.channels);
+    m_blocks_x = int(rec.blocks_x);
+    m_blocks_y = int(rec.blocks_y);
+    m_unit = std::ldexp(1.0, -rec.fraction_bits);
+    m_texel_area = 1.0 / (double(m_width) * double(m_height));
+    m_bytes_per_texel = double(size) * m_texel_area;
+    fmt::RasterSatRecord axes{};
+    axes.width = rec.width;
+    axes.height = rec.height;
+    axes.channels = rec.channels;
+    m_axes = RasterSat(&axes, &AXES_DUMMY_TABLE);
+}
+
+bool RasterBlocked::load_block(int bx, int by, Block* b) const {
+    if (bx < 0 || by < 0 || bx >= m_blocks_x || by >= m_blocks_y) return false;
+    const std::uint64_t offset = m_directory[std::size_t(by) * std::size_t(m_blocks_x) + std::size_t(bx)];
+    const std::uint64_t header = fmt::rblk_header_bytes(std::uint32_t(m_channels));
+    // The reader checked every present block; this guard keeps a logic slip in bounds.
+    if (offset == fmt::RBLK_ABSENT || offset > m_data_size || m_data_size - offset < header)
+        return false;
+    const std::uint8_t* p = m_data + offset;
+    fmt::RasterBlockHeader h;
+    std::memcpy(&h, p, sizeof h);
+    unsigned eo = 0, lo = 0;
+    const std::size_t C = std::size_t(m_channels);
+    for (int c = 0; c < m_channels; ++c) {
+        const std::uint8_t* w = p + sizeof h + 8 * std::size_t(c);
+        std::memcpy(&b->corner[c], w, 8);  // two's complement i64 read as u64
+        std::memcpy(&b->bias[c], w + 8 * C, 8);
+        std::memcpy(&b->slope_x[c], w + 16 * C, 8);
+        std::memcpy(&b->slope_y[c], w + 24 * C, 8);
+        std::memcpy(&b->top_slope[c], w + 32 * C, 8);
+        std::memcpy(&b->left_slope[c], w + 40 * C, 8);
+        b->shift[c] = h.shift[c] & 63u;
+        b->edge_bits[c] = std::clamp<unsigned>(h.edge_bits[c], 1, fmt::RBLK_MAX_EDGE_BITS);
+        b->local_bits[c] = std::clamp<unsigned>(h.local_bits[c], 1, fmt::RBLK_MAX_LOCAL_BITS);
+        b->edge_offset[c] = eo;
+        b->local_offset[c] = lo;
+        eo += b->edge_bits[c];
+        lo += b->local_bits[c];
+    }
+    b->edge_stride = eo;
+    b->local_stride = lo;
+    b->bits = p + header;
+    return true;
+}
+
+void RasterBlocked::prefix(const Block& b, int x, int y, std::uint64_t* out) const {
+    const std::uint64_t ux = std::uint64_t(x), uy = std::uint64_t(y), xy = ux * uy;
+    const std::uint64_t tx = ux * (ux - 1) / 2 * uy, ty = uy * (uy - 1) / 2 * ux;
+    const std::uint64_t edges = std::uint64_t(fmt::RBLK_EDGE_ENTRIES) * b.edge_stride;
+    for (int c = 0; c < m_channels; ++c) {
+        const std::uint64_t plane = xy * b.bias[c] + tx * b.slope_x[c] + ty * b.slope_y[c];
+        std::uint64_t f = b.corner[c] + ux * b.top_slope[c] + uy * b.left_slope[c] +
+                          (plane << b.shift[c]);
+        if (x > 0)  // top(x), entry x - 1
+            f += field(b.bits, std::uint64_t(x - 1) * b.edge_stride + b.edge_offset[c],
+                       b.edge_bits[c]);
+        if (y > 0)  // left(y), entry 16 + y - 1
+            f += field(b.bits, std::uint64_t(SIDE + y - 1) * b.edge_stride + b.edge_offset[c],
+                       b.edge_bits[c]);
+        if (xy > 0) {  // local(x, y), entry (y - 1) * 16 + x - 1
+            const std::uint64_t entry = std::uint64_t(y - 1) * SIDE + std::uint64_t(x - 1);
+            f += field(b.bits, edges + entry * b.local_stride + b.local_offset[c],
+                       b.local_bits[c])
+                 << b.shift[c];
+        }
+        out[c] = f;
+    }
+}
+
+bool RasterBlocked::lattice(int X, int Y, int tx, int ty, std::uint64_t* out) const {
+    Block b;
+    const int bx = tx / SIDE, by = ty / SIDE;
+    if (!load_block(bx, by, &b)) return false;
+    prefix(b, X - bx * SIDE, Y - by * SIDE, out);
+    return true;
+}
+
+bool RasterBlocked::block_sums(int i0, int j0, int i1, int j1, std::int64_t* out) const {
+    for (int c = 0; c < 4; ++c) out[c] = 0;
+    if (!valid()) return false;
+    i0 = std::clamp(i0, 0, m_width);
+    i1 = std::clamp(i1, 0, m_width);
+    j0 = std::clamp(j0, 0, m_height);
+    j1 = std::clamp(j1, 0, m_height);
+    if (i1 <= i0 || j1 <= j0) return true;
+    // Each corner in the block of the rectangle's own corner texel (see the file comment).
+    std::uint64_t a[4], b[4], c[4], d[4];
+    if (!lattice(i0, j0, i0, j0, a) || !lattice(i1, j0, i1 - 1, j0, b) ||
+        !lattice(i0, j1, i0, j1 - 1, c) || !lattice(i1, j1, i1 - 1, j1 - 1, d))
+        return false;
+    for (int k = 0; k < m_channels; ++k) out[k] = std::int64_t(d[k] - c[k] - b[k] + a[k]);
+    return true;
+}
+
+std::int64_t RasterBlocked::block_sum(int i0, int j0, int i1, int j1, int c) const {
+    std::int64_t s[4];
+    block_sums(i0, j0, i1, j1, s);
+    return c >= 0 && c < 4 ? s[c] : 0;
+}
+
+Rgba RasterBlocked::integrate_axes(const RasterAxis& u, const RasterAxis& v) const {
+    if (!valid() || u.count < 1 || u.count > 3 || v.count < 1 || v.count > 3) return {};
+    if (u.line[0] < 0 || u.line[u.count] > m_width || v.line[0] < 0 || v.line[v.count] > m_height)
+        return {};
+    for (int p = 0; p < u.count; ++p)
+        if (u.line[p] >= u.line[p + 1]) return {};
+    for (int q = 0; q < v.count; ++q)
+        if (v.line[q] >= v.line[q + 1]) return {};
+    // F on the (count+1)^2 lattice; the last line of each axis is evaluated in the block of
+    // the texel before it, every other line in the block of the texel after it. Consecutive
+    // points usually share a block, decoded once.
+    std::uint64_t F[4][4][4];
+    Block block;
+    int loaded_x = -1, loaded_y = -1;
+    for (int q = 0; q <= v.count; ++q) {
+        const int Y = v.line[q], ty = q < v.count ? Y : Y - 1, by = ty / SIDE;
+        for (int p = 0; p <= u.count; ++p) {
+            const int X = u.line[p], tx = p < u.count ? X : X - 1, bx = tx / SIDE;
+            if (bx != loaded_x || by != loaded_y) {
+                if (!load_block(bx, by, &block)) return {};
+                loaded_x = bx;
+                loaded_y = by;
+            }
+            prefix(block, X - bx * SIDE, Y - by * SIDE, F[q][p]);
+        }
+    }
+    double sum[4] = {0, 0, 0, 0};
+    for (int q = 0; q < v.count; ++q)
+        for (int p = 0; p < u.count; ++p) {
+            const double w = u.weight[p] * v.weight[q];
+            for (int c = 0; c < m_channels; ++c) {
+                const std::uint64_t s = F[q + 1][p + 1][c] - F[q + 1][p][c] - F[q][p + 1][c] +
+                                        F[q][p][c];
+                sum[c] += w * double(std::int64_t(s));  // two's complement of the wrapped sum
+            }
+        }
+    const double scale = m_unit * m_texel_area;
+    for (double& x : sum) x *= scale;
+    return expand(sum, u.length * v.length * m_texel_area);
+}
+
+Rgba RasterBlocked::integrate(const UnitRect& r) const { return integrate_shifted(r, 0.0, 0.0); }
+
+Rgba RasterBlocked::integrate_shifted(const UnitRect& r, double su, double sv) const {
+    if (!valid()) return {};
+    return integrate_axes(axis_u(r.u0, r.u1, su), axis_v(r.v0, r.v1, sv));
+}
+
+Rgba RasterBlocked::texel(int i, int j) const {
+    if (!valid()) return {};
+    i = std::clamp(i, 0, m_width - 1);
+    j = std::clamp(j, 0, m_height - 1);
+    std::int64_t s[4];
+    block_sums(i, j, i + 1, j + 1, s);
+    double v[4] = {0, 0, 0, 0};
+    for (int c = 0; c < m_channels; ++c) v[c] = double(s[c]) * m_unit;
+    return expand(v, 1.0);
+}
+
+void RasterBlocked::row_prefix(int i, int j, std::int64_t* out) const {
+    for (int c = 0; c < m_channels; ++c) out[c] = 0;
+    if (!valid()) return;
+    i = std::clamp(i, 0, m_width);
+    j = std::clamp(j, 0, m_height - 1);
+    // Both points in the block of texel (i, j) (or (i - 1, j) on the right edge): the same
+    // block, so the difference is left(y + 1) - left(y) + local terms, no corner at all.
+    const int tx = i < m_width ? i : i - 1;
+    std::uint64_t lo[4], hi[4];
+    if (!lattice(i, j, tx, j, lo) || !lattice(i, j + 1, tx, j, hi)) return;
+    for (int c = 0; c < m_channels; ++c) out[c] = std::int64_t(hi[c] - lo[c]);
+}
+
+bool RasterBlocked::integrate_weighted(int i0, int j0, int w, int h, const double* weights,
+                                       Rgba* out) const {
+    if (!valid() || w < 1 || w > PATCH_MAX_WIDTH || h < 1 || i0 < 0 || j0 < 0 || i0 > m_width - w ||
+        j0 > m_height - h)
+        return false;
+    double sum[4] = {0, 0, 0, 0}, covered = 0;
+    for (int j = 0; j < h; ++j) {
+        const double* wr = weights + std::size_t(j) * std::size_t(w);
+        for (int i = 0; i < w;) {
+            const double wt = wr[i];
+            covered += wt;
+            if (wt == 0.0) {
+                ++i;
+                continue;
+            }
+            int end = i + 1;  // a run of weight 1 is one exact block sum
+            if (wt == 1.0)
+                while (end < w && wr[end] == 1.0) covered += wr[end++];
+            std::int64_t s[4];
+            if (!block_sums(i0 + i, j0 + j, i0 + end, j0 + j + 1, s)) return false;
+            for (int c = 0; c < m_channels; ++c) sum[c] += wt * double(s[c]);
+            i = end;
+        }
+    }
+    const double scale = m_unit * m_texel_area;
+    for (double& x : sum) x *= scale;
+    *out = expand(sum, covered * m_texel_area);
+    return true;
+}
+
+Rgba RasterBlocked::edge_integral(double x0, double y0, double x1, double y1, int side,
+                                  double t0, double t1) const {
+    if (!valid()) return {};
+    // The texel column (sides 0, 1) or row (2, 3) just inside the side; the line integral is
+    // that band's area integral divided by its width.
+    const double du = 1.0 / double(m_width), dv = 1.0 / double(m_height);
+    Rgba c;
+    double width = 0;
+    if (side == 0 || side == 1) {
+        const double u = side == 0 ? x0 : x1;
+        int i = int(std::floor(u * double(m_width)));
+        if (side == 1 && double(i) * du >= u) --i;  // the column left of a right side
+        i = std::clamp(i, 0, m_width - 1);
+        c = integrate(UnitRect{double(i) * du, t0, double(i + 1) * du, t1});
+        width = du;
+    } else {
+        const double v = side == 2 ? y0 : y1;
+        int j = int(std::floor(v * double(m_height)));
+        if (side == 3 && double(j) * dv >= v) --j;
+        j = std::clamp(j, 0, m_height - 1);
+        c = integrate(UnitRect{t0, double(j) * dv, t1, double(j + 1) * dv});
+        width = dv;
+    }
+    return {c.r / width, c.g / width, c.b / width, c.a / width};
+}
+
+Rgba RasterBlocked::expand(const double* values, double alpha_one) const {
+    Rgba out;
+    switch (m_channels) {
+        case 1: out = {values[0], values[0], values[0], alpha_one}; break;
+        case 2: out = {values[0], values[0], values[0], values[1]}; break;
+        case 3: out = {values[0], values[1], values[2], alpha_one}; break;
+        case 4: out = {values[0], values[1], values[2], values[3]}; break;
+        default: break;
+    }
+    return out;
+}
+
+}  // namespace areal::detail

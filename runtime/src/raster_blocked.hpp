@@ -1,0 +1,119 @@
+// The blocked raster payload (payload kind 3): exact integrals from the RBLK section
+// (formats/SPEC.md 3.6), a quarter of RSAT's bytes, still O(1) for any rectangle.
+//
+// The summed-area table F(X, Y) of SPEC.md 3.3 is not stored; per 16 x 16 block it is
+//   F(X0 + x, Y0 + y) = corner + top(x) + x tslope + left(y) + y lslope
+//                       + ((local(x, y) + P(x, y)) << shift)
+// with corner = F(X0, Y0), top(x) + x tslope = F(X0 + x, Y0) - corner, left(y) + y lslope =
+// F(X0, Y0 + y) - corner (global units, 1..56-bit residual fields), P(x, y) the block's sum
+// over [0, x) x [0, y) of its planar predictor bias + sx i + sy j, in closed form
+//   P = bias x y + sx y x (x - 1) / 2 + sy x y (y - 1) / 2,
+// and local(x, y) the block's prefix sums of (texel - predictor) in block units (1..32-bit
+// fields), x, y in [0, 16] (0 is implicit zero). The predictors only make the fields narrow;
+// the sum is exact whatever they are.
+// Every term is read with a handful of loads and the sum is taken modulo 2^64, so a hostile
+// table gives garbage colours but never undefined behaviour; the reader (rblk_reader.cpp)
+// has checked that every field lies inside the section.
+#pragma once
+
+#include "raster_sat.hpp"
+
+#include <areal/areal.hpp>
+#include <areal/format/rblk_layout.hpp>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace areal::detail {
+
+/// A non-owning view of a validated RBLK section.
+class RasterBlocked {
+  public:
+    RasterBlocked() = default;
+    /// `section` points at the RBLK record, `size` is the section's size; both validated by
+    /// format::check_rblk. An invalid view (valid() false) answers zero everywhere.
+    RasterBlocked(const void* section, std::uint64_t size);
+
+    bool valid() const { return m_data != nullptr; }
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    int channels() const { return m_channels; }
+    /// 2^-fraction_bits: the value of one global unit.
+    double unit() const { return m_unit; }
+    /// 1 / (width * height): the area of one texel in the unit texture.
+    double texel_area() const { return m_texel_area; }
+
+    /// Exact sums of the whole texels [i0, i1) x [j0, j1), every channel, in global units
+    /// (wrapping). Clamped into the image; false (out zero) when a block the rectangle
+    /// touches is absent (a uniform area of a collapsed tree, SPEC.md 3.6).
+    bool block_sums(int i0, int j0, int i1, int j1, std::int64_t* out) const;
+    /// One channel of block_sums, RasterSat::block_sum's form.
+    std::int64_t block_sum(int i0, int j0, int i1, int j1, int c) const;
+
+    /// The texel split of RasterSat (the same blocks and weights, so both payloads cut a
+    /// rectangle identically and differ only in the stored values).
+    RasterAxis axis_u(double t0, double t1, double shift = 0) const {
+        return m_axes.axis_u(t0, t1, shift);
+    }
+    RasterAxis axis_v(double t0, double t1, double shift = 0) const {
+        return m_axes.axis_v(t0, t1, shift);
+    }
+
+    /// Exact integral (weighted colour, eq. 3) over the product of two axes.
+    Rgba integrate_axes(const RasterAxis& u, const RasterAxis& v) const;
+    /// Exact integral over r (inside [0,1]^2), in unit-texture area units.
+    Rgba integrate(const UnitRect& r) const;
+    /// integrate() of r shifted by small integers (RasterSat::integrate_shifted).
+    Rgba integrate_shifted(const UnitRect& r, double su, double sv) const;
+
+    /// Colour of texel (i, j), clamped into range.
+    Rgba texel(int i, int j) const;
+
+    /// out[c] = F(i, j + 1) - F(i, j): the prefix of texel row j up to column line i, up to
+    /// a constant per row (RasterSat::row_prefix; Green's theorem takes only differences).
+    void row_prefix(int i, int j, std::int64_t* out) const;
+
+    /// RasterSat::integrate_weighted: sum of per-texel weights times texel values.
+    bool integrate_weighted(int i0, int j0, int w, int h, const double* weights, Rgba* out) const;
+
+    /// Line integral of colour along the texel column at u (a side of a leaf square) or row
+    /// at v, from t0 to t1 (unit-texture coordinates): what clamp extends to infinity.
+    /// side: 0 left, 1 right, 2 top, 3 bottom of the square [x0, x1] x [y0, y1].
+    Rgba edge_integral(double x0, double y0, double x1, double y1, int side, double t0,
+                       double t1) const;
+
+    /// Expands stored channels (Y, YA, RGB, RGBA) into RGBA; missing alpha is `alpha_one`.
+    Rgba expand(const double* values, double alpha_one) const;
+
+    /// Payload bytes per texel (section size / texels), for reports.
+    double bytes_per_texel() const { return m_bytes_per_texel; }
+
+  private:
+    /// One present block, decoded enough to evaluate F anywhere in it.
+    struct Block {
+        const std::uint8_t* bits = nullptr;  ///< start of the block's bit stream
+        std::uint64_t corner[4] = {0, 0, 0, 0}, bias[4] = {0, 0, 0, 0};
+        std::uint64_t slope_x[4] = {0, 0, 0, 0}, slope_y[4] = {0, 0, 0, 0};
+        std::uint64_t top_slope[4] = {0, 0, 0, 0}, left_slope[4] = {0, 0, 0, 0};
+        unsigned shift[4] = {0, 0, 0, 0};
+        unsigned edge_bits[4] = {0, 0, 0, 0}, local_bits[4] = {0, 0, 0, 0};
+        unsigned edge_offset[4] = {0, 0, 0, 0}, local_offset[4] = {0, 0, 0, 0};
+        unsigned edge_stride = 0, local_stride = 0;  ///< bits per entry, all channels
+    };
+    /// Decodes block (bx, by); false when it is absent or out of range.
+    bool load_block(int bx, int by, Block* b) const;
+    /// F(X0 + x, Y0 + y) of block b for every channel, x, y in [0, 16].
+    void prefix(const Block& b, int x, int y, std::uint64_t* out) const;
+    /// F at lattice point (X, Y), evaluated in the block of texel (tx, ty) (which must hold
+    /// the point on its boundary or inside): false when that block is absent.
+    bool lattice(int X, int Y, int tx, int ty, std::uint64_t* out) const;
+
+    const std::uint64_t* m_directory = nullptr;
+    const std::uint8_t* m_data = nullptr;
+    std::uint64_t m_data_size = 0;
+    int m_width = 0, m_height = 0, m_channels = 0, m_blocks_x = 0, m_blocks_y = 0;
+    double m_unit = 0, m_texel_area = 0, m_bytes_per_texel = 0;
+    RasterSat m_axes;  ///< texel splitting only (its table is never read)
+};
+
+}  // namespace areal::detail
