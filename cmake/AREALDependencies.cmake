@@ -14,3 +14,5 @@ endforeach()
 find_package(CLI11 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(pugixml CONFIG REQUIRED)  # the SVG front end's XML parser (libpugixml-dev)
+# The vector packer's exact geometry (libcgal-dev, header-only, with GMP/MPFR).
+find_package(CGAL CONFIG REQUIRED)

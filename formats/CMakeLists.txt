@@ -1,7 +1,7 @@
 # The format: the one thing packer and runtime share (SPEC.md is the contract).
 # areal_format_reader is dependency-free and compiled into the runtime library;
 # areal_format_writer is for the packer and tests.
-add_library(areal_format_reader OBJECT src/crc32.cpp src/reader.cpp src/rblk_reader.cpp src/meta_reader.cpp)
+add_library(areal_format_reader OBJECT src/crc32.cpp src/reader.cpp src/vgeo_reader.cpp src/rblk_reader.cpp src/meta_reader.cpp)
 target_include_directories(areal_format_reader PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 set_target_properties(areal_format_reader PROPERTIES POSITION_INDEPENDENT_CODE ON

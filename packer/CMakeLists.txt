@@ -22,3 +22,8 @@ add_executable(areal-pack src/main.cpp)
 target_link_libraries(areal-pack PRIVATE areal_packer areal_packer_render CLI11::CLI11
   areal_warnings)
 areal_install_tool(areal-pack)  # cmake/AREALInstall.cmake: $ORIGIN run path
+
+# Vector art (issue 7; H3b): composition with CGAL, the tree, VGEO. CGAL stays in these files.
+target_sources(areal_packer PRIVATE src/vector/compose.cpp src/vector/vector_tree.cpp
+  src/vector/vgeo_write.cpp src/vector/vector_pack.cpp)
+target_link_libraries(areal_packer PRIVATE CGAL::CGAL)

@@ -8,6 +8,7 @@
 
 #include <areal/format/crc32.hpp>
 #include <areal/format/meta.hpp>
+#include <areal/format/vgeo_reader.hpp>
 
 #include <cinttypes>
 #include <cmath>
@@ -239,11 +240,7 @@ bool check_tree(const Located& s, TextureView* view, bool* has_raster, std::stri
                                     at, i, index);
                     *has_raster = true;
                 } else if (kind == PayloadKind::vector) {
-                    return fail(
-                        error,
-                        "TREE section (offset %llu): node %" PRIu32
-                        ": unsupported: vector payload (VGEO, format 1.1) in a format 1.0 reader",
-                        at, i);
+                    // Checked against VGEO by check_vector_payloads (vgeo_reader.cpp).
                 } else {
                     return fail(error,
                                 "TREE section (offset %llu): node %" PRIu32
@@ -388,6 +385,7 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     view.header = h;
     Located info, tree, rsat;
     Located meta;  // SPEC.md 3.4, validated in meta_reader.cpp
+    Located vgeo;  // SPEC.md 3.5, validated in vgeo_reader.cpp
     for (std::uint32_t i = 0; i < n; ++i) {
         const SectionEntry& e = table[i];
         const TagText tag(e.tag);
@@ -453,6 +451,7 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
         else if (e.tag == TAG_TREE) tree = loc;
         else if (e.tag == TAG_RSAT) rsat = loc;
         else if (e.tag == TAG_META) meta = loc;
+        else if (e.tag == TAG_VGEO) vgeo = loc;
         // Unknown tags (META, a newer minor's sections) are skipped.
     }
 
@@ -487,6 +486,8 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     const RasterSatRecord* raster = nullptr;
     if (rsat.present && !check_rsat(rsat, error, &raster)) return false;
     if (meta.present && !check_meta_section(meta.data, meta.offset, meta.size, error))
+        return false;
+    if (!check_vector_payloads(vgeo.data, vgeo.offset, vgeo.size, vgeo.present, &view, error))
         return false;
     if (raster && !has_raster)
         return fail(error,

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <areal/format/layout.hpp>
+#include <areal/format/vgeo.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -27,6 +28,8 @@ struct TextureView {
     std::uint32_t leaf_count = 0;
     const RasterSatRecord* raster = nullptr;  ///< null when no node has a raster payload
     const std::int64_t* raster_table = nullptr;
+    /// VGEO (format 1.1, SPEC.md 3.5): the vector leaves' geometry; empty when absent.
+    VgeoView vector_geometry;
 };
 
 struct ReadOptions {

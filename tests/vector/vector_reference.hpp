@@ -1,0 +1,180 @@
+// An independent reference for vector scenes: the colour at a point straight from the
+// VectorScene (crossing-number winding per ring, fill rule, painter's order, group opacity
+// by recursion over the layers), and the exact integral over a polygon by vertical slab
+// decomposition in long double: cut the plane at every vertex and every pairwise edge
+// crossing, so that inside a slab no edges cross; between consecutive edges of a slab the
+// colour is constant (evaluated at the trapezoid's midpoint), and the trapezoid's area is
+// exact. It shares no code or idea with the packer (no arrangement, no weighted segments).
+#pragma once
+
+#include <areal/packer/vector_scene.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace areal::vtest {
+
+using packer::SceneColor;
+using packer::ScenePoint;
+using packer::VectorScene;
+
+struct Col {
+    long double r = 0, g = 0, b = 0, a = 0;
+};
+
+inline Col over(const Col& s, const Col& d) {
+    const long double k = 1 - s.a;
+    return {s.r + k * d.r, s.g + k * d.g, s.b + k * d.b, s.a + k * d.a};
+}
+
+inline long double winding(const packer::SceneRing& ring, long double x, long double y) {
+    long double w = 0;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const ScenePoint& p = ring[i];
+        const ScenePoint& q = ring[(i + 1) % ring.size()];
+        if ((p.y <= y) != (q.y <= y)) {
+            const long double t = (y - p.y) / ((long double)q.y - p.y);
+            const long double xc = p.x + t * ((long double)q.x - p.x);
+            if (xc > x) w += q.y > p.y ? 1 : -1;
+        }
+    }
+    return w;
+}
+
+inline bool inside(const packer::SceneShape& s, long double x, long double y) {
+    long double w = 0;
+    for (const auto& r : s.rings) w += winding(r, x, y);
+    const long long wi = std::llround((double)w);
+    return s.rule == packer::FillRule::nonzero ? wi != 0 : (wi % 2) != 0;
+}
+
+inline Col layer_color(const VectorScene& sc, std::uint32_t layer, long double x, long double y) {
+    Col c;
+    for (const packer::SceneItem& it : sc.layers[layer].items) {
+        if (it.kind == packer::SceneItem::Kind::shape) {
+            const packer::SceneShape& s = sc.shapes[it.index];
+            if (inside(s, x, y)) {
+                const SceneColor& k = s.paint.color;
+                c = over({k.r, k.g, k.b, k.a}, c);
+            }
+        } else {
+            Col l = layer_color(sc, it.index, x, y);
+            const long double o = sc.layers[it.index].opacity;
+            c = over({l.r * o, l.g * o, l.b * o, l.a * o}, c);
+        }
+    }
+    return c;
+}
+
+/// The scene's colour at a point (0 outside the unit square).
+inline Col point_color(const VectorScene& sc, long double x, long double y) {
+    if (x < 0 || x > 1 || y < 0 || y > 1) return {};
+    return layer_color(sc, 0, x, y);
+}
+
+struct Edge {
+    long double x0, y0, x1, y1;
+};
+
+inline void ring_edges(const packer::SceneRing& r, std::vector<Edge>* out) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        const ScenePoint& p = r[i];
+        const ScenePoint& q = r[(i + 1) % r.size()];
+        out->push_back({p.x, p.y, q.x, q.y});
+    }
+}
+
+/// Exact integral of the scene's colour over the polygon `query` (a simple polygon).
+inline Col integrate(const VectorScene& sc, const std::vector<ScenePoint>& query) {
+    std::vector<Edge> edges;
+    for (const auto& s : sc.shapes)
+        for (const auto& r : s.rings) ring_edges(r, &edges);
+    ring_edges(query, &edges);
+    ring_edges({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, &edges);
+    long double qx0 = 1e30L, qx1 = -1e30L;
+    for (const ScenePoint& p : query) {
+        qx0 = std::min<long double>(qx0, p.x);
+        qx1 = std::max<long double>(qx1, p.x);
+    }
+    std::vector<long double> xs{qx0, qx1};
+    for (const Edge& e : edges) {
+        xs.push_back(e.x0);
+        xs.push_back(e.x1);
+    }
+    for (std::size_t i = 0; i < edges.size(); ++i)
+        for (std::size_t j = i + 1; j < edges.size(); ++j) {
+            const Edge& a = edges[i];
+            const Edge& b = edges[j];
+            const long double dxa = a.x1 - a.x0, dya = a.y1 - a.y0;
+            const long double dxb = b.x1 - b.x0, dyb = b.y1 - b.y0;
+            const long double den = dxa * dyb - dya * dxb;
+            if (den == 0) continue;
+            const long double t = ((b.x0 - a.x0) * dyb - (b.y0 - a.y0) * dxb) / den;
+            const long double u = ((b.x0 - a.x0) * dya - (b.y0 - a.y0) * dxa) / den;
+            if (t >= 0 && t <= 1 && u >= 0 && u <= 1) xs.push_back(a.x0 + t * dxa);
+        }
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    Col total;
+    std::vector<std::pair<long double, long double>> ys;  // (y at xa, y at xb)
+    for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+        const long double xa = xs[k], xb = xs[k + 1];
+        if (xa < qx0 || xb > qx1 || !(xb > xa)) continue;
+        const long double xm = 0.5L * (xa + xb);
+        ys.clear();
+        for (const Edge& e : edges) {
+            const long double lo = std::min(e.x0, e.x1), hi = std::max(e.x0, e.x1);
+            if (!(lo <= xa && hi >= xb) || e.x0 == e.x1) continue;
+            auto at = [&](long double x) {
+                return e.y0 + (e.y1 - e.y0) * ((x - e.x0) / (e.x1 - e.x0));
+            };
+            ys.push_back({at(xa), at(xb)});
+        }
+        std::sort(ys.begin(), ys.end(), [](const auto& p, const auto& q) {
+            return p.first + p.second < q.first + q.second;
+        });
+        for (std::size_t i = 0; i + 1 < ys.size(); ++i) {
+            const long double ha = ys[i + 1].first - ys[i].first;
+            const long double hb = ys[i + 1].second - ys[i].second;
+            const long double area = 0.5L * (ha + hb) * (xb - xa);
+            if (!(area > 0)) continue;
+            const long double ym =
+                0.25L * (ys[i].first + ys[i].second + ys[i + 1].first + ys[i + 1].second);
+            if (std::fabs(winding(query, xm, ym)) < 0.5L) continue;
+            const Col c = point_color(sc, xm, ym);
+            total.r += c.r * area;
+            total.g += c.g * area;
+            total.b += c.b * area;
+            total.a += c.a * area;
+        }
+    }
+    return total;
+}
+
+// ---- scene construction helpers ----
+
+inline std::uint32_t add_shape(VectorScene& sc, std::vector<packer::SceneRing> rings,
+                               SceneColor color, packer::FillRule rule = packer::FillRule::nonzero,
+                               std::uint32_t layer = 0) {
+    if (sc.layers.empty()) sc.layers.emplace_back();
+    packer::SceneShape s;
+    s.rings = std::move(rings);
+    s.rule = rule;
+    s.paint.color = color;
+    sc.shapes.push_back(std::move(s));
+    const auto index = std::uint32_t(sc.shapes.size() - 1);
+    sc.layers[layer].items.push_back({packer::SceneItem::Kind::shape, index});
+    return index;
+}
+
+inline packer::SceneRing rect_ring(double x0, double y0, double x1, double y1) {
+    return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+/// Premultiplied colour from straight components.
+inline SceneColor premul(double r, double g, double b, double a) {
+    return {r * a, g * a, b * a, a};
+}
+
+}  // namespace areal::vtest
