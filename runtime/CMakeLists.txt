@@ -5,12 +5,16 @@ add_library(areal
   src/texture.cpp
   src/raster_sat.cpp
   src/raster_blocked.cpp
+  src/payload.cpp
+  src/vector_payload.cpp
   src/content.cpp
+  src/polygon_clip.cpp
+  src/raster_green.cpp
   src/wrap_axis.cpp
   src/rect_integral.cpp
   src/fragment_cover.cpp
   src/quad_integral.cpp
-  src/polygon_exact.cpp
+  src/plane_polygon.cpp
   src/c_api.cpp
   $<TARGET_OBJECTS:areal_format_reader>)
 add_library(areal::areal ALIAS areal)

@@ -1,15 +1,12 @@
-// The content of the unit texture behind one tree walk, for every leaf kind.
-//
-// The article leaves the walk open ("the next article"); ours: descend from the root; a node
-// whose square the region covers contributes mean * area; a uniform leaf contributes
-// mean * (overlap area); a payload leaf integrates the overlap exactly with its own content
-// (raster: the summed-area table, O(1) for any rectangle; vector: local geometry, version
-// 1.1). Raster files are a single payload leaf (SPEC.md 3.2), so a raster rectangle costs
-// O(1) whatever its size: the cost trap of strips that coarser nodes cannot help with does
-// not arise.
+// The content of the unit texture: the classification tree and its payloads, and the
+// queries the plane-level integrals (rect_integral, plane_polygon) ask of it. Every query
+// goes through the one walk (tree_walk.hpp).
 #pragma once
 
+#include "leaf_square.hpp"
+#include "payload.hpp"
 #include "raster_sat.hpp"
+#include "tree_walk.hpp"
 
 #include <areal/areal.hpp>
 #include <areal/format/reader.hpp>
@@ -25,42 +22,59 @@ class Content {
     explicit Content(const format::TextureView& view);
 
     /// Exact integral over r (inside [0,1]^2). Adds the nodes it touched to *nodes_visited.
-    Rgba integrate_rect(const UnitRect& r, std::uint64_t* nodes_visited) const;
+    Rgba integrate_rect(const UnitRect& r, std::uint64_t* nodes_visited) const {
+        if (m_raster_root) {
+            // The walk meeting a root payload leaf at once (one node, no clipping).
+            if (nodes_visited != nullptr) ++*nodes_visited;
+            return m_payloads.leaf_rect(m_nodes[0], 0, LeafSquare{}, r);
+        }
+        return integrate_rect_walk(r, nodes_visited);
+    }
 
-    /// Exact integral over a simple polygon inside [0,1]^2 (either orientation; the result
-    /// is for the enclosed region, positive). Adds the nodes it touched to *nodes_visited.
-    /// Implemented in polygon_exact.cpp.
-    Rgba integrate_polygon(const Vec2* points, std::size_t count,
-                           std::uint64_t* nodes_visited) const;
+    /// Integral over a simple polygon inside [0,1]^2 (either orientation, any vertex count;
+    /// the result is for the enclosed region, positive). Counts into *tally (nodes, the
+    /// approximation's error area, capacity overflow).
+    Rgba integrate_polygon(const Vec2* points, std::size_t count, const WalkOptions& options,
+                           WalkTally* tally) const;
 
-    /// The colour at a point of [0,1)^2 (the texel or leaf it falls in).
+    /// The colour at a point of [0,1]^2 (clamped into it): the leaf it falls in, asked.
     Rgba point(double u, double v) const;
 
     /// Integral over the whole unit texture (= mean, since its area is 1).
     Rgba total() const { return m_total; }
 
-    /// Width of the content's finest edge band per axis: a texel for raster; used by the
-    /// clamp wrap mode, which extends the edge band to infinity.
+    /// Width of the content's finest edge band per axis: within it the colour equals the
+    /// edge's (a texel for raster, the finest node for trees). Wrap::clamp extends that
+    /// band to infinity.
     double edge_width_u() const { return m_edge_u; }
     double edge_width_v() const { return m_edge_v; }
 
     /// True when the whole unit texture is one raster payload leaf (every raster file with
-    /// more than one colour, SPEC.md 3.2): raster() then answers any rectangle directly.
+    /// more than one colour, SPEC.md 3.2).
     bool raster_root() const { return m_raster_root; }
 
-    const format::Node* nodes() const { return m_nodes; }
-    const RasterSat& raster() const { return m_raster; }
+    /// True when the whole unit texture is one uniform leaf.
+    bool uniform_root() const { return m_nodes != nullptr && m_nodes[0].first_child == 0 &&
+                                       m_nodes[0].payload == 0; }
+
+    /// Estimated cost of an exact polygon integral per unit of boundary length in texture
+    /// widths, per axis (the payloads' work over their extent: texel lines for raster).
+    double work_per_length_u() const { return m_work_u; }
+    double work_per_length_v() const { return m_work_v; }
+
+    const Payloads& payloads() const { return m_payloads; }
+    const RasterSat& raster() const { return m_payloads.raster().table(); }
 
   private:
+    Rgba integrate_rect_walk(const UnitRect& r, std::uint64_t* nodes_visited) const;
+
     const format::Node* m_nodes = nullptr;
     std::uint32_t m_node_count = 0;
-    RasterSat m_raster;
+    Payloads m_payloads;
     Rgba m_total{};
     double m_edge_u = 1, m_edge_v = 1;
+    double m_work_u = 0, m_work_v = 0;
     bool m_raster_root = false;
 };
-
-/// A node's mean as Rgba.
-Rgba node_mean(const format::Node& node);
 
 }  // namespace areal::detail

@@ -36,8 +36,9 @@
 // Nothing here allocates (messages are built only on failure): a quad costs O(fragments)
 // time and O(1) memory.
 #include "fragment_cover.hpp"
-#include "quad_exact.hpp"
+#include "plane_polygon.hpp"
 #include "rect_integral.hpp"
+#include "rgba_math.hpp"
 #include "texture_impl.hpp"
 
 #include <areal/areal.hpp>
@@ -96,14 +97,8 @@ Status check_common(const Vec2* corners, const SampleOptions& options, const voi
     return Status::ok;
 }
 
-Rgba divided(const Rgba& c, double s) { return {c.r / s, c.g / s, c.b / s, c.a / s}; }
-
-void add(Rgba* sum, const Rgba& c) {
-    sum->r += c.r;
-    sum->g += c.g;
-    sum->b += c.b;
-    sum->a += c.a;
-}
+using detail::add;
+using detail::divided;
 
 /// A plane coordinate mapped into [0,1] by the wrap, for the point sample of a degenerate
 /// quad; *outside is set for Wrap::border outside [0,1).
@@ -163,7 +158,7 @@ bool exact_integral(const detail::Content& content, const QuadGeometry& g,
     // Reduced coordinates: the integral is the plane's (the shift is a whole period).
     for (int p = 0; p < g.polygon_count; ++p)
         add(&sum, detail::integrate_plane_polygon(content, g.polygon[p], g.polygon_size[p], options,
-                                                  &counters));
+                                                  detail::WalkOptions{}, &counters));
     r->integral = sum;
     r->area = g.area;
     r->cover_area = g.area;
@@ -187,9 +182,9 @@ bool exact_integral(const detail::Content& content, const QuadGeometry& g,
 /// allowance for the cover's larger fixed cost; measured in bench/quad_micro.cpp (lead's
 /// note in docs/BENCHMARKS.md). Uniform content is always cheaper exactly (mean * area).
 bool exact_is_cheaper(const detail::Content& content, const QuadGeometry& g, double delta) {
-    if (!content.raster_root())
-        return content.nodes() != nullptr && content.nodes()[0].first_child == 0;
-    const double w = 1.0 / content.edge_width_u(), h = 1.0 / content.edge_width_v();
+    if (content.uniform_root()) return true;
+    if (!content.raster_root()) return false;
+    const double w = content.work_per_length_u(), h = content.work_per_length_v();
     const double ex = g.x_max - g.x_min, ey = g.y_max - g.y_min;
     // Texel-line crossings of the boundary: at most 2 per texel column and row it spans.
     const double crossings = 2.0 * (ex * w + ey * h) + 4.0;
@@ -361,10 +356,7 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
     std::uint64_t fragments = 0;
     // A raster file is a single root node, a payload leaf (SPEC.md 3.2): the walk of a child
     // fragment visits that one node and asks the summed-area table, O(1) for any size.
-    const format::Node* root = content.nodes();
-    const bool raster_root = root != nullptr && root->first_child == 0 &&
-                             format::payload_kind(root->payload) == format::PayloadKind::raster &&
-                             content.raster().valid();
+    const bool raster_root = content.raster_root();
     const detail::CoverAxis& axis = axes[plan.axis == detail::StripAxis::columns ? 0 : 1];
     auto each_fragment = [&](auto&& f) {
         detail::for_each_fragment(axis, plan.level, plan.axis, f);
@@ -398,12 +390,7 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
             if (in_one_tile(x0, x1, options.wrap_u, &local.u0, &local.u1) &&
                 in_one_tile(y0, y1, options.wrap_v, &local.v0, &local.v1)) {
                 ++counters.child_fragments;
-                if (raster_root) {
-                    ++counters.nodes_visited;
-                    add(&sum, content.raster().integrate(local));
-                } else {
-                    add(&sum, content.integrate_rect(local, &counters.nodes_visited));
-                }
+                add(&sum, content.integrate_rect(local, &counters.nodes_visited));
                 return;
             }
             add(&sum, detail::integrate_plane_rect(content, x0, y0, x1, y1, options, &counters));

@@ -1,6 +1,8 @@
 // The raster payload: exact integrals from the RSAT summed-area table (formats/SPEC.md 3.3).
 #pragma once
 
+#include "leaf_square.hpp"
+
 #include <areal/areal.hpp>
 #include <areal/format/layout.hpp>
 
@@ -11,11 +13,6 @@ namespace areal::detail {
 
 /// Widest block RasterSat::integrate_weighted takes (texels).
 inline constexpr int PATCH_MAX_WIDTH = 64;
-
-/// A rectangle inside the unit texture, lo <= hi, all in [0,1].
-struct UnitRect {
-    double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
-};
 
 /// One axis of a rectangle in texel units (RasterSat::axis_u / axis_v): up to three blocks of
 /// texels, block b covering texels [line[b], line[b+1]) with the fraction weight[b] of each
@@ -82,7 +79,7 @@ class RasterSat {
     /// The prefix sums of texel row j at column line i, all channels: out[c] = F[j+1][i] -
     /// F[j][i] (wrapping), the sum of texels [0, i) of row j up to a constant per row that
     /// cancels in any difference of two of them. i is clamped into [0, width], j into
-    /// [0, height - 1]. (Green's theorem in polygon_exact.cpp takes only such differences.)
+    /// [0, height - 1]. (Green's theorem in raster_green.cpp takes only such differences.)
     void row_prefix(int i, int j, std::int64_t* out) const {
         if (!valid()) return;
         i = i < 0 ? 0 : (i > m_width ? m_width : i);

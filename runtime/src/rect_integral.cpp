@@ -4,20 +4,12 @@
 // with a count, so the cost is at most 3 x 3 content queries whatever the rectangle's size.
 #include "rect_integral.hpp"
 
+#include "rgba_math.hpp"
 #include "wrap_axis.hpp"
 
 namespace areal::detail {
 
 namespace {
-
-/// sum += c * wx * wy, as (c * wx) * wy, not c * (wx * wy): clamp's stretch weights
-/// L / edge_width can be huge on both axes while the piece's own integral is small.
-inline void add_weighted(Rgba* sum, const Rgba& c, double wx, double wy) {
-    sum->r += c.r * wx * wy;
-    sum->g += c.g * wx * wy;
-    sum->b += c.b * wx * wy;
-    sum->a += c.a * wx * wy;
-}
 
 /// A raster root: every child fragment is a product of one u piece and one v piece, so each
 /// axis piece is turned into texel blocks once (at most 3 + 3 instead of 9 + 9 times).

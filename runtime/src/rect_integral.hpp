@@ -13,6 +13,8 @@ namespace areal::detail {
 struct WalkCounters {
     std::uint64_t nodes_visited = 0;
     std::uint64_t child_fragments = 0;
+    double approx_area = 0;  ///< WalkTally::approx_area summed (polygon walks)
+    bool overflow = false;   ///< a polygon outgrew POLYGON_CAPACITY: the result is invalid
 };
 
 /// The weighted colour (eq. 3) of [u0,u1] x [v0,v1] (finite, u0 <= u1, v0 <= v1), summed

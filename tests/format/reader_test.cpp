@@ -189,7 +189,8 @@ TEST(Reader, UnsupportedMajorVersionAcceptedMinor) {
         store<std::uint16_t>(g, 8, major);
         refresh_checksums(g);
         EXPECT_TRUE(
-            contains(read_error(g), "unsupported format version " + std::to_string(major) + ".0"));
+            contains(read_error(g), "unsupported format version " + std::to_string(major) + "." +
+                                        std::to_string(VERSION_MINOR)));
         EXPECT_TRUE(is_unsupported_version(g.data(), g.size()));
     }
     Bytes g = f;
@@ -326,13 +327,14 @@ TEST(Reader, SectionTableErrors) {
 
 TEST(Reader, UnknownSectionsAreSkippedButChecked) {
     TreeFile t;
-    t.extra.push_back({make_tag('M', 'E', 'T', 'A'), Bytes(100, 0x5A)});
+    // A tag no reader version knows (META, NMEA and VGEO are 1.1's and are validated).
+    t.extra.push_back({make_tag('X', 'T', 'R', 'A'), Bytes(100, 0x5A)});
     Bytes f = t.build();
     std::string error;
     EXPECT_TRUE(read_bytes(f, &error)) << error;
     const SectionEntry e = entry(f, 2);
     f[e.offset + 50] ^= 1;
-    EXPECT_TRUE(contains(read_error(f), "META section"));
+    EXPECT_TRUE(contains(read_error(f), "XTRA section"));
     ReadOptions no_crc;
     no_crc.verify_checksums = false;
     EXPECT_TRUE(read_bytes(f, &error, nullptr, no_crc)) << error;

@@ -179,7 +179,7 @@ TEST(TreeRules, Payloads) {
     t.nodes = TreeFile::bfs_tree({0});
     t.nodes[2].payload = make_payload(PayloadKind::vector, 0);
     std::string e = error_of(t);
-    EXPECT_TRUE(contains(e, "unsupported: vector payload")) << e;
+    EXPECT_TRUE(contains(e, "vector payload but the file has no VGEO section")) << e;
     t.nodes[2].payload = make_payload(PayloadKind(3), 0);
     EXPECT_TRUE(contains(error_of(t), "unknown payload kind 3"));
 }

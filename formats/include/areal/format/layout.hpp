@@ -1,4 +1,5 @@
-// The on-disk records of the areal packed texture format, version 1.0.
+// The on-disk records of the areal packed texture format, version 1.1 (1.0 files stay
+// readable: 1.1 only adds sections, SPEC.md 2.1).
 //
 // formats/SPEC.md is the contract; this header mirrors it field for field. The records are
 // plain little-endian structs with fixed sizes (checked below), so a reader can view a
@@ -12,7 +13,7 @@ namespace areal::format {
 
 inline constexpr std::uint8_t MAGIC[8] = {0x89, 'A', 'R', 'L', '\r', '\n', 0x1A, '\n'};
 inline constexpr std::uint16_t VERSION_MAJOR = 1;
-inline constexpr std::uint16_t VERSION_MINOR = 0;
+inline constexpr std::uint16_t VERSION_MINOR = 1;
 inline constexpr std::uint32_t SECTION_ALIGNMENT = 64;
 inline constexpr std::uint32_t MAX_SECTIONS = 16;
 inline constexpr std::uint32_t MAX_TREE_DEPTH = 48;
@@ -30,6 +31,7 @@ inline constexpr std::uint32_t TAG_INFO = make_tag('I', 'N', 'F', 'O');
 inline constexpr std::uint32_t TAG_TREE = make_tag('T', 'R', 'E', 'E');
 inline constexpr std::uint32_t TAG_RSAT = make_tag('R', 'S', 'A', 'T');
 inline constexpr std::uint32_t TAG_VGEO = make_tag('V', 'G', 'E', 'O');
+inline constexpr std::uint32_t TAG_NMEA = make_tag('N', 'M', 'E', 'A');
 
 struct FileHeader {
     std::uint8_t magic[8];
@@ -97,6 +99,15 @@ struct Node {
     std::uint32_t payload;      ///< 0 = none; else kind << 28 | index
 };
 static_assert(sizeof(Node) == 24);
+
+/// The head of the NMEA section (format 1.1, SPEC.md 3.7): the node means in double, so that
+/// a covered node contributes its exact mean times its area. Followed by node_count x f64[4]
+/// (linear premultiplied RGBA) in TREE order.
+struct MeansRecord {
+    std::uint32_t node_count;
+    std::uint32_t reserved[3];
+};
+static_assert(sizeof(MeansRecord) == 16);
 
 enum class PayloadKind : std::uint32_t { none = 0, raster = 1, vector = 2 };
 inline constexpr std::uint32_t PAYLOAD_KIND_SHIFT = 28;

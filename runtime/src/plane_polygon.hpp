@@ -1,0 +1,48 @@
+// The exact integral of a polygon of the texture plane through the wrap: the reference
+// ("exact") mode of the quad integral, its fallback when a cover would exceed the work
+// bound, and the public integrate_polygon. The article integrates only over its cover of
+// fragments; this mode is ours.
+//
+//   1. The polygon is cut at the unit-tile borders, row of tiles by row. In each row, the
+//      tiles that a side passes through are the boundary tiles: each is clipped out
+//      (polygon_clip.hpp) and integrated. The tiles between two runs of boundary tiles are
+//      wholly inside or wholly outside; one point test decides for the whole run and the run
+//      counts as (number of tiles) x (one tile's integral), so a polygon over 10^6 tiles
+//      costs its boundary, not its area.
+//   2. Each piece is mapped into the unit texture by the wrap mode (periodic: the tile's
+//      offset taken off exactly; mirror: reflected in odd tiles; clamp: outside [0,1] the
+//      texture is the edge band extended, constant across it; border: the border colour
+//      times the piece's area).
+//   3. The content's walk (tree_walk.hpp) integrates the mapped piece over the tree and its
+//      payloads.
+// Cost: O(rows of tiles + boundary tiles + the payloads' work on the pieces).
+#pragma once
+
+#include "content.hpp"
+#include "polygon_clip.hpp"
+#include "rect_integral.hpp"
+
+#include <areal/areal.hpp>
+
+namespace areal::detail {
+
+/// Largest estimated work (exact_work_estimate) the exact mode takes on; beyond it
+/// integrate_quad_exact returns Status::unsupported rather than run for minutes.
+inline constexpr double EXACT_WORK_LIMIT = double(1 << 25);
+
+/// An estimate of the work integrate_plane_polygon would do for this polygon (no texture
+/// access): the payloads' work along its sides, and along the tile borders it cuts, plus
+/// tiles.
+double exact_work_estimate(const Content& content, const Vec2* points, int count);
+
+/// Exact integral (eq. 3: the weighted colour) over a simple polygon of the plane (finite
+/// coordinates, at most POLYGON_CAPACITY vertices, either orientation; the result is for
+/// the enclosed region). More vertices set counters->overflow and return zero (callers
+/// split longer polygons into triangles). Counts the pieces integrated (child_fragments:
+/// one per boundary-tile piece and one per run of whole tiles), the tree nodes the walk
+/// visited, and the approximation's error area (walk_options.approx_level).
+Rgba integrate_plane_polygon(const Content& content, const Vec2* points, int count,
+                             const SampleOptions& options, const WalkOptions& walk_options,
+                             WalkCounters* counters);
+
+}  // namespace areal::detail

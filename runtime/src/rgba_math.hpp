@@ -1,0 +1,35 @@
+// Rgba arithmetic shared by the walk, the tiling and the quad integral.
+#pragma once
+
+#include <areal/areal.hpp>
+
+namespace areal::detail {
+
+inline Rgba scaled(const Rgba& c, double s) { return {c.r * s, c.g * s, c.b * s, c.a * s}; }
+
+inline Rgba divided(const Rgba& c, double s) { return {c.r / s, c.g / s, c.b / s, c.a / s}; }
+
+inline void add(Rgba* sum, const Rgba& c) {
+    sum->r += c.r;
+    sum->g += c.g;
+    sum->b += c.b;
+    sum->a += c.a;
+}
+
+inline void add_scaled(Rgba* sum, const Rgba& c, double s) {
+    sum->r += c.r * s;
+    sum->g += c.g * s;
+    sum->b += c.b * s;
+    sum->a += c.a * s;
+}
+
+/// sum += c * wx * wy, as (c * wx) * wy, not c * (wx * wy): clamp's stretch weights
+/// L / edge_width can be huge on both axes while the piece's own integral is small.
+inline void add_weighted(Rgba* sum, const Rgba& c, double wx, double wy) {
+    sum->r += c.r * wx * wy;
+    sum->g += c.g * wx * wy;
+    sum->b += c.b * wx * wy;
+    sum->a += c.a * wx * wy;
+}
+
+}  // namespace areal::detail
