@@ -1,5 +1,6 @@
 // The vector payload (VGEO, format 1.1, SPEC.md 3.5): a leaf's local geometry, integrated
-// exactly over a rectangle or polygon of its square. The interface is payload.hpp's.
+// exactly over a rectangle or polygon of its square. The interface is payload.hpp's; the
+// field and its closed forms are formats/include/areal/format/vgeo.hpp's.
 #pragma once
 
 #include "leaf_square.hpp"
@@ -16,6 +17,7 @@ class VectorPayload {
   public:
     VectorPayload() = default;
     explicit VectorPayload(const format::TextureView& view);
+    explicit VectorPayload(const format::VgeoView& geometry) : m_geo(geometry) {}
 
     Rgba integrate_rect(std::uint32_t index, const LeafSquare& sq, const UnitRect& r) const;
     Rgba integrate_polygon(std::uint32_t index, const LeafSquare& sq, const Vec2* pts,
@@ -24,6 +26,16 @@ class VectorPayload {
     Rgba edge_integral(std::uint32_t index, const LeafSquare& sq, int side, double t0,
                        double t1) const;
     double work(std::uint32_t index) const;
+
+  private:
+    /// The leaf's segments, or an empty range for an index past the table (the reader
+    /// rejects such files; this keeps a logic slip from reading out of bounds).
+    const format::VgeoSegment* segments(std::uint32_t index, std::uint32_t* count) const;
+    const double* weight(const format::VgeoSegment& s) const {
+        return m_geo.weights + 4 * s.weight;
+    }
+
+    format::VgeoView m_geo;
 };
 
 }  // namespace areal::detail
