@@ -308,11 +308,10 @@ TEST(OpenErrors, NewerMinorVersionIsAccepted) {
     EXPECT_EQ(o.error.status, Status::ok) << o.error.message;
 }
 
-// Format 1.1 reads vector payloads; one without its VGEO section is corrupt.
-TEST(OpenErrors, VectorPayloadWithoutGeometryIsFormatError) {
+TEST(OpenErrors, VectorPayloadIsUnsupported) {
     Node n = leaf(0.5f, 0.5f, 0.5f, 1);
     n.payload = format::make_payload(format::PayloadKind::vector, 0);
-    expect_open_fails(tree_file(2, 0, {n}), Status::format_error, "no VGEO section");
+    expect_open_fails(tree_file(2, 0, {n}), Status::unsupported, "vector payload");
 }
 
 TEST(OpenErrors, BadTreeIsFormatError) {

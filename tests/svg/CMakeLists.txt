@@ -3,7 +3,15 @@
 # curves, and the hostile inputs. Test SVGs are under tests/data/svg (ours, CC0).
 add_executable(svg_test
   area_support.cpp
-  parse_basics_test.cpp)
+  colour_style_test.cpp
+  elements_test.cpp
+  flatten_test.cpp
+  gradient_test.cpp
+  hostile_test.cpp
+  parse_basics_test.cpp
+  path_data_test.cpp
+  stroke_test.cpp
+  transform_test.cpp)
 target_include_directories(svg_test PRIVATE ${PROJECT_SOURCE_DIR}/packer/src/svg)
 target_link_libraries(svg_test PRIVATE areal_packer pugixml::pugixml GTest::gtest_main
   areal_warnings)

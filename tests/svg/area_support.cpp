@@ -1,5 +1,9 @@
 #include "area_support.hpp"
 
+#include <algorithm>
+#include <utility>
+#include <vector>
+
 namespace areal::packer::svg::test {
 
 double signed_area(const SceneRing& r) {
@@ -48,6 +52,33 @@ double filled_area(const SceneShape& s, double x0, double y0, double x1, double 
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) count += inside(s, x0 + (i + 0.5) * dx, y0 + (j + 0.5) * dy);
     return double(count) * dx * dy;
+}
+
+double scanline_area(const SceneShape& s, double y0, double y1, int n) {
+    const double dy = (y1 - y0) / n;
+    double total = 0;
+    std::vector<std::pair<double, int>> crossings;
+    for (int j = 0; j < n; ++j) {
+        const double y = y0 + (j + 0.5) * dy;
+        crossings.clear();
+        for (const SceneRing& r : s.rings) {
+            for (std::size_t i = 0; i < r.size(); ++i) {
+                const ScenePoint& a = r[i];
+                const ScenePoint& b = r[(i + 1) % r.size()];
+                if ((a.y <= y) == (b.y <= y)) continue;
+                const double x = a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x);
+                crossings.emplace_back(x, b.y > a.y ? 1 : -1);
+            }
+        }
+        std::sort(crossings.begin(), crossings.end());
+        int w = 0;
+        for (std::size_t k = 0; k + 1 < crossings.size(); ++k) {
+            w += crossings[k].second;
+            const bool in = s.rule == FillRule::nonzero ? w != 0 : (w % 2) != 0;
+            if (in) total += (crossings[k + 1].first - crossings[k].first) * dy;
+        }
+    }
+    return total;
 }
 
 std::string data_path(const std::string& name) {

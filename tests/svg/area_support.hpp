@@ -23,6 +23,12 @@ bool inside(const SceneShape& shape, double x, double y);
 /// [x0, x1] x [y0, y1]: the error is about perimeter x cell size.
 double filled_area(const SceneShape& shape, double x0, double y0, double x1, double y1, int n);
 
+/// Area of the filled set by horizontal scanlines: on each of n lines the exact crossing
+/// intervals where the shape's rule holds, integrated over y by the midpoint rule. The
+/// covered length is piecewise linear in y for polygons, so only the scanline bins that
+/// hold a vertex contribute error (O(vertices x bin^2)).
+double scanline_area(const SceneShape& shape, double y0, double y1, int n);
+
 /// The scene parsed from a file under tests/data/svg.
 std::string data_path(const std::string& name);
 

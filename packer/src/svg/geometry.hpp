@@ -26,10 +26,15 @@ struct Affine {
     double det() const { return a * d - b * c; }
     /// The largest singular value of the linear part: the most any length is stretched.
     double max_stretch() const {
-        const double p = a * a + b * b + c * c + d * d;
-        const double q = det();
+        // Scaled by the largest entry first, so that squares of 1e200 do not overflow.
+        const double s =
+            std::max(std::max(std::fabs(a), std::fabs(b)), std::max(std::fabs(c), std::fabs(d)));
+        if (!(s > 0) || !std::isfinite(s)) return s;
+        const double ka = a / s, kb = b / s, kc = c / s, kd = d / s;
+        const double p = ka * ka + kb * kb + kc * kc + kd * kd;
+        const double q = ka * kd - kb * kc;
         const double disc = std::sqrt(std::max(0.0, p * p - 4 * q * q));
-        return std::sqrt(std::max(0.0, (p + disc) / 2));
+        return s * std::sqrt(std::max(0.0, (p + disc) / 2));
     }
     bool invertible() const { return std::isfinite(det()) && det() != 0; }
     Affine inverse() const {
