@@ -1,0 +1,67 @@
+// From ray hits to the work the runtime does: a pixel (or a sub-pixel cell) whose four corner
+// hits lie on one surface becomes one footprint quad on the texture plane (F1, seam
+// unwrapping, F2); one whose corners disagree is split 2x2 with new corner rays, down to a
+// fixed depth, each piece weighted by its screen area.
+#pragma once
+
+#include "render.hpp"
+
+#include <areal/areal.hpp>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace areal::view {
+
+/// One region handed to the runtime: a footprint quad (or four equal corners: a point
+/// sample), for one pixel, weighted by the fraction of the pixel it stands for.
+struct QuadJob {
+    std::array<Vec2, 4> corners;
+    double weight = 0;
+    std::int32_t pixel = 0;  ///< x within the row
+    std::int32_t object = 0;
+};
+
+/// The jobs of one image row.
+struct RowWork {
+    std::vector<QuadJob> jobs;
+    std::vector<double> background;  ///< per pixel: the fraction showing the background
+    std::uint64_t rays = 0, mixed_pixels = 0, axis_cells = 0, point_cells = 0;
+    std::vector<FinestFootprint> finest;  ///< per texture
+};
+
+class CellBuilder {
+  public:
+    CellBuilder(const SceneDescription& scene, const Tracer& tracer, const Camera& camera,
+                int max_depth)
+        : m_scene(scene), m_tracer(tracer), m_camera(camera), m_max_depth(max_depth) {}
+
+    /// Pixel (i, j) from its corner hits in the order (i,j), (i+1,j), (i+1,j+1), (i,j+1).
+    void pixel(int i, int j, const std::array<SurfaceHit, 4>& corners, RowWork& row) const;
+
+    /// A point sample job for a hit (no-op on a miss: the caller adds background).
+    bool point_job(const SurfaceHit& hit, int pixel, double weight, RowWork& row) const;
+
+    /// Whether four hits form one quad: the same object and surface, and (for angular
+    /// mappings) not winding around the mapping's axis.
+    bool coherent(const std::array<SurfaceHit, 4>& c, bool* winds_axis) const;
+
+    /// The footprint quad of four coherent hits: F1 points, u unwrapped to the first corner's
+    /// period for angular mappings, then F2.
+    std::array<Vec2, 4> footprint(const std::array<SurfaceHit, 4>& c) const;
+
+    /// F2 of one hit's F1 point.
+    Vec2 texture_point(const SurfaceHit& hit) const;
+
+  private:
+    void cell(double x0, double y0, double size, int depth, const std::array<SurfaceHit, 4>& c,
+              int pixel, RowWork& row) const;
+
+    const SceneDescription& m_scene;
+    const Tracer& m_tracer;
+    const Camera& m_camera;
+    int m_max_depth;
+};
+
+}  // namespace areal::view

@@ -1,0 +1,258 @@
+#include "render.hpp"
+
+#include "cells.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace areal::view {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Estimated cost of a footprint, in cover fragments at `delta` (eq. 9 gives the strip width
+/// l(k) ~ 2 delta S / P; the cheaper strip set has about min(extent) / l(k) strips), or for
+/// delta == 0 in texel-line crossings of the exact integral.
+double estimated_work(const QuadJob& j, double delta, int tree_depth) {
+    double x0 = j.corners[0].x, x1 = x0, y0 = j.corners[0].y, y1 = y0, perimeter = 0, a2 = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+        const Vec2 p = j.corners[k], q = j.corners[(k + 1) % 4];
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+        perimeter += std::hypot(q.x - p.x, q.y - p.y);
+        a2 += p.x * q.y - q.x * p.y;
+    }
+    const double area = std::fabs(a2) / 2;
+    if (!(area > 0)) return 0;  // a point sample
+    if (delta == 0) return 2 * (x1 - x0 + y1 - y0) * std::ldexp(1.0, tree_depth);
+    return std::min(x1 - x0, y1 - y0) * perimeter / (2 * delta * area);
+}
+
+struct GroupResult {
+    std::uint64_t relaxed = 0;
+    double relaxed_delta_max = 0;
+};
+
+/// Integrates one object's jobs of a row: one batch call for the ordinary footprints, one call
+/// each for those over the work bound (at a relaxed delta). A batch the runtime refuses is
+/// redone quad by quad so that only the refused quads lose their colour (counted, drawn in
+/// REFUSED_RGB), never the frame.
+GroupResult integrate_group(const Texture& texture, const QuadOptions& options, double budget,
+                            const std::vector<const QuadJob*>& jobs, std::vector<Vec2>& corners,
+                            std::vector<QuadResult>& results, std::vector<char>& ok) {
+    GroupResult out;
+    const int depth = texture.info().tree_depth;
+    std::vector<std::size_t> normal, heavy;
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+        (estimated_work(*jobs[i], options.delta, depth) > budget ? heavy : normal).push_back(i);
+    results.assign(jobs.size(), QuadResult{});
+    ok.assign(jobs.size(), 1);
+    corners.clear();
+    for (const std::size_t i : normal) corners.insert(corners.end(), jobs[i]->corners.begin(), jobs[i]->corners.end());
+    std::vector<QuadResult> batch(normal.size());
+    if (texture.integrate_quads(corners.data(), normal.size(), options, batch.data()) == Status::ok) {
+        for (std::size_t n = 0; n < normal.size(); ++n) results[normal[n]] = batch[n];
+    } else {
+        for (std::size_t n = 0; n < normal.size(); ++n)
+            ok[normal[n]] = texture.integrate_quad(&corners[4 * n], options, &results[normal[n]]) == Status::ok;
+    }
+    for (const std::size_t i : heavy) {
+        QuadOptions relaxed = options;
+        relaxed.cover_only = true;
+        const double at_delta = options.delta > 0 ? options.delta : 1e-3;
+        relaxed.delta = std::min(1.0, at_delta * estimated_work(*jobs[i], at_delta, depth) / budget);
+        relaxed.delta = std::max(relaxed.delta, at_delta);
+        ok[i] = texture.integrate_quad(jobs[i]->corners.data(), relaxed, &results[i]) == Status::ok;
+        ++out.relaxed;
+        out.relaxed_delta_max = std::max(out.relaxed_delta_max, relaxed.delta);
+    }
+    return out;
+}
+
+QuadOptions options_for(const SceneObject& o, const RenderOptions& r) {
+    QuadOptions q;
+    q.wrap_u = o.wrap_u;
+    q.wrap_v = o.wrap_v;
+    q.border = o.border;
+    q.delta = r.mode == Mode::areal ? r.delta : 0.0;
+    q.cover_only = r.mode == Mode::areal && r.cover_only;
+    return q;
+}
+
+}  // namespace
+
+const char* mode_name(Mode m) {
+    switch (m) {
+        case Mode::point: return "point";
+        case Mode::supersample: return "supersample";
+        case Mode::areal: return "areal";
+        case Mode::exact: return "exact";
+    }
+    return "?";
+}
+
+bool parse_mode(const std::string& s, Mode* m) {
+    if (s == "point") *m = Mode::point;
+    else if (s == "ss" || s == "supersample") *m = Mode::supersample;
+    else if (s == "areal") *m = Mode::areal;
+    else if (s == "exact") *m = Mode::exact;
+    else return false;
+    return true;
+}
+
+namespace {
+
+/// Stage 3 for one row: the runtime integrates each object's jobs, then the row is
+/// composited over the background (colours are premultiplied).
+struct RowResult {
+    std::uint64_t refused = 0, relaxed = 0;
+    double relaxed_delta_max = 0;
+};
+
+RowResult integrate_row(const SceneDescription& scene, TextureSet& textures,
+                        const RenderOptions& options, const RowWork& row, float* out, int width) {
+    std::vector<double> rgb(3 * std::size_t(width), 0.0);
+    const double* bg = scene.background;
+    for (int x = 0; x < width; ++x)
+        for (int k = 0; k < 3; ++k) rgb[3 * std::size_t(x) + std::size_t(k)] = row.background[std::size_t(x)] * bg[k];
+    RowResult rr;
+    std::vector<const QuadJob*> group;
+    std::vector<Vec2> corners;
+    std::vector<QuadResult> results;
+    std::vector<char> ok;
+    for (std::size_t obj = 0; obj < scene.objects.size(); ++obj) {
+        group.clear();
+        for (const QuadJob& j : row.jobs)
+            if (std::size_t(j.object) == obj) group.push_back(&j);
+        if (group.empty()) continue;
+        const SceneObject& o = scene.objects[obj];
+        const Texture& tex = *textures.get(o.texture).texture;
+        const GroupResult g = integrate_group(tex, options_for(o, options), options.fragment_budget,
+                                              group, corners, results, ok);
+        rr.relaxed += g.relaxed;
+        rr.relaxed_delta_max = std::max(rr.relaxed_delta_max, g.relaxed_delta_max);
+        for (std::size_t i = 0; i < group.size(); ++i) {
+            double* px = &rgb[3 * std::size_t(group[i]->pixel)];
+            const double w = group[i]->weight;
+            if (!ok[i]) {
+                ++rr.refused;
+                for (int k = 0; k < 3; ++k) px[k] += w * REFUSED_RGB[k];
+                continue;
+            }
+            const Rgba& c = results[i].color;
+            const double under = 1 - c.a;
+            px[0] += w * (c.r + under * bg[0]);
+            px[1] += w * (c.g + under * bg[1]);
+            px[2] += w * (c.b + under * bg[2]);
+        }
+    }
+    for (std::size_t i = 0; i < rgb.size(); ++i) out[i] = float(rgb[i]);
+    return rr;
+}
+
+}  // namespace
+
+bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame* frame,
+                      const Progress& progress) const {
+    const auto t_start = Clock::now();
+    const int W = camera.width(), H = camera.height();
+    frame->width = W;
+    frame->height = H;
+    frame->rgb.assign(3 * std::size_t(W) * std::size_t(H), 0.0f);
+    FrameStats& st = frame->stats;
+    st = FrameStats{};
+    const std::size_t texture_count = m_scene.textures.size();
+    st.finest.assign(texture_count, FinestFootprint{});
+    const CellBuilder builder(m_scene, m_tracer, camera, std::max(0, options.silhouette_depth));
+    std::vector<RowWork> rows;
+    rows.resize(std::size_t(H));
+    for (RowWork& r : rows) {
+        r.background.assign(std::size_t(W), 0.0);
+        r.finest.assign(texture_count, FinestFootprint{});
+    }
+    const bool areal_like = options.mode == Mode::areal || options.mode == Mode::exact;
+
+    // Stage 1: the (W+1)(H+1) corner rays, each shared by the four pixels around it.
+    const CornerIndex index{W, H};
+    std::vector<SurfaceHit> grid;
+    if (areal_like) {
+        const auto t0 = Clock::now();
+        grid.resize(index.count());
+        tbb::parallel_for(0, H + 1, [&](int j) {
+            for (int i = 0; i <= W; ++i) grid[index(i, j)] = m_tracer.trace(camera.corner_ray(i, j));
+        });
+        st.rays = index.count();
+        st.rays_wall = seconds_since(t0);
+    }
+
+    // Stage 2: quads per pixel (or point samples per sub-pixel for the sampling modes).
+    const auto t1 = Clock::now();
+    const int n = options.mode == Mode::supersample ? std::max(1, options.supersample) : 1;
+    tbb::parallel_for(0, H, [&](int j) {
+        RowWork& row = rows[std::size_t(j)];
+        for (int i = 0; i < W; ++i) {
+            if (areal_like) {
+                builder.pixel(i, j,
+                              {grid[index(i, j)], grid[index(i + 1, j)], grid[index(i + 1, j + 1)],
+                               grid[index(i, j + 1)]},
+                              row);
+                continue;
+            }
+            const double w = 1.0 / (double(n) * double(n));
+            for (int b = 0; b < n; ++b)
+                for (int a = 0; a < n; ++a) {
+                    const SurfaceHit h = m_tracer.trace(
+                        camera.ray_through(i + (a + 0.5) / n, j + (b + 0.5) / n));
+                    ++row.rays;
+                    if (!builder.point_job(h, i, w, row)) row.background[std::size_t(i)] += w;
+                }
+        }
+    });
+    st.quads_wall = seconds_since(t1);
+    for (const RowWork& r : rows) {
+        st.rays += r.rays;
+        st.quads += r.jobs.size();
+        st.mixed_pixels += r.mixed_pixels;
+        st.axis_cells += r.axis_cells;
+        st.point_cells += r.point_cells;
+        for (std::size_t t = 0; t < texture_count; ++t) st.finest[t].merge(r.finest[t]);
+    }
+    grid.clear();
+    grid.shrink_to_fit();
+
+    // Textures packed on the fly are packed now, as deep as this view's finest footprint.
+    for (std::size_t t = 0; t < texture_count; ++t)
+        (void)m_textures.get(int(t), st.finest[t].finest_minor());
+
+    // Stage 3: the runtime.
+    const auto t2 = Clock::now();
+    std::atomic<int> done{0};
+    std::atomic<bool> cancelled{false};
+    std::vector<RowResult> row_results(static_cast<std::size_t>(H));
+    tbb::parallel_for(0, H, [&](int j) {
+        if (cancelled.load(std::memory_order_relaxed)) return;
+        row_results[std::size_t(j)] =
+            integrate_row(m_scene, m_textures, options, rows[std::size_t(j)], frame->at(0, j), W);
+        rows[std::size_t(j)] = RowWork{};
+        const int d = ++done;
+        if (progress && !progress(d, H)) cancelled = true;
+    });
+    st.integrate_wall = seconds_since(t2);
+    for (const RowResult& r : row_results) {
+        st.refused += r.refused;
+        st.relaxed += r.relaxed;
+        st.relaxed_delta_max = std::max(st.relaxed_delta_max, r.relaxed_delta_max);
+    }
+    st.total_wall = seconds_since(t_start);
+    return !cancelled;
+}
+
+}  // namespace areal::view

@@ -1,0 +1,100 @@
+#include "textures.hpp"
+
+#include <areal/packer/pack.hpp>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <utility>
+
+namespace areal::view {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The packer's depth options (PackOptions::finest_footprint) and in-memory entry point
+// (pack_to_memory) arrive from other work in progress; these overloads use them when the
+// packer header declares them and fall back otherwise, so the viewer builds either way.
+template <typename O>
+auto set_finest_footprint(O& options, double footprint, int)
+    -> decltype(options.finest_footprint = footprint, bool()) {
+    options.finest_footprint = footprint;
+    return true;
+}
+template <typename O>
+bool set_finest_footprint(O&, double, long) {
+    return false;
+}
+
+template <typename O>
+auto pack_in_memory(const std::string& input, const O& options, std::vector<std::uint8_t>* out,
+                    int) -> decltype(pack_to_memory(input, options), bool()) {
+    *out = pack_to_memory(input, options);
+    return true;
+}
+template <typename O>
+bool pack_in_memory(const std::string&, const O&, std::vector<std::uint8_t>*, long) {
+    return false;
+}
+
+/// Packs through a temporary file, opens (maps) it and unlinks it: the mapping outlives the
+/// name on POSIX systems.
+std::shared_ptr<const Texture> pack_via_file(const std::string& input,
+                                             const packer::PackOptions& options, Error* err,
+                                             std::uint64_t* bytes) {
+    static std::atomic<unsigned> counter{0};
+    const fs::path tmp = fs::temp_directory_path() /
+                         ("areal-view-" + std::to_string(::getpid()) + "-" +
+                          std::to_string(counter++) + ".areal");
+    const packer::PackSummary summary = packer::pack_file(input, tmp.string(), options);
+    *bytes = summary.packed_bytes;
+    auto texture = Texture::open(tmp.string(), err);
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    return texture;
+}
+
+}  // namespace
+
+bool TextureSet::loaded(int i) const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_loaded[std::size_t(i)] != nullptr;
+}
+
+const LoadedTexture& TextureSet::get(int i, double finest_footprint) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    auto& slot = m_loaded[std::size_t(i)];
+    if (slot) return *slot;
+    const TextureSource& src = m_scene->textures[std::size_t(i)];
+    auto t = std::make_unique<LoadedTexture>();
+    Error err;
+    if (src.packed) {
+        t->texture = Texture::open(src.path, &err);
+    } else {
+        packer::PackOptions options;
+        if (finest_footprint > 0)
+            t->depth_limited = set_finest_footprint(options, finest_footprint, 0);
+        t->packed_here = true;
+        t->packed_for_footprint = t->depth_limited ? finest_footprint : 0;
+        try {
+            if (pack_in_memory(src.path, options, &t->bytes, 0)) {
+                t->packed_bytes = t->bytes.size();
+                t->texture = Texture::open_memory(t->bytes.data(), t->bytes.size(), &err);
+            } else {
+                t->texture = pack_via_file(src.path, options, &err, &t->packed_bytes);
+            }
+        } catch (const packer::PackError& e) {
+            throw SceneError(m_scene->path + ": " + src.pointer + ": cannot pack: " + e.what());
+        }
+    }
+    if (!t->texture)
+        throw SceneError(m_scene->path + ": " + src.pointer + ": " + src.path + ": " +
+                         err.message);
+    if (!t->packed_bytes) t->packed_bytes = t->texture->info().file_bytes;
+    slot = std::move(t);
+    return *slot;
+}
+
+}  // namespace areal::view
