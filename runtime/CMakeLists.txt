@@ -15,6 +15,7 @@ add_library(areal
   src/fragment_cover.cpp
   src/quad_integral.cpp
   src/plane_polygon.cpp
+  src/polygon_integral.cpp
   src/c_api.cpp
   $<TARGET_OBJECTS:areal_format_reader>)
 add_library(areal::areal ALIAS areal)

@@ -306,6 +306,67 @@ bool check_rsat(const Located& s, std::string* error, const RasterSatRecord** ou
     return true;
 }
 
+/// NMEA (SPEC.md 3.7): the node means in double, one per TREE node, finite, and each the
+/// TREE section's float mean before rounding (the two sections state the same means).
+bool check_nmea(const Located& s, TextureView* view, std::string* error) {
+    const unsigned long long at = s.offset;
+    if (s.size < sizeof(MeansRecord))
+        return fail(error,
+                    "NMEA section (offset %llu): size %llu is smaller than the %zu-byte record", at,
+                    (unsigned long long)s.size, sizeof(MeansRecord));
+    const auto* rec = reinterpret_cast<const MeansRecord*>(s.data);
+    if (rec->reserved[0] != 0 || rec->reserved[1] != 0 || rec->reserved[2] != 0)
+        return fail(error, "NMEA section (offset %llu): reserved words at offset %llu are not zero",
+                    at, at + 4);
+    if (rec->node_count != view->node_count)
+        return fail(error,
+                    "NMEA section (offset %llu): node_count %" PRIu32
+                    " does not match the TREE section's %" PRIu32,
+                    at, rec->node_count, view->node_count);
+    const std::uint64_t expected = sizeof(MeansRecord) + 32ull * rec->node_count;
+    if (s.size != expected)
+        return fail(error,
+                    "NMEA section (offset %llu): size %llu, but 16 + 32 * node_count %" PRIu32
+                    " = %llu",
+                    at, (unsigned long long)s.size, rec->node_count,
+                    (unsigned long long)expected);
+    // 64-aligned section + 16-byte record: the doubles are 8-aligned.
+    const auto* means = reinterpret_cast<const double*>(s.data + sizeof(MeansRecord));
+    for (std::uint32_t i = 0; i < rec->node_count; ++i)
+        for (int c = 0; c < 4; ++c) {
+            const double m = means[4 * std::size_t(i) + std::size_t(c)];
+            const unsigned long long byte = at + sizeof(MeansRecord) + 32ull * i + 8ull * unsigned(c);
+            if (!std::isfinite(m))
+                return fail(error,
+                            "NMEA section (offset %llu): node %" PRIu32
+                            ": mean[%d] at byte %llu is not finite",
+                            at, i, c, byte);
+            if (float(m) != view->nodes[i].mean[c])
+                return fail(error,
+                            "NMEA section (offset %llu): node %" PRIu32
+                            ": mean[%d] %.17g at byte %llu does not round to the TREE mean %.9g",
+                            at, i, c, m, byte, double(view->nodes[i].mean[c]));
+        }
+    view->node_means = means;
+    return true;
+}
+
+/// ceil(log2(max(w, h))): the level whose squares are no larger than a texel (SPEC.md 3.1).
+std::uint32_t raster_depth(std::uint32_t w, std::uint32_t h) {
+    const std::uint32_t m = w > h ? w : h;
+    std::uint32_t d = 0;
+    while ((std::uint64_t(1) << d) < m) ++d;
+    return d;
+}
+
+/// The RSAT channel count the INFO section implies (SPEC.md 5): one grey or three colour
+/// channels, plus alpha when the source had one.
+std::uint32_t implied_channels(const InfoRecord& info) {
+    const std::uint32_t alpha = info.source_alpha != 0 ? 1 : 0;
+    const std::uint32_t colour = info.source_channels >= 3 + alpha ? 3 : 1;
+    return colour + alpha;
+}
+
 }  // namespace
 
 bool is_unsupported_version(const void* data, std::size_t size) {
@@ -384,6 +445,7 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     TextureView view;
     view.header = h;
     Located info, tree, rsat;
+    Located nmea;  // SPEC.md 3.7
     Located meta;  // SPEC.md 3.4, validated in meta_reader.cpp
     Located vgeo;  // SPEC.md 3.5, validated in vgeo_reader.cpp
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -450,6 +512,7 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
         if (e.tag == TAG_INFO) info = loc;
         else if (e.tag == TAG_TREE) tree = loc;
         else if (e.tag == TAG_RSAT) rsat = loc;
+        else if (e.tag == TAG_NMEA) nmea = loc;
         else if (e.tag == TAG_META) meta = loc;
         else if (e.tag == TAG_VGEO) vgeo = loc;
         // Unknown tags (META, a newer minor's sections) are skipped.
@@ -483,6 +546,7 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     if (!check_info(info, &view, error)) return false;
     bool has_raster = false;
     if (!check_tree(tree, &view, &has_raster, error)) return false;
+    if (nmea.present && !check_nmea(nmea, &view, error)) return false;
     const RasterSatRecord* raster = nullptr;
     if (rsat.present && !check_rsat(rsat, error, &raster)) return false;
     if (meta.present && !check_meta_section(meta.data, meta.offset, meta.size, error))
@@ -512,6 +576,19 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
                         " does not match the RSAT table's %" PRIu32 "x%" PRIu32,
                         (unsigned long long)info.offset, view.info->source_width,
                         view.info->source_height, raster->width, raster->height);
+        if (raster->channels != implied_channels(*view.info))
+            return fail(error,
+                        "INFO section (offset %llu): source_channels %" PRIu32
+                        " and source_alpha %" PRIu32 " imply %" PRIu32
+                        " stored channels, but the RSAT table has %" PRIu32,
+                        (unsigned long long)info.offset, view.info->source_channels,
+                        view.info->source_alpha, implied_channels(*view.info), raster->channels);
+        if (view.info->tree_depth != raster_depth(raster->width, raster->height))
+            return fail(error,
+                        "INFO section (offset %llu): tree_depth %" PRIu32
+                        " but a %" PRIu32 "x%" PRIu32 " raster root has depth %" PRIu32,
+                        (unsigned long long)info.offset, view.info->tree_depth, raster->width,
+                        raster->height, raster_depth(raster->width, raster->height));
         view.raster = raster;
         view.raster_table =
             reinterpret_cast<const std::int64_t*>(rsat.data + sizeof(RasterSatRecord));

@@ -63,17 +63,6 @@ double length(double dx, double dy) {
     return std::hypot(dx, dy);
 }
 
-double axis_shift(double min_coordinate, Wrap wrap) {
-    // Periodic: the integer part of the smallest coordinate; mirror: the even integer below
-    // it (period 2). Clamp and border are not translation invariant: no shift.
-    switch (wrap) {
-        case Wrap::periodic: return floor_exact(min_coordinate);
-        case Wrap::mirror: return 2.0 * floor_exact(min_coordinate * 0.5);
-        case Wrap::clamp:
-        case Wrap::border: break;
-    }
-    return 0.0;
-}
 
 }  // namespace
 
@@ -87,7 +76,7 @@ QuadGeometry make_quad_geometry(const Vec2 corners[4], Wrap wrap_u, Wrap wrap_v)
         mx = std::min(mx, corners[i].x);
         my = std::min(my, corners[i].y);
     }
-    g.shift = {axis_shift(mx, wrap_u), axis_shift(my, wrap_v)};
+    g.shift = {period_shift(mx, wrap_u), period_shift(my, wrap_v)};
     Vec2 c[4];
     for (int i = 0; i < 4; ++i) c[i] = {corners[i].x - g.shift.x, corners[i].y - g.shift.y};
 

@@ -30,6 +30,20 @@ inline double ceil_exact(double x) { return -floor_exact(-x); }
 /// is exact (a power-of-two scaling, then an exact difference of nearby integers).
 inline bool odd_integer(double t) { return std::fabs(t - 2.0 * floor_exact(t * 0.5)) == 1.0; }
 
+/// The exact integer translation a region whose smallest coordinate is `min_coordinate` may
+/// be moved by without changing its integral under `wrap`: periodic, the integer part;
+/// mirror, the even integer below it (period 2); clamp and border are not translation
+/// invariant (0). Subtracting it is exact for coordinates near the minimum (Sterbenz).
+inline double period_shift(double min_coordinate, Wrap wrap) {
+    switch (wrap) {
+        case Wrap::periodic: return floor_exact(min_coordinate);
+        case Wrap::mirror: return 2.0 * floor_exact(min_coordinate * 0.5);
+        case Wrap::clamp:
+        case Wrap::border: break;
+    }
+    return 0.0;
+}
+
 struct AxisPiece {
     double lo = 0, hi = 0;  ///< inside [0,1], lo <= hi
     double weight = 1;      ///< copies of this piece (whole tiles; clamp's stretched edge band)

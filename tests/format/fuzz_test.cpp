@@ -47,7 +47,7 @@ std::vector<Bytes> seeds() {
     out.push_back(raster_file(1, 7, 1, 6));
     TreeFile t;  // a deep tree of uniform leaves (vector-like shape) with an unknown section
     t.nodes = TreeFile::bfs_tree({0, 2, 4, 7, 9, 14});
-    t.extra.push_back({make_tag('M', 'E', 'T', 'A'), Bytes(70, 3)});
+    t.extra.push_back({make_tag('X', 'T', 'R', 'A'), Bytes(70, 3)});  // no reader knows XTRA
     out.push_back(t.build());
     return out;
 }

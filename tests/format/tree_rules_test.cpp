@@ -157,6 +157,7 @@ TEST(TreeRules, Payloads) {
     t.rsat.clear();
     t.info.kind = std::uint32_t(TextureKind::raster);
     t.info.source_width = t.info.source_height = 1;
+    t.info.tree_depth = 0;  // ceil(log2(1)): INFO and RSAT state the depth both
     t.nodes = TreeFile::bfs_tree({});
     t.nodes[0].payload = make_payload(PayloadKind::raster, 0);
     EXPECT_TRUE(contains(error_of(t), "raster payload but the file has no RSAT section"));
@@ -176,12 +177,13 @@ TEST(TreeRules, Payloads) {
     t.info.kind = std::uint32_t(TextureKind::raster);
     // Vector and unknown kinds, on a leaf below the root.
     t.rsat.clear();
+    t.info.tree_depth = 8;
     t.nodes = TreeFile::bfs_tree({0});
     t.nodes[2].payload = make_payload(PayloadKind::vector, 0);
     std::string e = error_of(t);
     EXPECT_TRUE(contains(e, "vector payload but the file has no VGEO section")) << e;
-    t.nodes[2].payload = make_payload(PayloadKind(3), 0);
-    EXPECT_TRUE(contains(error_of(t), "unknown payload kind 3"));
+    t.nodes[2].payload = make_payload(PayloadKind(4), 0);  // 3 is RBLK (SPEC.md 3.6)
+    EXPECT_TRUE(contains(error_of(t), "unknown payload kind 4"));
 }
 
 TEST(TreeRules, RasterSatRecord) {
@@ -190,6 +192,8 @@ TEST(TreeRules, RasterSatRecord) {
     t.info.tree_depth = 3;
     t.info.source_width = 5;
     t.info.source_height = 7;
+    t.info.source_channels = 3;  // RGB, no alpha: what a 3-channel table stores
+    t.info.source_alpha = 0;
     t.nodes[0].payload = make_payload(PayloadKind::raster, 0);
     t.rsat = zero_rsat(5, 7, 3);
     expect_ok(t);

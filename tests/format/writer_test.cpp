@@ -52,7 +52,7 @@ TEST(Writer, LayoutFollowsSpec) {
     const FileHeader h = header_of(f);
     EXPECT_EQ(std::memcmp(h.magic, MAGIC, 8), 0);
     EXPECT_EQ(h.version_major, 1);
-    EXPECT_EQ(h.version_minor, 0);
+    EXPECT_EQ(h.version_minor, VERSION_MINOR);
     EXPECT_EQ(h.header_size, 64u);
     EXPECT_EQ(h.section_count, 3u);
     EXPECT_EQ(h.section_table_offset, 64u);

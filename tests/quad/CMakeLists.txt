@@ -9,6 +9,7 @@ add_executable(quad_test
   quad_paths_test.cpp
   quad_switch_test.cpp
   quad_hostile_test.cpp
+  content_kinds_test.cpp
   ${PROJECT_SOURCE_DIR}/runtime/src/fragment_cover.cpp)
 target_include_directories(quad_test PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/runtime/src)

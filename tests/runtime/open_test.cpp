@@ -308,10 +308,11 @@ TEST(OpenErrors, NewerMinorVersionIsAccepted) {
     EXPECT_EQ(o.error.status, Status::ok) << o.error.message;
 }
 
-TEST(OpenErrors, VectorPayloadIsUnsupported) {
+// Format 1.1 reads vector payloads; one without its VGEO section is corrupt.
+TEST(OpenErrors, VectorPayloadWithoutGeometryIsFormatError) {
     Node n = leaf(0.5f, 0.5f, 0.5f, 1);
     n.payload = format::make_payload(format::PayloadKind::vector, 0);
-    expect_open_fails(tree_file(2, 0, {n}), Status::unsupported, "vector payload");
+    expect_open_fails(tree_file(2, 0, {n}), Status::format_error, "no VGEO section");
 }
 
 TEST(OpenErrors, BadTreeIsFormatError) {

@@ -206,6 +206,16 @@ class AREAL_API Texture {
     Status integrate_quad_exact(const Vec2 corners[4], const SampleOptions& options,
                                 QuadResult* out, Error* error = nullptr) const noexcept;
 
+    /// Exact integral over a simple polygon of the texture plane: `count` >= 3 vertices in
+    /// order around it (either orientation, the closing edge implicit), finite coordinates,
+    /// wrapped per options as for the quad. The result is for the enclosed region (area > 0
+    /// whatever the orientation). A polygon whose sides cross is integrated with the signed
+    /// winding of each part (a bow-tie's lobes cancel): pass simple polygons. Cost: its
+    /// boundary's crossings of texel and tile lines, not its area; a polygon whose estimated
+    /// work exceeds the exact mode's bound returns Status::unsupported.
+    Status integrate_polygon(const Vec2* points, std::size_t count, const SampleOptions& options,
+                             AreaIntegral* out, Error* error = nullptr) const noexcept;
+
     /// integrate_quad over count quads: corners[4*i .. 4*i+3] -> results[i]. Stops at the
     /// first quad that fails (its index is in the message) and returns its status.
     Status integrate_quads(const Vec2* corners, std::size_t count, const QuadOptions& options,

@@ -30,6 +30,9 @@ struct TextureView {
     const std::int64_t* raster_table = nullptr;
     /// VGEO (format 1.1, SPEC.md 3.5): the vector leaves' geometry; empty when absent.
     VgeoView vector_geometry;
+    /// NMEA (format 1.1): node_count x 4 node means in double, TREE order; null when the file
+    /// has no NMEA section (format 1.0, or a single-node tree).
+    const double* node_means = nullptr;
 };
 
 struct ReadOptions {
