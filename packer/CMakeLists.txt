@@ -25,5 +25,5 @@ areal_install_tool(areal-pack)  # cmake/AREALInstall.cmake: $ORIGIN run path
 
 # Vector art (issue 7; H3b): composition with CGAL, the tree, VGEO. CGAL stays in these files.
 target_sources(areal_packer PRIVATE src/vector/compose.cpp src/vector/vector_tree.cpp
-  src/vector/vgeo_write.cpp src/vector/vector_pack.cpp)
+  src/vector/vgeo_write.cpp src/vector/vector_pack.cpp src/vector/vector_pack_svg.cpp)
 target_link_libraries(areal_packer PRIVATE CGAL::CGAL)

@@ -43,9 +43,11 @@ bool check_vgeo_section(const std::uint8_t* data, std::uint64_t offset, std::uin
             return fail(error,
                         "VGEO section (offset %llu): reserved byte at offset %llu is not zero", at,
                         at + offsetof(VgeoRecord, reserved) + k);
-    if (rec.coordinate_bits != std::uint32_t(VGEO_COORDINATE_BITS))
-        return fail(error, "VGEO section (offset %llu): coordinate_bits %" PRIu32 " (must be %d)",
-                    at, rec.coordinate_bits, VGEO_COORDINATE_BITS);
+    if (rec.coordinate_format != VGEO_COORDINATES_F64)
+        return fail(error,
+                    "VGEO section (offset %llu): coordinate_format %" PRIu32 " (must be %" PRIu32
+                    ")",
+                    at, rec.coordinate_format, VGEO_COORDINATES_F64);
     const std::uint64_t expected =
         vgeo_section_size(rec.leaf_count, rec.weight_count, rec.segment_count);
     if (size != expected)
@@ -80,18 +82,24 @@ bool check_vgeo_section(const std::uint8_t* data, std::uint64_t offset, std::uin
     const auto* segments = reinterpret_cast<const VgeoSegment*>(data + segments_at);
     for (std::uint32_t i = 0; i < rec.segment_count; ++i) {
         const VgeoSegment& s = segments[i];
-        const unsigned long long seg_at = at + segments_at + 20ull * i;
-        if (s.x0 > VGEO_COORDINATE_ONE || s.y0 > VGEO_COORDINATE_ONE ||
-            s.x1 > VGEO_COORDINATE_ONE || s.y1 > VGEO_COORDINATE_ONE)
+        const unsigned long long seg_at = at + segments_at + 40ull * i;
+        const double c[4] = {s.x0, s.y0, s.x1, s.y1};
+        for (int k = 0; k < 4; ++k)
+            if (!(c[k] >= 0.0 && c[k] <= 1.0))  // also rejects NaN
+                return fail(error,
+                            "VGEO section (offset %llu): segment %" PRIu32
+                            " (byte %llu): coordinate %d is %g, not in [0, 1] (the leaf)",
+                            at, i, seg_at, k, c[k]);
+        if (!(s.x0 < s.x1))
             return fail(error,
                         "VGEO section (offset %llu): segment %" PRIu32
-                        " (byte %llu): a coordinate exceeds 2^%d (the leaf's side)",
-                        at, i, seg_at, VGEO_COORDINATE_BITS);
-        if (s.x0 >= s.x1)
-            return fail(error,
-                        "VGEO section (offset %llu): segment %" PRIu32 " (byte %llu): x0 %" PRIu32
-                        " is not left of x1 %" PRIu32,
+                        " (byte %llu): x0 %g is not left of x1 %g",
                         at, i, seg_at, s.x0, s.x1);
+        if (s.reserved != 0)
+            return fail(error,
+                        "VGEO section (offset %llu): segment %" PRIu32
+                        " (byte %llu): reserved word is not zero",
+                        at, i, seg_at);
         if (s.weight >= rec.weight_count)
             return fail(error,
                         "VGEO section (offset %llu): segment %" PRIu32

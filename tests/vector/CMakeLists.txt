@@ -1,7 +1,9 @@
 # Vector textures (issue 7): composition, tree, VGEO, the runtime's vector leaf, against the
 # independent slab reference (vector_reference.hpp), CGAL and rsvg-convert.
 add_executable(vector_test
-  vector_pack_test.cpp)
+  vector_pack_test.cpp
+  vector_hard_cases_test.cpp
+  vgeo_corruption_test.cpp)
 target_include_directories(vector_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(vector_test PRIVATE areal_packer areal::areal areal_format_writer
   GTest::gtest_main areal_warnings)

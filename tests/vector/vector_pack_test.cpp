@@ -1,11 +1,11 @@
 // The vector packer end to end: scenes built in code -> pack_vector_scene -> the runtime's
 // exact integrals, against the independent slab reference (vector_reference.hpp).
 //
-// Tolerances. The packed geometry is the scene's, rounded twice: CGAL's exact intersection
-// points to double (relative 2^-53), and each leaf's coordinates to 2^-31 of its side. Scenes
-// whose vertices and crossings lie on a 2^-12 grid survive both roundings exactly, so there
-// the integrals agree to double rounding: 1e-9 relative (plus 1e-15 absolute for integrals
-// near zero) is far above what summing a few hundred terms can lose (~1e-13).
+// Tolerances. The packed geometry is the scene's with CGAL's exact intersection points
+// rounded to double (2^-53 relative). Scenes whose vertices and crossings lie on a 2^-7 grid
+// are stored exactly, so the integrals agree to double rounding of the sums: 1e-9 relative
+// (plus 1e-15 absolute for integrals near zero) is far above what summing a few hundred
+// terms can lose (~1e-13).
 #include <areal/areal.hpp>
 #include <areal/format/reader.hpp>
 #include <areal/packer/vector_pack.hpp>
@@ -18,55 +18,10 @@
 #include <random>
 #include <vector>
 
-#include "vector_reference.hpp"
+#include "vector_test_util.hpp"
 
 namespace areal::vtest {
 namespace {
-
-struct Packed {
-    std::vector<std::uint64_t> words;  // 8-byte aligned storage
-    std::size_t size = 0;
-    std::shared_ptr<const Texture> texture;
-    packer::VectorPackSummary summary;
-};
-
-std::unique_ptr<Packed> pack(const VectorScene& sc, packer::VectorPackOptions opt = {}) {
-    auto p = std::make_unique<Packed>();
-    const std::vector<std::uint8_t> bytes =
-        packer::pack_vector_scene(sc, "test.svg", opt, &p->summary);
-    p->size = bytes.size();
-    p->words.assign((bytes.size() + 7) / 8, 0);
-    std::memcpy(p->words.data(), bytes.data(), bytes.size());
-    Error err;
-    p->texture = Texture::open_memory(p->words.data(), p->size, &err);
-    EXPECT_TRUE(p->texture) << err.message;
-    return p;
-}
-
-Rgba rect_integral(const Texture& t, double u0, double v0, double u1, double v1) {
-    AreaIntegral out;
-    Error err;
-    EXPECT_EQ(t.integrate_rect(u0, v0, u1, v1, SampleOptions{}, &out, &err), Status::ok)
-        << err.message;
-    return out.integral;
-}
-
-Rgba quad_exact(const Texture& t, const std::vector<ScenePoint>& q) {
-    Vec2 c[4];
-    for (int i = 0; i < 4; ++i) c[i] = {q[std::size_t(i)].x, q[std::size_t(i)].y};
-    QuadResult out;
-    Error err;
-    EXPECT_EQ(t.integrate_quad_exact(c, SampleOptions{}, &out, &err), Status::ok) << err.message;
-    return out.integral;
-}
-
-void expect_close(const Rgba& got, const Col& want, double rel, const char* what) {
-    const long double w[4] = {want.r, want.g, want.b, want.a};
-    const double g[4] = {got.r, got.g, got.b, got.a};
-    for (int c = 0; c < 4; ++c)
-        EXPECT_NEAR(g[c], double(w[c]), rel * std::fabs(double(w[c])) + 1e-15)
-            << what << " channel " << c;
-}
 
 /// Random axis-aligned and 45-degree shapes on a 2^-6 grid, some translucent, nested in a
 /// translucent layer, both fill rules: crossings of such edges stay on a 2^-7 grid.
@@ -111,7 +66,9 @@ TEST(VectorPack, SingleRectangleIsExact) {
 TEST(VectorPack, RandomRectanglesMatchTheSlabReference) {
     for (std::uint32_t seed : {1u, 2u, 3u}) {
         const VectorScene sc = grid_scene(seed, 14);
-        auto p = pack(sc);
+        packer::VectorPackOptions opt;
+        opt.leaf_budget = 4;
+        auto p = pack(sc, opt);
         ASSERT_TRUE(p->texture);
         // The scene must exercise the tree: several levels, vector and uniform leaves.
         EXPECT_GE(p->summary.tree_depth, 2u);

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <unordered_map>
 #include <utility>
 
 namespace areal::packer::vector {
@@ -390,20 +391,76 @@ Composition compose(const VectorScene& scene) {
 
     // Boundaries: edges between faces of different colour, oriented left to right; the face
     // on the left of a left-to-right halfedge is below it in texture space (v down).
+    struct Boundary {
+        Arrangement::Halfedge_handle h;  // left to right
+        Weight w;
+    };
+    std::vector<Boundary> bounds;
+    std::unordered_map<const void*, std::size_t> bound_of;  // either halfedge -> index
     for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
         Arrangement::Halfedge_handle h = e;
         if (h->direction() != CGAL::ARR_LEFT_TO_RIGHT) h = h->twin();
         const Weight& below = colors[h->face()->data()];
         const Weight& above = colors[h->twin()->face()->data()];
         if (below == above) continue;
-        ColourEdge ce{to_double(h->source()->point().x()),
-                      to_double(h->source()->point().y()),
-                      to_double(h->target()->point().x()),
-                      to_double(h->target()->point().y()),
-                      {}};
+        Weight w;
+        for (std::size_t c = 0; c < 4; ++c) w[c] = above[c] - below[c];
+        bound_of[&*h] = bounds.size();
+        bound_of[&*h->twin()] = bounds.size();
+        bounds.push_back({h, w});
+    }
+    // Collinear boundary edges of one weight meeting at a vertex that no other boundary
+    // touches are one segment (the arrangement splits edges wherever any input vertex lies,
+    // e.g. where abutting shapes meet): merge such chains, exactly.
+    std::vector<std::size_t> parent(bounds.size());
+    for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+    auto root = [&](std::size_t i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+    };
+    for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
+        if (v->is_isolated()) continue;
+        std::size_t found[2] = {0, 0};
+        int n = 0;
+        auto first = v->incident_halfedges(), h = first;
+        do {
+            const auto it = bound_of.find(&*h);
+            if (it != bound_of.end()) {
+                if (n < 2) found[n] = it->second;
+                ++n;
+            }
+        } while (++h != first);
+        if (n != 2) continue;
+        const Boundary& a = bounds[found[0]];
+        const Boundary& b = bounds[found[1]];
+        if (a.w != b.w) continue;
+        const Point& pa =
+            a.h->source()->point() == v->point() ? a.h->target()->point() : a.h->source()->point();
+        const Point& pb =
+            b.h->source()->point() == v->point() ? b.h->target()->point() : b.h->source()->point();
+        if (!CGAL::collinear(pa, v->point(), pb)) continue;
+        parent[root(found[0])] = root(found[1]);
+    }
+    std::vector<std::pair<Point, Point>> extent(bounds.size());
+    std::vector<bool> seen(bounds.size(), false);
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+        const std::size_t r = root(i);
+        const Point& s = bounds[i].h->source()->point();
+        const Point& t = bounds[i].h->target()->point();
+        if (!seen[r]) {
+            seen[r] = true;
+            extent[r] = {s, t};
+            continue;
+        }
+        if (CGAL::compare_xy(s, extent[r].first) == CGAL::SMALLER) extent[r].first = s;
+        if (CGAL::compare_xy(t, extent[r].second) == CGAL::LARGER) extent[r].second = t;
+    }
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+        if (root(i) != i) continue;
+        const ColourEdge ce{to_double(extent[i].first.x()), to_double(extent[i].first.y()),
+                            to_double(extent[i].second.x()), to_double(extent[i].second.y()),
+                            bounds[i].w};
         if (!(ce.x1 > ce.x0)) continue;  // vertical (or rounded to it): no segment needed
-        for (int c = 0; c < 4; ++c)
-            ce.w[std::size_t(c)] = above[std::size_t(c)] - below[std::size_t(c)];
         out.edges.push_back(ce);
     }
     std::sort(out.edges.begin(), out.edges.end(), [](const ColourEdge& a, const ColourEdge& b) {

@@ -2,6 +2,7 @@
 #include <areal/packer/vector_pack.hpp>
 
 #include "compose.hpp"
+#include "vector_pack_internal.hpp"
 #include "vector_tree.hpp"
 #include "vgeo_write.hpp"
 
@@ -12,6 +13,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 namespace areal::packer {
@@ -40,12 +42,12 @@ int vector_max_level(const VectorPackOptions& o) {
 
 double vector_flatten_tolerance(int max_level) { return std::ldexp(1.0, -max_level) / 64.0; }
 
-std::vector<std::uint8_t> pack_vector_scene(const VectorScene& scene,
-                                            const std::string& source_name,
-                                            const VectorPackOptions& options,
-                                            VectorPackSummary* summary) {
-    VectorPackSummary local;
-    VectorPackSummary& sum = summary ? *summary : local;
+namespace vector {
+
+std::unique_ptr<PackedVector> build_vector_texture(const VectorScene& scene,
+                                                   const std::string& source_name,
+                                                   const VectorPackOptions& options,
+                                                   VectorPackSummary& sum) {
     sum.source_name = source_name;
     sum.max_level = vector_max_level(options);
     sum.flatten_tolerance = vector_flatten_tolerance(sum.max_level);
@@ -83,7 +85,9 @@ std::vector<std::uint8_t> pack_vector_scene(const VectorScene& scene,
     sum.max_leaf_segments = st.max_leaf_segments;
     for (int c = 0; c < 4; ++c) sum.mean[c] = root.mean[c];
 
-    const vector::SerialisedTree ser = vector::serialise_tree(root);
+    auto packed = std::make_unique<PackedVector>();
+    packed->tree = vector::serialise_tree(root);
+    const vector::SerialisedTree& ser = packed->tree;
     sum.weights = ser.weights;
     format::BuildInfo info;
     format::InfoRecord& ir = info.record;
@@ -101,7 +105,8 @@ std::vector<std::uint8_t> pack_vector_scene(const VectorScene& scene,
     ir.packer_version = version_code();
     info.source_name = source_name;
     info.generator = std::string("areal-pack ") + version_string();
-    format::TextureBuilder builder(info, ser.root);
+    packed->builder = std::make_unique<format::TextureBuilder>(info, ser.root);
+    format::TextureBuilder& builder = *packed->builder;
     if (!ser.vgeo.empty()) builder.add_section(format::TAG_VGEO, ser.vgeo.data(), ser.vgeo.size());
     sum.tree_depth = builder.tree_depth();
     sum.node_count = builder.node_count();
@@ -111,7 +116,18 @@ std::vector<std::uint8_t> pack_vector_scene(const VectorScene& scene,
         throw PackError("'" + source_name + "': the packed file would be " +
                         std::to_string(sum.packed_bytes) + " bytes, more than the limit of " +
                         std::to_string(options.max_output_bytes));
-    return builder.bytes();
+    return packed;
+}
+
+}  // namespace vector
+
+std::vector<std::uint8_t> pack_vector_scene(const VectorScene& scene,
+                                            const std::string& source_name,
+                                            const VectorPackOptions& options,
+                                            VectorPackSummary* summary) {
+    VectorPackSummary local;
+    return vector::build_vector_texture(scene, source_name, options, summary ? *summary : local)
+        ->builder->bytes();
 }
 
 std::string format_vector_summary(const VectorPackSummary& s, const std::string& output) {

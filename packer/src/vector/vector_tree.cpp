@@ -5,9 +5,10 @@
 // it, and a "profile" along its bottom side, the piecewise-constant sum of everything below
 // the square in its column. A child gets the parent's segments cut to its column and rows:
 // parts above it are dropped (they add to nothing in it), parts below it join its profile,
-// parts inside stay segments. Geometry narrower than 2^-32 of a square's side is dropped
-// (its effect on any integral is below 2^-32 of the square's area times its weight); the
-// same rounding quantises leaves to 2^-31 of their side anyway.
+// parts inside stay segments. Geometry narrower than 2^-44 of a square's side is dropped
+// (its effect on any integral is below 2^-44 of the square's area times its weight): it is
+// what rounding of crossing points leaves behind, and it would otherwise keep squares that
+// are uniform up to rounding from being recognised as uniform.
 #include "vector_tree.hpp"
 
 #include <areal/format/vgeo.hpp>
@@ -20,6 +21,8 @@
 
 namespace areal::packer::vector {
 namespace {
+
+constexpr int EPS_BITS = 44;
 
 struct Seg {
     double x0, y0, x1, y1;
@@ -89,7 +92,7 @@ std::vector<Piece> merge_profile(std::vector<Piece>& pieces, double eps) {
 /// The child square's cell from its parent's.
 Cell child_cell(const Cell& parent, const Square& c) {
     const double cx1 = c.x0 + c.side, cy1 = c.y0 + c.side;
-    const double eps = std::ldexp(c.side, -32);
+    const double eps = std::ldexp(c.side, -EPS_BITS);
     Cell out;
     std::vector<Piece> pieces;
     for (const Piece& p : parent.profile) {
@@ -137,7 +140,7 @@ Cell child_cell(const Cell& parent, const Square& c) {
 
 bool uniform_profile(const Cell& cell, const Square& sq, Weight* color) {
     if (!cell.segs.empty()) return false;
-    const double eps = std::ldexp(sq.side, -32);
+    const double eps = std::ldexp(sq.side, -EPS_BITS);
     if (cell.profile.empty()) {
         *color = Weight{};
         return true;
@@ -157,42 +160,38 @@ void set_uniform(VectorNode& node, const Weight& color) {
     for (int c = 0; c < 4; ++c) node.mean[c] = double(color[std::size_t(c)]) / WEIGHT_ONE;
 }
 
-std::uint32_t quantise(double t) {
-    const double q = std::nearbyint(t * double(format::VGEO_COORDINATE_ONE));
-    return std::uint32_t(std::clamp(q, 0.0, double(format::VGEO_COORDINATE_ONE)));
-}
+double local(double t) { return std::clamp(t, 0.0, 1.0); }
 
-/// A vector leaf from the cell: quantised to leaf-local fixed point; its mean from the
-/// quantised segments (the field the runtime integrates). Collapses to a uniform leaf when
-/// quantisation leaves only a full-width bottom segment of one weight (or nothing).
+/// A vector leaf from the cell, in leaf-local coordinates ((x - x0) / side: exact); its mean
+/// from those (the field the runtime integrates). Collapses to a uniform leaf when only a
+/// full-width bottom segment of one weight (or nothing) is left.
 void make_leaf(VectorNode& node, const Cell& cell, const Square& sq) {
     const double inv = 1.0 / sq.side;
     std::vector<LeafSegment> segs;
     segs.reserve(cell.segs.size() + cell.profile.size());
     for (const Seg& s : cell.segs) {
-        const LeafSegment q{quantise((s.x0 - sq.x0) * inv), quantise((s.y0 - sq.y0) * inv),
-                            quantise((s.x1 - sq.x0) * inv), quantise((s.y1 - sq.y0) * inv), s.w};
+        const LeafSegment q{local((s.x0 - sq.x0) * inv), local((s.y0 - sq.y0) * inv),
+                            local((s.x1 - sq.x0) * inv), local((s.y1 - sq.y0) * inv), s.w};
         if (q.x0 < q.x1) segs.push_back(q);
     }
     for (const Piece& p : cell.profile) {
-        const LeafSegment q{quantise((p.x0 - sq.x0) * inv), format::VGEO_COORDINATE_ONE,
-                            quantise((p.x1 - sq.x0) * inv), format::VGEO_COORDINATE_ONE, p.w};
+        const LeafSegment q{local((p.x0 - sq.x0) * inv), 1.0, local((p.x1 - sq.x0) * inv), 1.0,
+                            p.w};
         if (q.x0 < q.x1) segs.push_back(q);
     }
     if (segs.empty()) {
         set_uniform(node, Weight{});
         return;
     }
-    if (segs.size() == 1 && segs[0].x0 == 0 && segs[0].x1 == format::VGEO_COORDINATE_ONE &&
-        segs[0].y0 == format::VGEO_COORDINATE_ONE && segs[0].y1 == format::VGEO_COORDINATE_ONE) {
+    if (segs.size() == 1 && segs[0].x0 == 0 && segs[0].x1 == 1 && segs[0].y0 == 1 &&
+        segs[0].y1 == 1) {
         set_uniform(node, segs[0].w);
         return;
     }
     node.uniform = false;
     double mean[4] = {0, 0, 0, 0};
     for (const LeafSegment& s : segs) {
-        const double area = format::segment_leaf_area(
-            format::local_segment(format::VgeoSegment{s.x0, s.y0, s.x1, s.y1, 0}));
+        const double area = format::segment_leaf_area({s.x0, s.y0, s.x1, s.y1});
         for (int c = 0; c < 4; ++c) mean[c] += double(s.w[std::size_t(c)]) / WEIGHT_ONE * area;
     }
     for (int c = 0; c < 4; ++c) node.mean[c] = mean[c];

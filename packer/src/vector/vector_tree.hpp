@@ -17,9 +17,10 @@ struct TreeOptions {
     std::uint32_t leaf_budget = 16;  ///< most segments a vector leaf holds above max_level
 };
 
-/// A segment of a vector leaf: leaf-local fixed point (vgeo.hpp), x0 < x1, its weight inline.
+/// A segment of a vector leaf: leaf-local coordinates in [0, 1] (vgeo.hpp), x0 < x1, its
+/// weight inline.
 struct LeafSegment {
-    std::uint32_t x0, y0, x1, y1;
+    double x0, y0, x1, y1;
     Weight w;
 };
 

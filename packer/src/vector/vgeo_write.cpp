@@ -57,7 +57,7 @@ SerialisedTree serialise_tree(const VectorNode& root) {
     rec.leaf_count = std::uint32_t(leaves.size());
     rec.weight_count = std::uint32_t(weights.size());
     rec.segment_count = std::uint32_t(segments);
-    rec.coordinate_bits = format::VGEO_COORDINATE_BITS;
+    rec.coordinate_format = format::VGEO_COORDINATES_F64;
     out.vgeo.assign(format::vgeo_section_size(rec.leaf_count, rec.weight_count, rec.segment_count),
                     0);
     std::uint8_t* p = out.vgeo.data();
@@ -79,7 +79,7 @@ SerialisedTree serialise_tree(const VectorNode& root) {
     }
     for (const VectorNode* v : leaves) {
         for (const LeafSegment& s : v->segments) {
-            const format::VgeoSegment fs{s.x0, s.y0, s.x1, s.y1, palette.at(s.w)};
+            const format::VgeoSegment fs{s.x0, s.y0, s.x1, s.y1, palette.at(s.w), 0};
             std::memcpy(p, &fs, sizeof fs);
             p += sizeof fs;
         }

@@ -22,9 +22,10 @@
 
 namespace areal::format {
 
-/// Leaf-local coordinates are integers q in [0, 2^31] standing for q * 2^-31 of the leaf side.
-inline constexpr int VGEO_COORDINATE_BITS = 31;
-inline constexpr std::uint32_t VGEO_COORDINATE_ONE = 1u << VGEO_COORDINATE_BITS;
+/// VgeoRecord::coordinate_format: leaf-local coordinates are binary64 in [0, 1] (fractions
+/// of the leaf's side). (x - x0) / size is exact in double for a point of the leaf, so the
+/// packer's geometry is stored without further rounding.
+inline constexpr std::uint32_t VGEO_COORDINATES_F64 = 1;
 /// Largest |weight| component a reader accepts: sums over any leaf stay far from overflow.
 inline constexpr double VGEO_MAX_WEIGHT = 65536.0;
 
@@ -34,7 +35,7 @@ struct VgeoRecord {
     std::uint32_t leaf_count;
     std::uint32_t weight_count;
     std::uint32_t segment_count;
-    std::uint32_t coordinate_bits;  ///< VGEO_COORDINATE_BITS
+    std::uint32_t coordinate_format;  ///< VGEO_COORDINATES_F64
     std::uint8_t reserved[48];
 };
 static_assert(sizeof(VgeoRecord) == 64);
@@ -46,13 +47,14 @@ struct VgeoLeaf {
 };
 static_assert(sizeof(VgeoLeaf) == 8);
 
-/// A segment from (x0, y0) to (x1, y1), x0 < x1, leaf-local fixed point; its weight is an
-/// index into the weight palette.
+/// A segment from (x0, y0) to (x1, y1), leaf-local, 0 <= x0 < x1 <= 1, 0 <= y <= 1; its
+/// weight is an index into the weight palette.
 struct VgeoSegment {
-    std::uint32_t x0, y0, x1, y1;
+    double x0, y0, x1, y1;
     std::uint32_t weight;
+    std::uint32_t reserved;  ///< zero
 };
-static_assert(sizeof(VgeoSegment) == 20);
+static_assert(sizeof(VgeoSegment) == 40);
 
 constexpr std::uint64_t vgeo_section_size(std::uint64_t leaves, std::uint64_t weights,
                                           std::uint64_t segments) {
@@ -70,8 +72,9 @@ struct VgeoView {
 };
 
 /// Validates a VGEO section of `size` bytes at `data` (8-byte aligned), which starts at file
-/// offset `offset` (for messages): sizes and counts, reserved bytes, coordinate range and
-/// x0 < x1, weight indices, finite bounded weights, leaf ranges inside the segment array.
+/// offset `offset` (for messages): sizes and counts, reserved bytes, finite coordinates in
+/// [0, 1] with x0 < x1, weight indices, finite bounded weights, leaf ranges inside the
+/// segment array.
 /// On failure sets *error to one line and returns false. (formats/src/vgeo_reader.cpp)
 bool check_vgeo_section(const std::uint8_t* data, std::uint64_t offset, std::uint64_t size,
                         VgeoView* out, std::string* error);
@@ -88,10 +91,7 @@ struct LocalSegment {
     }
 };
 
-inline LocalSegment local_segment(const VgeoSegment& s) {
-    constexpr double q = 1.0 / double(VGEO_COORDINATE_ONE);
-    return {double(s.x0) * q, double(s.y0) * q, double(s.x1) * q, double(s.y1) * q};
-}
+inline LocalSegment local_segment(const VgeoSegment& s) { return {s.x0, s.y0, s.x1, s.y1}; }
 
 /// Integral over x in [a, b] of (clamp(y(x), c, d) - c), y linear from ya at a to yb at b:
 /// the area of [a,b] x [c,d] lying above the line y(x) (y downwards). The interval is cut
