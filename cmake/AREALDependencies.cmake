@@ -14,5 +14,8 @@ endforeach()
 find_package(CLI11 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(pugixml CONFIG REQUIRED)  # the SVG front end's XML parser (libpugixml-dev)
+# areal-pack pack: SHA-256 build keys for --update (libssl-dev), JSON manifests.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(nlohmann_json CONFIG REQUIRED)
 # The vector packer's exact geometry (libcgal-dev, header-only, with GMP/MPFR).
 find_package(CGAL CONFIG REQUIRED)

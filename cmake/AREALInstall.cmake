@@ -37,3 +37,7 @@ function(areal_install_pkgconfig target)
     @ONLY)
   install(FILES "${CMAKE_CURRENT_BINARY_DIR}/areal.pc" DESTINATION "${pc_dir}")
 endfunction()
+
+# areal_add_textures() beside the package configuration (find_package(areal) includes it).
+install(FILES "${PROJECT_SOURCE_DIR}/cmake/arealTextures.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/areal")

@@ -27,3 +27,8 @@ areal_install_tool(areal-pack)  # cmake/AREALInstall.cmake: $ORIGIN run path
 target_sources(areal_packer PRIVATE src/vector/compose.cpp src/vector/vector_tree.cpp
   src/vector/vgeo_write.cpp src/vector/vector_pack.cpp src/vector/vector_pack_svg.cpp)
 target_link_libraries(areal_packer PRIVATE CGAL::CGAL)
+
+# Many textures per run, META contents for --update, progress (issue 12; H5).
+target_sources(areal_packer PRIVATE src/metadata.cpp src/batch.cpp src/progress.cpp)
+target_link_libraries(areal_packer PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)
+target_sources(areal-pack PRIVATE src/pack_command.cpp)

@@ -15,7 +15,7 @@ PACKAGES=(
     build-essential cmake ninja-build pkg-config git binutils clang-format
     # packer: image I/O, EXR, exact geometry, XML/JSON/CLI parsing, threads
     libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
-    libcgal-dev libpugixml-dev nlohmann-json3-dev libcli11-dev libtbb-dev
+    libcgal-dev libpugixml-dev nlohmann-json3-dev libcli11-dev libtbb-dev libssl-dev
     # viewer: meshes, window, ray tracing
     libdraco-dev draco libglfw3-dev libembree-dev
     # tests and benchmarks

@@ -1,5 +1,6 @@
 // `areal-pack info`: a report of a packed texture, through the validating format reader.
 #include <areal/packer/inspect.hpp>
+#include <areal/packer/metadata.hpp>
 #include <areal/packer/pack.hpp>
 
 #include <areal/format/reader.hpp>
@@ -139,6 +140,7 @@ std::string describe_file(const std::string& path) {
     o << "packed size:  " << size << " bytes = " << buf << "x the source's uncompressed size\n";
     o << "generator:    " << std::string(v.generator) << " (packer version "
       << version_text(info.packer_version) << ")\n";
+    o << describe_metadata(words.data(), size);  // META (SPEC.md 3.4), metadata.cpp
     return o.str();
 }
 

@@ -4,6 +4,7 @@
 #include <areal/packer/inspect.hpp>
 #include <areal/packer/pack.hpp>
 #include <areal/packer/render.hpp>
+#include "pack_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -69,8 +70,28 @@ int main(int argc, char** argv) {
     bool exr_float = false;
 
     CLI::App* pack = app.add_subcommand("pack", "pack an image (PNG, JPEG, TIFF, OpenEXR, ...)");
-    pack->add_option("INPUT", input, "source image")->required();
-    pack->add_option("-o,--output", output, "packed texture to write")->required();
+    PackCommand pack_command;  // the multi-input, manifest, update and depfile options
+    pack->add_option("INPUT", pack_command.inputs, "source images");
+    pack->add_option("-o,--output", pack_command.output,
+                     "packed texture to write; a directory for several inputs (or with a "
+                     "trailing '/'): DIR/<input stem>.areal");
+    pack->add_option("--manifest", pack_command.manifest,
+                     "JSON manifest of textures: {\"defaults\": {...}, \"textures\": [{\"input\", "
+                     "\"output\", \"colorspace\", \"max_output_gib\"}, ...]}")
+        ->check(CLI::ExistingFile);
+    pack->add_flag("-u,--update", pack_command.batch.update,
+                   "skip outputs newer than their inputs and made with the same options and "
+                   "packer version (the build key in the file's META section)");
+    pack->add_option("--depfile", pack_command.depfile,
+                     "write a Make/Ninja depfile: each output and the files it depends on");
+    pack->add_flag("-q,--quiet", pack_command.quiet, "print errors only");
+    pack->add_option("--progress", pack_command.progress,
+                     "progress on stderr: auto (a bar on a terminal, after a second), always, "
+                     "never")
+        ->check(CLI::IsMember({"auto", "always", "never"}));
+    pack->add_option("--jobs", pack_command.batch.jobs,
+                     "files packed at once (0: as many as threads); memory is bounded anyway")
+        ->check(CLI::Range(0, 1024));
     pack->add_option("--colorspace", colour,
                      "how colour samples are encoded: auto (OIIO's colour-space tag, else "
                      "integer = sRGB, float = linear), srgb or linear")
@@ -120,12 +141,9 @@ int main(int argc, char** argv) {
             options.sync = sync;
             options.max_output_bytes =
                 std::uint64_t(max_output_gib * double(std::uint64_t(1) << 30));
-            PackSummary summary;
-            {
-                QuietStderr quiet;
-                summary = pack_file(input, output, options);
-            }
-            std::cout << format_summary(summary, output) << "\n";
+            pack_command.options = options;
+            pack_command.batch.threads = threads;
+            return run_pack_command(pack_command);
         } else if (*info) {
             std::string report;
             {

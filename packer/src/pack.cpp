@@ -11,10 +11,12 @@
 // how the work is split (integer sums are associative; per-row reductions are combined in row
 // order), so any thread count gives the same bytes.
 #include <areal/packer/colour.hpp>
+#include <areal/packer/metadata.hpp>
 #include <areal/packer/pack.hpp>
 #include "one_line.hpp"
 
 #include <areal/format/layout.hpp>
+#include <areal/format/meta.hpp>
 #include <areal/format/writer.hpp>
 
 #include <OpenImageIO/imageio.h>
@@ -580,6 +582,8 @@ PackSummary pack_file(const std::string& input, const std::string& output,
                                            {fmt::TAG_TREE, tree.data(), tree.size()}};
     if (!b.rsat.empty())
         sections.push_back({fmt::TAG_RSAT, b.rsat.data(), b.rsat.size() * sizeof(std::int64_t)});
+    const std::vector<std::uint8_t> meta = encode_metadata(options);  // SPEC.md 3.4
+    if (!meta.empty()) sections.push_back({fmt::TAG_META, meta.data(), meta.size()});
     b.summary.packed_bytes = fmt::assembled_size(sections);
     if (b.summary.packed_bytes > options.max_output_bytes)
         throw PackError("'" + input + "': the packed file would be " +

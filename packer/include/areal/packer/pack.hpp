@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace areal::packer {
 
@@ -46,6 +48,9 @@ struct PackOptions {
     /// a 400 MB table then costs no wait for the disk. Off by default, as for maketx and
     /// compilers: a pipeline's outputs are rebuilt, not recovered.
     bool sync = false;
+    /// Key/value pairs for the file's META section (SPEC.md 3.4; empty: none). areal-pack
+    /// stores what --update compares (packer/include/areal/packer/metadata.hpp).
+    std::vector<std::pair<std::string, std::string>> metadata;
 };
 
 /// What pack_file did.
