@@ -9,5 +9,7 @@ if(AREAL_BUILD_TOOLS)
   add_subdirectory(vector)
   add_subdirectory(svg)
   add_subdirectory(pipeline)
+  add_subdirectory(viewer)
 endif()
 add_subdirectory(build)
+add_subdirectory(fuzz)  # harness replays always; libFuzzer builds with AREAL_FUZZ

@@ -40,4 +40,4 @@ target_link_libraries(areal_view_core
 
 add_executable(areal-view src/main.cpp src/cli.cpp)
 target_link_libraries(areal-view PRIVATE areal_view_core embree glfw draco::draco areal_warnings)
-install(TARGETS areal-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+areal_install_tool(areal-view)  # cmake/AREALInstall.cmake: $ORIGIN run path to libareal

@@ -63,6 +63,14 @@ bool TextureSet::loaded(int i) const {
     return m_loaded[std::size_t(i)] != nullptr;
 }
 
+void TextureSet::set(int i, std::shared_ptr<const Texture> texture) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    auto t = std::make_unique<LoadedTexture>();
+    t->packed_bytes = texture->info().file_bytes;
+    t->texture = std::move(texture);
+    m_loaded[std::size_t(i)] = std::move(t);
+}
+
 const LoadedTexture& TextureSet::get(int i, double finest_footprint) {
     std::lock_guard<std::mutex> lock(m_mutex);
     auto& slot = m_loaded[std::size_t(i)];

@@ -34,6 +34,8 @@ class TextureSet {
     /// SceneError naming the scene key and the file.
     const LoadedTexture& get(int i, double finest_footprint = 0);
     bool loaded(int i) const;
+    /// Uses an already opened texture for slot i (tests, embedders).
+    void set(int i, std::shared_ptr<const Texture> texture);
 
   private:
     const SceneDescription* m_scene;

@@ -1,0 +1,289 @@
+// Every render mode against independent references: closed forms (uniform textures, point
+// samples computed by hand, partition of unity at silhouettes), the exact mode (the areal
+// mode's delta bound), dense supersampling of the analytic scene (silhouettes, poles), and an
+// analytic quad against the same quad as a Draco-read mesh.
+#include "cells.hpp"
+#include "heatmap.hpp"
+#include "mesh.hpp"
+#include "viewer_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace areal::view {
+namespace {
+
+using test::Rig;
+using test::TestScene;
+
+double max_abs_diff(const Frame& a, const Frame& b) {
+    double m = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) m = std::max(m, std::fabs(double(a.rgb[i]) - b.rgb[i]));
+    return m;
+}
+
+RenderOptions mode(Mode m, double delta = 0.05) {
+    RenderOptions o;
+    o.mode = m;
+    o.delta = delta;
+    return o;
+}
+
+/// A checkerboard plane seen obliquely from 1 unit above, no horizon in view.
+TestScene checker_plane(int squares = 8) {
+    TestScene t;
+    const int tex = t.add_texture(test::checker_image(64, squares));
+    SceneObject& o = t.add(PrimitiveKind::plane, tex);
+    o.uv_transform = Affine2::compose(0.5, 0.5, 20, 0.1, 0.3);
+    return t;
+}
+const Camera OBLIQUE = Camera::look_at({0, 1, 0}, {0.3, 0, 1.2}, {0, 1, 0}, 50, 32, 24);
+
+TEST(RenderModes, UniformTextureIsExactInEveryMode) {
+    TestScene t;
+    const int tex = t.add_texture(test::uniform_image(0.2, 0.4, 0.6));
+    t.add(PrimitiveKind::plane, tex);
+    const Rig rig(t);
+    const Camera cam = Camera::look_at({0, 1, 0}, {0, 0, 0.5}, {0, 1, 0}, 40, 16, 12);
+    RenderOptions ss = mode(Mode::supersample);
+    ss.supersample = 3;
+    for (const RenderOptions& o : {mode(Mode::point), ss, mode(Mode::areal), mode(Mode::exact)}) {
+        const Frame f = rig.render(cam, o);
+        for (std::size_t p = 0; p < f.rgb.size(); p += 3) {
+            ASSERT_NEAR(f.rgb[p], 0.2, 1e-6) << mode_name(o.mode) << " pixel " << p / 3;
+            ASSERT_NEAR(f.rgb[p + 2], 0.6, 1e-6) << mode_name(o.mode);
+        }
+        EXPECT_EQ(f.stats.refused, 0u);
+    }
+}
+
+TEST(RenderModes, ArealStaysWithinDeltaOfExact) {
+    // The runtime's guarantee: each channel within delta x (value range) of the exact
+    // integral; the checker's range is 0.8. Float output adds 1e-6.
+    const TestScene scene = checker_plane();
+    const Rig rig(scene);
+    const Frame exact = rig.render(OBLIQUE, mode(Mode::exact));
+    EXPECT_EQ(exact.stats.relaxed, 0u);
+    for (const double delta : {0.2, 0.05, 0.01}) {
+        for (const bool cover_only : {false, true}) {
+            RenderOptions o = mode(Mode::areal, delta);
+            o.cover_only = cover_only;
+            const Frame f = rig.render(OBLIQUE, o);
+            EXPECT_EQ(f.stats.relaxed, 0u);
+            EXPECT_LE(max_abs_diff(f, exact), delta * 0.8 + 1e-6) << delta << " " << cover_only;
+        }
+    }
+}
+
+TEST(RenderModes, ExactAgreesWithDenseSupersampling) {
+    // Supersampling converges to the pixel's screen-area mean; the footprint quad's texture-
+    // area mean differs from it only by the variation of the perspective Jacobian inside a
+    // pixel (the plane's projection of a pixel is exactly a quad), a few percent of the
+    // contrast at 32x24 over this view: RMSE well under 0.01 is the bound we hold.
+    const TestScene scene = checker_plane();
+    const Rig rig(scene);
+    RenderOptions ss = mode(Mode::supersample);
+    ss.supersample = 32;
+    const Frame reference = rig.render(OBLIQUE, ss);
+    const Frame exact = rig.render(OBLIQUE, mode(Mode::exact));
+    const Frame point = rig.render(OBLIQUE, mode(Mode::point));
+    EXPECT_LT(rmse(exact, reference), 0.01);
+    // Point sampling aliases: far from the reference where squares shrink below a pixel.
+    EXPECT_GT(rmse(point, reference), 5 * rmse(exact, reference));
+}
+
+TEST(RenderModes, PointModeSamplesThePixelCentre) {
+    // Closed form: a camera straight above the plane; the centre ray of pixel (i, j) meets
+    // y = 0 at a point computed here, and the checker square there decides the colour.
+    const int squares = 4;
+    TestScene t;
+    const int tex = t.add_texture(test::checker_image(64, squares));
+    t.add(PrimitiveKind::plane, tex);
+    const Rig rig(t);
+    const Camera cam = Camera::look_at({0.37, 2, 0.61}, {0.37, 0, 0.61}, {0, 0, -1}, 60, 20, 16);
+    const Frame f = rig.render(cam, mode(Mode::point));
+    for (int j = 0; j < 16; ++j)
+        for (int i = 0; i < 20; ++i) {
+            const Ray r = cam.centre_ray(i, j);
+            const double s = -r.origin.y / r.direction.y;
+            const double u = r.origin.x + s * r.direction.x, v = r.origin.z + s * r.direction.z;
+            const double fu = u - std::floor(u), fv = v - std::floor(v);
+            const int k = (int(fu * squares) + int(fv * squares)) % 2;
+            ASSERT_NEAR(f.at(i, j)[0], k ? 0.9 : 0.1, 1e-6) << i << "," << j;
+        }
+}
+
+/// The disc coverage of pixel (i, j) by the unit sphere, by 64 x 64 closed-form ray tests.
+double sphere_coverage(const Camera& cam, int i, int j) {
+    int in = 0;
+    for (int b = 0; b < 64; ++b)
+        for (int a = 0; a < 64; ++a) {
+            const Ray r = cam.ray_through(i + (a + 0.5) / 64, j + (b + 0.5) / 64);
+            const double p = dot(r.origin, r.direction);
+            in += dot(r.origin, r.origin) - p * p < 1;
+        }
+    return in / 4096.0;
+}
+
+TEST(Silhouettes, CoverageMatchesTheAnalyticDisc) {
+    // A white sphere on black: each pixel's value is the sphere's share of it. Depth 3 leaves
+    // only the cells the edge crosses at 1/8 pixel to a point sample, so a pixel is off by at
+    // most about (cells on the edge) x (1/64) / 2: we hold max 0.06 and mean over edge pixels
+    // 0.01 against 64x64 closed-form coverage (itself within 1/128 of the true area).
+    TestScene t;
+    const int tex = t.add_texture(test::uniform_image(1, 1, 1));
+    t.add(PrimitiveKind::sphere, tex);
+    const Rig rig(t);
+    const Camera cam = Camera::look_at({0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 40, 24, 24);
+    const Frame f = rig.render(cam, mode(Mode::exact));
+    EXPECT_GT(f.stats.mixed_pixels, 20u);
+    double worst = 0, sum = 0;
+    int edge = 0;
+    for (int j = 0; j < 24; ++j)
+        for (int i = 0; i < 24; ++i) {
+            const double c = sphere_coverage(cam, i, j);
+            const double d = std::fabs(f.at(i, j)[0] - c);
+            worst = std::max(worst, d);
+            if (c > 0 && c < 1) sum += d, ++edge;
+        }
+    EXPECT_LT(worst, 0.06);
+    EXPECT_LT(sum / edge, 0.01);
+    // Depth 0: no subdivision, a mixed pixel is its centre's point sample: worse.
+    RenderOptions o = mode(Mode::exact);
+    o.silhouette_depth = 0;
+    const Frame coarse = rig.render(cam, o);
+    double coarse_sum = 0;
+    for (int j = 0; j < 24; ++j)
+        for (int i = 0; i < 24; ++i) {
+            const double c = sphere_coverage(cam, i, j);
+            if (c > 0 && c < 1) coarse_sum += std::fabs(coarse.at(i, j)[0] - c);
+        }
+    EXPECT_GT(coarse_sum, 3 * sum);
+}
+
+TEST(Silhouettes, MixedPixelsArePartitionsOfUnity) {
+    // A red sphere in front of a blue plane that fills the rest of the view: every pixel is
+    // red share + blue share = 1, whatever the subdivision did.
+    TestScene t;
+    const int red = t.add_texture(test::uniform_image(1, 0, 0));
+    const int blue = t.add_texture(test::uniform_image(0, 0, 1));
+    t.add(PrimitiveKind::sphere, red, Affine3::compose({0.5, 0.5, 0.5}, {}, {0, 0.5, 0}));
+    t.add(PrimitiveKind::plane, blue);
+    const Rig rig(t);
+    const Camera cam = Camera::look_at({0, 1.5, 2}, {0, 0.3, 0}, {0, 1, 0}, 50, 24, 18);
+    for (const Mode m : {Mode::areal, Mode::exact}) {
+        const Frame f = rig.render(cam, mode(m));
+        EXPECT_GT(f.stats.mixed_pixels, 10u);
+        int mixed = 0;
+        for (int j = 0; j < 18; ++j)
+            for (int i = 0; i < 24; ++i) {
+                ASSERT_NEAR(f.at(i, j)[0] + f.at(i, j)[2], 1.0, 1e-6) << i << "," << j;
+                mixed += f.at(i, j)[0] > 0.01 && f.at(i, j)[0] < 0.99;
+            }
+        EXPECT_GT(mixed, 10);
+    }
+}
+
+TEST(Seams, QuadsAcrossTheSeamStayCompact) {
+    TestScene t;
+    const int tex = t.add_texture(test::uniform_image(1, 1, 1));
+    t.add(PrimitiveKind::sphere, tex);
+    const Tracer tracer(t.scene, t.meshes);
+    const Camera cam = Camera::look_at({0, 0, -3}, {0, 0, 0}, {0, 1, 0}, 30, 8, 8);
+    const CellBuilder b(t.scene, tracer, cam, 3);
+    // The seam (u = 0 = 1) faces a camera on -z; corners either side of it.
+    std::array<SurfaceHit, 4> c{tracer.trace(cam.corner_ray(3, 3)), tracer.trace(cam.corner_ray(5, 3)),
+                                tracer.trace(cam.corner_ray(5, 5)), tracer.trace(cam.corner_ray(3, 5))};
+    EXPECT_GT(std::fabs(c[0].f1.x - c[1].f1.x), 0.5);  // raw F1 u jumps across the seam
+    bool winds = true;
+    ASSERT_TRUE(b.coherent(c, &winds));
+    const auto q = b.footprint(c);
+    for (std::size_t k = 1; k < 4; ++k) EXPECT_LT(std::fabs(q[k].x - q[0].x), 0.1) << k;
+}
+
+TEST(Seams, SeamPixelsNeverIntegrateTheLongWayRound) {
+    // Red just after the seam (u < 0.05), green just before it (u > 0.95), blue elsewhere: a
+    // pixel across the seam integrated the long way round would be mostly blue.
+    TestScene t;
+    const int tex = t.add_texture(test::image_of(400, 8, [](double u, double, double* c) {
+        c[0] = u < 0.05, c[1] = u > 0.95, c[2] = u >= 0.05 && u <= 0.95;
+    }));
+    t.add(PrimitiveKind::sphere, tex);
+    const Rig rig(t);
+    const Camera cam = Camera::look_at({0, 0, -3}, {0, 0, 0}, {0, 1, 0}, 20, 32, 32);
+    for (const Mode m : {Mode::areal, Mode::exact}) {
+        const Frame f = rig.render(cam, mode(m));
+        // The seam runs down the middle column pair; the sphere's centre rows are well inside.
+        for (int j = 8; j < 24; ++j)
+            for (int i = 15; i <= 16; ++i) {
+                EXPECT_LT(f.at(i, j)[2], 0.01) << mode_name(m) << " " << i << "," << j;
+                EXPECT_GT(f.at(i, j)[0] + f.at(i, j)[1], 0.99);
+            }
+    }
+}
+
+TEST(Poles, PixelsAroundThePoleAreSubdividedAndMatchSupersampling) {
+    // A latitude ramp (colour = v, 0 at the north pole) seen from straight above the pole: the
+    // pixel whose corners wind round the pole is split; its cells around the pole are quads,
+    // the one holding the pole a point sample. Against 32x32 supersampling (the ramp is smooth,
+    // so supersampling converges fast): within 0.01 everywhere.
+    TestScene t;
+    const int tex = t.add_texture(test::image_of(8, 256, [](double, double v, double* c) {
+        c[0] = c[1] = c[2] = v;
+    }));
+    SceneObject& o = t.add(PrimitiveKind::sphere, tex);
+    o.wrap_v = Wrap::clamp;
+    const Rig rig(t);
+    const Camera cam = Camera::look_at({0.001, 3, 0.002}, {0, 0, 0}, {0, 0, -1}, 20, 17, 17);
+    const Frame f = rig.render(cam, mode(Mode::exact));
+    EXPECT_GT(f.stats.axis_cells, 0u);
+    EXPECT_EQ(f.stats.refused, 0u);
+    RenderOptions ss = mode(Mode::supersample);
+    ss.supersample = 32;
+    const Frame reference = rig.render(cam, ss);
+    EXPECT_LT(max_abs_diff(f, reference), 0.01);
+}
+
+TEST(Meshes, AMeshQuadRendersLikeTheAnalyticQuad) {
+    // The unit quad as two triangles in an OBJ read through Draco, UVs (x, 1 - z) so that the
+    // loader's v flip gives the planar mapping's (x, z): the same footprints, the same frame.
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "areal_view_mesh_test";
+    std::filesystem::create_directories(dir);
+    const std::string obj = (dir / "quad.obj").string();
+    std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nvt 0 1\nvt 1 1\nvt 1 0\nvt 0 0\n"
+                          "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+    const Affine3 place = Affine3::compose({2, 1, 2}, {0, 10, 0}, {-1, 0, -1});
+    TestScene analytic, mesh;
+    for (TestScene* t : {&analytic, &mesh}) t->add_texture(test::checker_image(64, 4));
+    analytic.add(PrimitiveKind::quad, 0, place);
+    mesh.add(PrimitiveKind::mesh, 0, place);
+    mesh.meshes[0] = load_mesh(obj);
+    EXPECT_EQ(mesh.meshes[0].chart_count, 1u);
+    const Camera cam = Camera::look_at({0.2, 1.5, 2}, {0, 0, 0}, {0, 1, 0}, 60, 24, 18);
+    const Frame a = Rig(analytic).render(cam, mode(Mode::exact));
+    const Frame m = Rig(mesh).render(cam, mode(Mode::exact));
+    EXPECT_LT(max_abs_diff(a, m), 1e-5);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Footprints, FinestFootprintMatchesTheClosedForm) {
+    // Straight down from height h with vertical fov v over H rows: the pixel under the eye
+    // spans h * 2 tan(v/2) / H world units; with F2 scale s that is the minor axis of the
+    // finest footprint, in unit-texture units (the pixels off-centre are larger).
+    TestScene t;
+    const int tex = t.add_texture(test::checker_image(16, 2));
+    SceneObject& o = t.add(PrimitiveKind::plane, tex);
+    o.uv_transform = Affine2::compose(0.25, 0.25, 0, 0, 0);
+    const Rig rig(t);
+    const double h = 3, v = 40 * PI / 180;
+    const Camera cam = Camera::look_at({0, h, 0}, {0, 0, 0}, {0, 0, -1}, 40, 32, 32);
+    const Frame f = rig.render(cam, mode(Mode::areal));
+    const double expected = h * 2 * std::tan(v / 2) / 32 * 0.25;
+    EXPECT_NEAR(f.stats.finest[0].finest_minor(), expected, expected * 0.01);
+}
+
+}  // namespace
+}  // namespace areal::view
