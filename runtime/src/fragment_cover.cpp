@@ -257,6 +257,9 @@ double cover_area(const QuadGeometry& g, int k, StripAxis axis, double give_up_a
 // Concave quads need nothing special: HI and LO are the outer ends of the cross-section,
 // the gap between two parts of it is in the fragment as the sweep has it.
 
+/// Largest side slope make_cover_axis keeps (2^500).
+constexpr double MAX_SLOPE = 3.273390607896142e150;
+
 CoverAxis make_cover_axis(const QuadGeometry& g, StripAxis axis) {
     CoverAxis a;
     const bool cols = axis == StripAxis::columns;
@@ -277,7 +280,15 @@ CoverAxis make_cover_axis(const QuadGeometry& g, StripAxis axis) {
         t0[e] = ct[p];
         tlo[e] = std::min(ct[p], ct[q]);
         thi[e] = std::max(ct[p], ct[q]);
-        m[e] = s1[e] > s0[e] ? (ct[q] - ct[p]) / (s1[e] - s0[e]) : 0.0;
+        // A side whose s-extent is subnormal against its t-extent has a slope that
+        // overflows (1e-309 across, 3.5 along): capped at MAX_SLOPE, it stays finite, so
+        // every side spanning an interval below compares as a number and the interval gets
+        // both its bounding sides. The cap changes the line only across an s-extent below
+        // |dt| / MAX_SLOPE (under 2^-500 of the quad), where no strip of a level the cap
+        // allows has room: no cover area moves.
+        m[e] = s1[e] > s0[e]
+                   ? std::clamp((ct[q] - ct[p]) / (s1[e] - s0[e]), -MAX_SLOPE, MAX_SLOPE)
+                   : 0.0;
     }
     auto line = [&](int e, double s) {  // side_t inside the side's s-range
         return std::clamp(t0[e] + (s - s0[e]) * m[e], tlo[e], thi[e]);
@@ -343,7 +354,9 @@ CoverAxis make_cover_axis(const QuadGeometry& g, StripAxis axis) {
             if (t < lo) lo = t, lo_side = e;
             if (t > hi) hi = t, hi_side = e;
         }
-        a.empty[j] = lo_side < 0;
+        // Both or neither: every t is finite (capped slopes), so the first spanning side
+        // sets both; a NaN could not reach here, and an index of -1 never reaches line().
+        a.empty[j] = lo_side < 0 || hi_side < 0;
         if (a.empty[j]) continue;
         a.lo_t[j] = line(lo_side, a.bp[j]);
         a.lo_m[j] = m[lo_side];

@@ -38,9 +38,12 @@ MappedFile& MappedFile::operator=(MappedFile&& other) noexcept {
 
 bool MappedFile::open(const std::string& path, std::string* error) {
     *this = MappedFile();
+    // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer forever,
+    // before the regular-file check below could refuse it. It has no effect on a regular
+    // file's reads or mapping.
     int fd;
     do {
-        fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     } while (fd < 0 && errno == EINTR);
     if (fd < 0) {
         set_error(error, "cannot open", path, errno);
@@ -55,7 +58,15 @@ bool MappedFile::open(const std::string& path, std::string* error) {
     }
     if (!S_ISREG(st.st_mode)) {
         ::close(fd);
-        if (error != nullptr) *error = "cannot map '" + path + "': not a regular file";
+        if (error != nullptr)
+            *error = "cannot map '" + path + "': not a regular file (" +
+                     (S_ISFIFO(st.st_mode)  ? "a FIFO"
+                      : S_ISDIR(st.st_mode) ? "a directory"
+                      : S_ISCHR(st.st_mode) ? "a character device"
+                      : S_ISBLK(st.st_mode) ? "a block device"
+                      : S_ISSOCK(st.st_mode) ? "a socket"
+                                             : "not a file") +
+                     ")";
         return false;
     }
     const std::size_t size = std::size_t(st.st_size);

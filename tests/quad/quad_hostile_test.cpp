@@ -88,3 +88,60 @@ TEST(Concurrency, QuadsFromManyThreadsMatchSerial) {
 
 }  // namespace
 }  // namespace areal::test
+
+namespace areal::test {
+namespace {
+
+/// Checks one quad's cover: a status, a cover that holds the quad (S_fr >= S_PP up to
+/// rounding), an area error that is what the areas say (eq. 5), and a colour inside the
+/// texture's range (a mean of its values).
+void expect_sound_cover(const Texture& t, const Quad& q, double delta) {
+    QuadOptions o;
+    o.delta = delta;
+    o.cover_only = true;
+    o.max_fragments = 1u << 12;  // the class is about geometry, not work: keep each quad cheap
+    QuadResult r;
+    Error e;
+    const Status s = t.integrate_quad(q.data(), o, &r, &e);
+    if (s != Status::ok) {
+        EXPECT_TRUE(s == Status::invalid_argument || s == Status::unsupported)
+            << status_name(s) << " " << e.message << " " << describe(q);
+        return;
+    }
+    if (r.stats.flags & QUAD_DEGENERATE) return;
+    if (r.stats.set == FragmentSet::none) return;  // exact fallback: nothing to check here
+    EXPECT_GE(r.cover_area, r.area * (1 - 1e-9)) << describe(q);
+    const double achieved = (r.cover_area - r.area) / r.area;
+    EXPECT_NEAR(r.stats.area_error, achieved, 1e-6 * (1 + achieved)) << describe(q);
+    for (int c = 0; c < 4; ++c) {
+        EXPECT_GE(channel(r.color, c), -1e-9) << describe(q);
+        EXPECT_LE(channel(r.color, c), 1 + 1e-9) << describe(q);
+    }
+}
+
+// The class of issue 9's out-of-bounds read: a side whose extent along the strips is
+// subnormal (or tiny against a huge extent across) had a slope that overflowed to inf, so an
+// interval's top side was never found and line(-1, ...) read before the array. Corners with
+// subnormal and huge coordinate differences, every combination of axes, under ASan (the
+// asan preset) this test is the check; here the cover must also hold the quad.
+TEST(Hostile, SubnormalAndHugeSlopesGiveASoundCover) {
+    const PackedTexture p = make_texture(random_image(8, 8, 3));
+    // The quad of the report.
+    expect_sound_cover(*p.texture,
+                       Quad{Vec2{1e-310, 0}, Vec2{3.5, 1e-309}, Vec2{1e-309, 3.5}, Vec2{0, 8}}, 0.5);
+    const double tiny[] = {0.0, 4.9e-324, 1e-310, 1e-300, 1e-200, 1e-30};
+    const double big[] = {0.5, 3.5, 1e3, 1e9};
+    std::mt19937_64 rng(17);
+    for (int k = 0; k < 400; ++k) {
+        Quad q;
+        for (int c = 0; c < 4; ++c) {
+            const bool small_x = rng() % 2 == 0, small_y = rng() % 2 == 0;
+            q[std::size_t(c)] = {small_x ? tiny[rng() % 6] : big[rng() % 4],
+                                 small_y ? tiny[rng() % 6] : big[rng() % 4]};
+        }
+        expect_sound_cover(*p.texture, q, rng() % 2 ? 0.5 : 0.05);
+    }
+}
+
+}  // namespace
+}  // namespace areal::test

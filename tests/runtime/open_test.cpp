@@ -4,7 +4,16 @@
 
 #include <areal/format/writer.hpp>
 
+#include <areal/areal.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <future>
+#include <tuple>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -412,6 +421,41 @@ TEST(StatusName, EveryStatusHasAName) {
     EXPECT_STREQ(status_name(Status::out_of_memory), "out_of_memory");
     EXPECT_STREQ(status_name(Status::internal_error), "internal_error");
     EXPECT_STREQ(status_name(static_cast<Status>(99)), "unknown_status");
+}
+
+}  // namespace
+}  // namespace areal::test
+
+namespace areal::test {
+namespace {
+
+// A FIFO as input is refused at once (no writer ever comes): the file is opened without
+// blocking, then found not to be a regular file. Were open() to block, the watchdog opens
+// the FIFO's write end after 10 s so that the test fails instead of hanging.
+TEST(OpenErrors, FifoIsRefusedWithoutBlocking) {
+    const std::string path =
+        ::testing::TempDir() + "areal_fifo_" + std::to_string(::getpid()) + ".areal";
+    ::unlink(path.c_str());
+    ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0) << std::strerror(errno);
+    auto opened = std::async(std::launch::async, [&] {
+        Error e;
+        const bool ok = Texture::open(path, &e) != nullptr;
+        areal_texture* t = nullptr;
+        const areal_status cs = areal_open_file(path.c_str(), 1, &t);
+        return std::make_tuple(ok, e, cs);
+    });
+    if (opened.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+        const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);  // releases the reader
+        ADD_FAILURE() << "Texture::open blocked on a FIFO";
+        opened.wait();
+        if (fd >= 0) ::close(fd);
+    }
+    const auto [ok, e, cs] = opened.get();
+    EXPECT_FALSE(ok);
+    EXPECT_EQ(e.status, Status::io_error);
+    EXPECT_NE(e.message.find("not a regular file (a FIFO)"), std::string::npos) << e.message;
+    EXPECT_EQ(cs, AREAL_IO_ERROR);
+    ::unlink(path.c_str());
 }
 
 }  // namespace
