@@ -10,10 +10,13 @@ add_executable(svg_test
   hostile_test.cpp
   parse_basics_test.cpp
   path_data_test.cpp
+  reference_raster.cpp
+  rsvg_compare_test.cpp
   stroke_test.cpp
   transform_test.cpp)
 target_include_directories(svg_test PRIVATE ${PROJECT_SOURCE_DIR}/packer/src/svg)
-target_link_libraries(svg_test PRIVATE areal_packer pugixml::pugixml GTest::gtest_main
+target_link_libraries(svg_test PRIVATE areal_packer pugixml::pugixml OpenImageIO::OpenImageIO
+  GTest::gtest_main
   areal_warnings)
 target_compile_definitions(svg_test PRIVATE
   AREAL_SVG_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/svg")

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include <areal/packer/pack.hpp>
 #include <areal/packer/svg.hpp>
@@ -213,6 +214,22 @@ TEST(SvgElements, FileFromTestData) {
     EXPECT_EQ(s.pixel_height, 100u);
     EXPECT_GE(s.shapes.size(), 5u);
     EXPECT_TRUE(s.warnings.empty());
+}
+
+TEST(SvgElements, EveryTestFileParsesWithoutSurprises) {
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(AREAL_SVG_DATA_DIR)) {
+        if (entry.path().extension() != ".svg") continue;
+        ++files;
+        const VectorScene s = parse_file(entry.path().string());
+        EXPECT_FALSE(s.shapes.empty()) << entry.path();
+        // paths.svg ends in a deliberate path data error (drawn up to it, as SVG says).
+        const std::size_t expected = entry.path().filename() == "paths.svg" ? 1 : 0;
+        EXPECT_EQ(s.warnings.size(), expected) << entry.path();
+        for (const SceneWarning& w : s.warnings)
+            std::printf("%s:%u: %s\n", entry.path().c_str(), w.line, w.message.c_str());
+    }
+    EXPECT_GE(files, 10);
 }
 
 }  // namespace
