@@ -23,6 +23,26 @@ struct Col {
     long double r = 0, g = 0, b = 0, a = 0;
 };
 
+// SVG composes in sRGB-encoded values (color-interpolation: sRGB); scene colours are linear
+// premultiplied, so the reference converts each to premultiplied sRGB, composes, and
+// converts the result back.
+inline long double enc(long double c) {
+    if (!(c > 0)) return 0;
+    return c <= 0.0031308L ? 12.92L * c : 1.055L * std::pow(c, 1 / 2.4L) - 0.055L;
+}
+inline long double dec(long double c) {
+    if (!(c > 0)) return 0;
+    return c <= 0.04045L ? c / 12.92L : std::pow((c + 0.055L) / 1.055L, 2.4L);
+}
+inline Col to_srgb(const Col& c) {
+    if (!(c.a > 0)) return {};
+    return {enc(c.r / c.a) * c.a, enc(c.g / c.a) * c.a, enc(c.b / c.a) * c.a, c.a};
+}
+inline Col to_linear(const Col& c) {
+    if (!(c.a > 0)) return {};
+    return {dec(c.r / c.a) * c.a, dec(c.g / c.a) * c.a, dec(c.b / c.a) * c.a, c.a};
+}
+
 inline Col over(const Col& s, const Col& d) {
     const long double k = 1 - s.a;
     return {s.r + k * d.r, s.g + k * d.g, s.b + k * d.b, s.a + k * d.a};
@@ -56,7 +76,7 @@ inline Col layer_color(const VectorScene& sc, std::uint32_t layer, long double x
             const packer::SceneShape& s = sc.shapes[it.index];
             if (inside(s, x, y)) {
                 const SceneColor& k = s.paint.color;
-                c = over({k.r, k.g, k.b, k.a}, c);
+                c = over(to_srgb({k.r, k.g, k.b, k.a}), c);
             }
         } else {
             Col l = layer_color(sc, it.index, x, y);
@@ -70,7 +90,7 @@ inline Col layer_color(const VectorScene& sc, std::uint32_t layer, long double x
 /// The scene's colour at a point (0 outside the unit square).
 inline Col point_color(const VectorScene& sc, long double x, long double y) {
     if (x < 0 || x > 1 || y < 0 || y > 1) return {};
-    return layer_color(sc, 0, x, y);
+    return to_linear(layer_color(sc, 0, x, y));
 }
 
 struct Edge {

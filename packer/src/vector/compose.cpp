@@ -46,6 +46,29 @@ using Point = Kernel::Point_2;
 
 constexpr std::size_t UNVISITED = std::size_t(-1);
 
+// SVG composes in sRGB-encoded values (color-interpolation defaults to sRGB), so shapes and
+// groups are composed on premultiplied sRGB-encoded colours and each region's result is
+// converted back to linear premultiplied (SPEC.md 1.2) for storage; averages over areas stay
+// in linear light. A region of an opaque shape is unaffected (the conversion round-trips).
+double srgb_encode(double c) {
+    if (!(c > 0)) return 0;
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+}
+double srgb_decode(double c) {
+    if (!(c > 0)) return 0;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+SceneColor premultiplied_srgb(const SceneColor& lin) {
+    if (!(lin.a > 0)) return {};
+    return {srgb_encode(lin.r / lin.a) * lin.a, srgb_encode(lin.g / lin.a) * lin.a,
+            srgb_encode(lin.b / lin.a) * lin.a, lin.a};
+}
+SceneColor premultiplied_linear(const SceneColor& enc) {
+    if (!(enc.a > 0)) return {};
+    return {srgb_decode(enc.r / enc.a) * enc.a, srgb_decode(enc.g / enc.a) * enc.a,
+            srgb_decode(enc.b / enc.a) * enc.a, enc.a};
+}
+
 /// One painted occurrence of a shape: its painter's position is its index.
 struct Instance {
     std::uint32_t shape;
@@ -144,6 +167,7 @@ Flattened flatten_layers(const VectorScene& scene, std::vector<SceneWarning>* wa
                      "vector packer composes solid colours only)"});
             }
         }
+        inst.color = premultiplied_srgb(inst.color);
         f.instances.push_back(std::move(inst));
     }
     return f;
@@ -296,7 +320,7 @@ SceneColor face_color(const Windings& w, const Flattened& f, const VectorScene& 
         }
         for (std::size_t k = open.size(); k < inst.layers.size(); ++k)
             open.push_back({inst.layers[k], SceneColor{}});
-        open.back().color = over(inst.color, open.back().color);
+        open.back().color = over(inst.color, open.back().color);  // sRGB-encoded
     }
     while (open.size() > 1) {
         const Open done = open.back();
@@ -304,7 +328,8 @@ SceneColor face_color(const Windings& w, const Flattened& f, const VectorScene& 
         open.back().color =
             over(scaled(done.color, f.layers[done.layer].opacity), open.back().color);
     }
-    return scaled(open[0].color, f.layers.empty() ? 1.0 : f.layers[0].opacity);
+    return premultiplied_linear(
+        scaled(open[0].color, f.layers.empty() ? 1.0 : f.layers[0].opacity));
 }
 
 double to_double(const Kernel::FT& v) { return CGAL::to_double(v.exact()); }

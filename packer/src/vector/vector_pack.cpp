@@ -7,6 +7,7 @@
 #include "vgeo_write.hpp"
 
 #include <areal/format/builder.hpp>
+#include <areal/format/meta.hpp>
 #include <areal/packer/pack.hpp>
 
 #include <tbb/task_arena.h>
@@ -108,6 +109,14 @@ std::unique_ptr<PackedVector> build_vector_texture(const VectorScene& scene,
     packed->builder = std::make_unique<format::TextureBuilder>(info, ser.root);
     format::TextureBuilder& builder = *packed->builder;
     if (!ser.vgeo.empty()) builder.add_section(format::TAG_VGEO, ser.vgeo.data(), ser.vgeo.size());
+    if (!options.metadata.empty()) {
+        try {
+            packed->meta = format::encode_meta(options.metadata);
+        } catch (const std::exception& e) {
+            throw PackError(std::string("metadata: ") + e.what());
+        }
+        builder.add_section(format::TAG_META, packed->meta.data(), packed->meta.size());
+    }
     sum.tree_depth = builder.tree_depth();
     sum.node_count = builder.node_count();
     sum.leaf_count = builder.leaf_count();

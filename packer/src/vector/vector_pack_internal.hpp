@@ -9,11 +9,13 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace areal::packer::vector {
 
 struct PackedVector {
     SerialisedTree tree;
+    std::vector<std::uint8_t> meta;  ///< the META section, when options ask for one
     std::unique_ptr<format::TextureBuilder> builder;  ///< points into tree.vgeo
 };
 

@@ -7,6 +7,7 @@
 #include <areal/packer/vector_pack.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <system_error>

@@ -4,6 +4,7 @@
 // to the stored geometry. Every failure is a PackError with a one-line message.
 #pragma once
 
+#include <areal/packer/pack.hpp>
 #include <areal/packer/vector_scene.hpp>
 
 #include <cstdint>
@@ -29,6 +30,8 @@ struct VectorPackOptions {
     bool sync = false;
     /// Refuse to produce a larger file.
     std::uint64_t max_output_bytes = std::uint64_t(4) << 30;
+    /// Key/value pairs for a META section (SPEC.md 3.4; empty: none).
+    std::vector<std::pair<std::string, std::string>> metadata;
 };
 
 /// The default finest level when neither max_level nor finest_footprint is given.
@@ -76,5 +79,24 @@ std::vector<std::uint8_t> pack_vector_to_memory(const std::string& svg_path,
 
 /// One line describing a vector pack, for `areal-pack pack`.
 std::string format_vector_summary(const VectorPackSummary& summary, const std::string& output);
+
+// ---- The bridge from pack_file / pack_to_memory (pack.hpp), which dispatch .svg here ----
+
+/// True for a path ending in ".svg" (any case): what pack_file hands to the vector packer.
+bool is_svg_input(const std::string& path);
+
+/// The vector packer's options from the raster packer's (max_level, finest_footprint,
+/// threads, sync, max_output_bytes, metadata).
+VectorPackOptions vector_options(const PackOptions& options);
+
+/// pack_file for an SVG: the summary in PackSummary's terms (source_format 6 = vector,
+/// width x height the SVG's pixel size, 4 channels, sRGB, straight alpha). Warnings about
+/// unsupported SVG content go to stderr, one line each ("FILE:LINE: warning: ...").
+PackSummary pack_svg_file(const std::string& input, const std::string& output,
+                          const PackOptions& options);
+
+/// pack_to_memory for an SVG.
+std::vector<std::uint8_t> pack_svg_to_memory(const std::string& input, const PackOptions& options,
+                                             PackSummary* summary);
 
 }  // namespace areal::packer
