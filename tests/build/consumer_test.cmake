@@ -169,3 +169,8 @@ if(EXISTS "${prefix}/bin/areal-pack")
     message(FATAL_ERROR "consumer test: render wrote no ${t}/s.png")
   endif()
 endif()
+# Every other installed tool starts from the moved prefix too (its libareal through $ORIGIN).
+if(EXISTS "${WORK_DIR}/moved-prefix/bin/areal-view")
+  run("installed areal-view --version" "${CMAKE_COMMAND}" -E env --unset=LD_LIBRARY_PATH
+    "${WORK_DIR}/moved-prefix/bin/areal-view" --version)
+endif()
