@@ -15,31 +15,22 @@ namespace areal::packer {
 
 namespace {
 
-/// Points fd 2 at /dev/null while image libraries run (libpng prints its own "libpng error"
-/// before OpenImageIO turns it into the message our one line already carries), keeping a
-/// duplicate of the real stderr for the reporter.
-class SavedStderr {
+/// A duplicate of the real stderr for the reporter, taken before any pack starts. The
+/// packer's StderrFilter points descriptor 2 at a capture while an image library runs (to
+/// drop libpng's copies of errors) and, with several files in flight, that capture is active
+/// most of the run; progress and error lines must not wait for it.
+class RealStderr {
   public:
-    SavedStderr() {
-        std::fflush(stderr);
-        m_saved = ::fcntl(2, F_DUPFD_CLOEXEC, 3);
-        const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-        if (m_saved >= 0 && null_fd >= 0) ::dup2(null_fd, 2);
-        if (null_fd >= 0) ::close(null_fd);
+    RealStderr() : m_fd(::fcntl(2, F_DUPFD_CLOEXEC, 3)) {}
+    ~RealStderr() {
+        if (m_fd >= 0) ::close(m_fd);
     }
-    ~SavedStderr() {
-        std::fflush(stderr);
-        if (m_saved >= 0) {
-            ::dup2(m_saved, 2);
-            ::close(m_saved);
-        }
-    }
-    SavedStderr(const SavedStderr&) = delete;
-    SavedStderr& operator=(const SavedStderr&) = delete;
-    int fd() const { return m_saved >= 0 ? m_saved : 2; }
+    RealStderr(const RealStderr&) = delete;
+    RealStderr& operator=(const RealStderr&) = delete;
+    int fd() const { return m_fd >= 0 ? m_fd : 2; }
 
   private:
-    int m_saved = -1;
+    int m_fd;
 };
 
 int usage_error(const std::string& message) {
@@ -89,8 +80,8 @@ int run_pack_command(const PackCommand& c) {
 
     BatchResult result;
     {
-        SavedStderr saved;
-        BatchReporter reporter(mode, saved.fd(), c.quiet ? nullptr : stdout);
+        const RealStderr real_stderr;
+        BatchReporter reporter(mode, real_stderr.fd(), c.quiet ? nullptr : stdout);
         result = run_batch(entries, batch, &reporter);
         reporter.close();
     }

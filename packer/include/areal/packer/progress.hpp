@@ -36,8 +36,8 @@ std::string progress_bar(double fraction, int width);
 class BatchReporter final : public BatchObserver {
   public:
     using Clock = std::function<double()>;  ///< seconds since some fixed start
-    /// `err_fd`: where progress and errors go (a saved stderr: the CLI silences fd 2 while
-    /// image libraries run). `out`: per-file lines, or null for none (--quiet).
+    /// `err_fd`: where progress and errors go (a duplicate of the real stderr: descriptor 2
+    /// may be captured while image libraries run). `out`: per-file lines, or null (--quiet).
     BatchReporter(ProgressMode mode, int err_fd, std::FILE* out, Clock clock = {});
 
     void started(std::size_t files, std::uint64_t input_bytes) override;
