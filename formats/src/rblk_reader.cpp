@@ -5,6 +5,8 @@
 // zero (no CRC-free place carries anything).
 #include <areal/format/rblk_reader.hpp>
 
+#include <areal/format/reader.hpp>
+
 #include <cinttypes>
 #include <cstdarg>
 #include <cstdio>
@@ -198,6 +200,82 @@ bool rblk_covers(const std::uint8_t* data, std::uint32_t i0, std::uint32_t j0, s
             std::memcpy(&offset, directory + 8 * (std::uint64_t(by) * r.blocks_x + bx), 8);
             if (offset == RBLK_ABSENT) return false;
         }
+    return true;
+}
+
+namespace {
+
+/// The texels [i0, i1) of an axis of n texels that overlap square cell x of level k.
+void texel_span(std::uint64_t x, std::uint32_t k, std::uint32_t n, std::uint32_t* i0,
+                std::uint32_t* i1) {
+    // x < 2^k <= 2^48 and n <= 2^16: the products stay below 2^64.
+    *i0 = std::uint32_t((x * n) >> k);
+    *i1 = std::uint32_t(((x + 1) * n + (std::uint64_t(1) << k) - 1) >> k);
+}
+
+}  // namespace
+
+bool check_blocked_payloads(const std::uint8_t* data, std::uint64_t offset, std::uint64_t size,
+                            bool present, TextureView* view, std::string* error) {
+    if (present && !check_rblk(data, size, offset, error)) return false;
+    const RasterBlockedRecord r = present ? rblk_record(data) : RasterBlockedRecord{};
+    // Depth-first over the tree (the reader has checked its shape and levels <= 48): each
+    // payload leaf of kind 3 needs every block its square's texels lie in.
+    struct Square {
+        std::uint32_t node, level;
+        std::uint64_t x, y;
+    };
+    Square stack[4 * (MAX_TREE_DEPTH + 1)];
+    int top = 0;
+    stack[top++] = {0, 0, 0, 0};
+    bool carried = false;
+    while (top > 0 && view->nodes != nullptr) {
+        const Square s = stack[--top];
+        const Node& node = view->nodes[s.node];
+        if (node.first_child != 0) {
+            if (s.level >= MAX_TREE_DEPTH || top + 4 > int(sizeof stack / sizeof stack[0]))
+                continue;  // the tree checks reject both; never overrun the stack
+            for (std::uint32_t c = 0; c < 4; ++c)
+                stack[top++] = {node.first_child + c, s.level + 1, 2 * s.x + (c & 1u),
+                                2 * s.y + (c >> 1)};
+            continue;
+        }
+        if (payload_kind(node.payload) != PayloadKind::raster_blocked) continue;
+        carried = true;
+        if (payload_index(node.payload) != 0)
+            return fail(error,
+                        "TREE section: node %" PRIu32 ": blocked raster payload index %" PRIu32
+                        " (must be 0)",
+                        s.node, payload_index(node.payload));
+        if (!present)
+            return fail(error,
+                        "TREE section: node %" PRIu32
+                        " carries a blocked raster payload but the file has no RBLK section",
+                        s.node);
+        std::uint32_t i0, i1, j0, j1;
+        texel_span(s.x, s.level, r.width, &i0, &i1);
+        texel_span(s.y, s.level, r.height, &j0, &j1);
+        if (!rblk_covers(data, i0, j0, i1, j1))
+            return fail(error,
+                        "RBLK section (offset %llu): node %" PRIu32 " (level %" PRIu32
+                        ") needs texels [%" PRIu32 ", %" PRIu32 ") x [%" PRIu32 ", %" PRIu32
+                        "), but a block holding some of them is absent",
+                        ull(offset), s.node, s.level, i0, i1, j0, j1);
+    }
+    if (!present) return true;
+    if (!carried)
+        return fail(error,
+                    "RBLK section (offset %llu): present, but no tree leaf carries a blocked "
+                    "raster payload",
+                    ull(offset));
+    if (view->info == nullptr || view->info->kind != std::uint32_t(TextureKind::raster) ||
+        view->info->source_width != r.width || view->info->source_height != r.height)
+        return fail(error,
+                    "INFO section: kind or source size does not match the RBLK table's raster "
+                    "%" PRIu32 "x%" PRIu32,
+                    r.width, r.height);
+    view->raster_blocked = data;
+    view->raster_blocked_size = size;
     return true;
 }
 

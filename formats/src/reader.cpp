@@ -9,6 +9,7 @@
 #include <areal/format/crc32.hpp>
 #include <areal/format/meta.hpp>
 #include <areal/format/vgeo_reader.hpp>
+#include <areal/format/rblk_reader.hpp>
 
 #include <cinttypes>
 #include <cmath>
@@ -241,6 +242,8 @@ bool check_tree(const Located& s, TextureView* view, bool* has_raster, std::stri
                     *has_raster = true;
                 } else if (kind == PayloadKind::vector) {
                     // Checked against VGEO by check_vector_payloads (vgeo_reader.cpp).
+                } else if (kind == PayloadKind::raster_blocked) {
+                    // Checked against RBLK by check_blocked_payloads (rblk_reader.cpp).
                 } else {
                     return fail(error,
                                 "TREE section (offset %llu): node %" PRIu32
@@ -448,6 +451,7 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     Located nmea;  // SPEC.md 3.7
     Located meta;  // SPEC.md 3.4, validated in meta_reader.cpp
     Located vgeo;  // SPEC.md 3.5, validated in vgeo_reader.cpp
+    Located rblk;  // SPEC.md 3.6, validated in rblk_reader.cpp
     for (std::uint32_t i = 0; i < n; ++i) {
         const SectionEntry& e = table[i];
         const TagText tag(e.tag);
@@ -515,6 +519,7 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
         else if (e.tag == TAG_NMEA) nmea = loc;
         else if (e.tag == TAG_META) meta = loc;
         else if (e.tag == TAG_VGEO) vgeo = loc;
+        else if (e.tag == TAG_RBLK) rblk = loc;
         // Unknown tags (META, a newer minor's sections) are skipped.
     }
 
@@ -552,6 +557,8 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     if (meta.present && !check_meta_section(meta.data, meta.offset, meta.size, error))
         return false;
     if (!check_vector_payloads(vgeo.data, vgeo.offset, vgeo.size, vgeo.present, &view, error))
+        return false;
+    if (!check_blocked_payloads(rblk.data, rblk.offset, rblk.size, rblk.present, &view, error))
         return false;
     if (raster && !has_raster)
         return fail(error,

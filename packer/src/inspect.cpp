@@ -4,6 +4,7 @@
 #include <areal/packer/pack.hpp>
 
 #include <areal/format/reader.hpp>
+#include "raster_blocked_build.hpp"
 
 #include <cerrno>
 #include <cinttypes>
@@ -114,7 +115,9 @@ std::string describe_file(const std::string& path) {
     const fmt::Node& root = v.nodes[0];
     o << "root:         "
       << (root.first_child ? "internal node"
-          : root.payload   ? "payload leaf (raster summed-area table, RSAT)"
+          : fmt::payload_kind(root.payload) == fmt::PayloadKind::raster_blocked
+              ? "payload leaf (blocked raster table, RBLK)"
+          : root.payload ? "payload leaf (raster summed-area table, RSAT)"
                            : "uniform leaf (one colour throughout)")
       << "\n";
     std::snprintf(
@@ -127,6 +130,7 @@ std::string describe_file(const std::string& path) {
           << channel_names(v.raster->channels) << "), fraction bits " << v.raster->fraction_bits
           << " (texel values within 2^-" << v.raster->fraction_bits + 1 << ")\n";
     }
+    if (v.raster_blocked) describe_rblk(v, &o);  // raster_blocked_build.hpp
     o << "source:       "
       << (v.source_name.empty() ? std::string("(unnamed)") : std::string(v.source_name)) << ": "
       << info.source_width << "x" << info.source_height << ", " << info.source_channels

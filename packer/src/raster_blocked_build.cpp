@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -87,20 +88,38 @@ void quantise(const std::vector<double>& rows, int W, int C, int X0, int c, doub
             const std::int64_t x = std::llround(v * scale);
             q[std::size_t(j * SIDE + i)] = x;
         }
+    // Predictor candidates: the least-squares plane (smooth content), the block's mean and
+    // zero (sparse content, e.g. a few opaque texels in a transparent block, where a plane
+    // through a step leaves large residuals everywhere). The narrowest locals win; ties keep
+    // the earlier candidate, so the choice is deterministic.
     fit_plane(q, w.width, w.height, b);
-    b.local.fill(0);
-    unsigned bits = 1;
-    for (int y = 1; y <= w.height; ++y) {
-        std::int64_t run = 0;  // this row's prefix of (q - bias)
-        for (int x = 1; x <= w.width; ++x) {
-            run += q[std::size_t((y - 1) * SIDE + x - 1)] -
-                   (b.bias + b.slope_x * (x - 1) + b.slope_y * (y - 1));
-            const std::size_t e = std::size_t((y - 1) * SIDE + x - 1);
-            b.local[e] = run + (y > 1 ? b.local[e - SIDE] : 0);
-            bits = std::max(bits, signed_bits(b.local[e]));
+    const std::int64_t mean = b.bias + b.slope_x * (w.width - 1) / 2 + b.slope_y * (w.height - 1) / 2;
+    const std::array<std::array<std::int64_t, 3>, 3> candidates = {
+        {{b.bias, b.slope_x, b.slope_y}, {mean, 0, 0}, {0, 0, 0}}};
+    unsigned best = 99;
+    std::array<std::int64_t, 256> local{};
+    for (const auto& p : candidates) {
+        local.fill(0);
+        unsigned bits = 1;
+        for (int y = 1; y <= w.height; ++y) {
+            std::int64_t run = 0;  // this row's prefix of (q - predictor)
+            for (int x = 1; x <= w.width; ++x) {
+                run += q[std::size_t((y - 1) * SIDE + x - 1)] -
+                       (p[0] + p[1] * (x - 1) + p[2] * (y - 1));
+                const std::size_t e = std::size_t((y - 1) * SIDE + x - 1);
+                local[e] = run + (y > 1 ? local[e - SIDE] : 0);
+                bits = std::max(bits, signed_bits(local[e]));
+            }
+        }
+        if (bits < best) {
+            best = bits;
+            b.local = local;
+            b.bias = p[0];
+            b.slope_x = p[1];
+            b.slope_y = p[2];
         }
     }
-    b.local_bits = bits;
+    b.local_bits = best;
 }
 
 /// Step A for one block.
@@ -319,6 +338,30 @@ BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& 
         std::vector<std::uint8_t>().swap(chunk);
     }
     return out;
+}
+
+void describe_rblk(const fmt::TextureView& view, std::ostream* out) {
+    if (view.raster_blocked == nullptr) return;
+    fmt::RasterBlockedRecord r;
+    std::memcpy(&r, view.raster_blocked, sizeof r);
+    const double texels = double(r.width) * double(r.height);
+    const double per_texel = double(view.raster_blocked_size) / texels;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "raster table: %ux%u, %u channel%s, blocked (RBLK, SPEC 3.6), %s, %u of %u "
+                  "blocks stored\n"
+                  "payload cost: %llu bytes, %.3f bytes per texel (%.3f per texel and channel)\n",
+                  unsigned(r.width), unsigned(r.height), unsigned(r.channels),
+                  r.channels == 1 ? "" : "s",
+                  r.grid == std::uint32_t(fmt::RblkGrid::fixed16)
+                      ? "texels on the 2^-16 grid (within 2^-17 of the decoded values)"
+                      : "per-block grids (SPEC 3.6), fraction bits up to S",
+                  unsigned(r.present_blocks), unsigned(r.blocks_x * r.blocks_y),
+                  static_cast<unsigned long long>(view.raster_blocked_size), per_texel,
+                  per_texel / double(r.channels));
+    *out << buf;
+    if (r.grid != std::uint32_t(fmt::RblkGrid::fixed16))
+        *out << "              S = " << r.fraction_bits << "\n";
 }
 
 }  // namespace areal::packer

@@ -5,9 +5,12 @@
 
 #include <areal/format/layout.hpp>
 #include <areal/format/rblk_layout.hpp>
+#include <areal/format/reader.hpp>
 
 #include <cstdint>
 #include <functional>
+#include <ostream>
+#include <string>
 #include <vector>
 
 namespace areal::packer {
@@ -47,5 +50,8 @@ struct BlockedTable {
 /// of the others (F is the whole image's). Uses the calling TBB arena.
 BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& grid,
                                   const std::vector<std::uint8_t>& present = {});
+
+/// `areal-pack info`'s lines for a file with an RBLK section: grid, blocks present, cost.
+void describe_rblk(const format::TextureView& view, std::ostream* out);
 
 }  // namespace areal::packer

@@ -25,6 +25,13 @@ Content::Content(const format::TextureView& view)
             std::ldexp(1.0, -int(std::min(view.max_node_level, format::MAX_TREE_DEPTH)));
         m_work_u = m_work_v = 1.0 / m_edge_u;  // node-line crossings at the finest level
     }
+    if (const RasterBlocked& blocked = m_payloads.raster_blocked().table(); blocked.valid()) {
+        // RBLK (SPEC.md 3.6): its leaves' finest band is a texel, as for RSAT.
+        m_edge_u = 1.0 / double(blocked.width());
+        m_edge_v = 1.0 / double(blocked.height());
+        m_work_u = double(blocked.width());
+        m_work_v = double(blocked.height());
+    }
     // Exact for a raster root (the table's total), the node means otherwise.
     m_total = integrate_rect(UnitRect{0, 0, 1, 1}, nullptr);
 }

@@ -36,6 +36,7 @@
 #pragma once
 
 #include "leaf_square.hpp"
+#include "raster_blocked.hpp"
 #include "raster_sat.hpp"
 #include "vector_payload.hpp"
 
@@ -101,7 +102,8 @@ class Payloads {
   public:
     Payloads() = default;
     explicit Payloads(const format::TextureView& view)
-        : m_uniform(view), m_raster(view), m_vector(view) {}
+        : m_uniform(view), m_raster(view), m_vector(view),
+          m_blocked(view.raster_blocked, view.raster_blocked_size) {}
 
     Rgba leaf_rect(const format::Node& node, std::uint32_t node_index, const LeafSquare& sq,
                    const UnitRect& r) const {
@@ -109,6 +111,7 @@ class Payloads {
         switch (format::payload_kind(node.payload)) {
             case format::PayloadKind::raster: return m_raster.integrate_rect(i, sq, r);
             case format::PayloadKind::vector: return m_vector.integrate_rect(i, sq, r);
+            case format::PayloadKind::raster_blocked: return m_blocked.integrate_rect(i, sq, r);
             case format::PayloadKind::none: break;
         }
         return m_uniform.integrate_rect(node_index, sq, r);
@@ -120,6 +123,8 @@ class Payloads {
         switch (format::payload_kind(node.payload)) {
             case format::PayloadKind::raster: return m_raster.integrate_polygon(i, sq, pts, n);
             case format::PayloadKind::vector: return m_vector.integrate_polygon(i, sq, pts, n);
+            case format::PayloadKind::raster_blocked:
+                return m_blocked.integrate_polygon(i, sq, pts, n);
             case format::PayloadKind::none: break;
         }
         return m_uniform.integrate_polygon(node_index, sq, pts, n);
@@ -131,6 +136,7 @@ class Payloads {
         switch (format::payload_kind(node.payload)) {
             case format::PayloadKind::raster: return m_raster.point(i, sq, u, v);
             case format::PayloadKind::vector: return m_vector.point(i, sq, u, v);
+            case format::PayloadKind::raster_blocked: return m_blocked.point(i, sq, u, v);
             case format::PayloadKind::none: break;
         }
         return m_uniform.point(node_index, sq, u, v);
@@ -142,6 +148,8 @@ class Payloads {
         switch (format::payload_kind(node.payload)) {
             case format::PayloadKind::raster: return m_raster.edge_integral(i, sq, side, t0, t1);
             case format::PayloadKind::vector: return m_vector.edge_integral(i, sq, side, t0, t1);
+            case format::PayloadKind::raster_blocked:
+                return m_blocked.edge_integral(i, sq, side, t0, t1);
             case format::PayloadKind::none: break;
         }
         return m_uniform.edge_integral(node_index, sq, side, t0, t1);
@@ -152,6 +160,7 @@ class Payloads {
         switch (format::payload_kind(node.payload)) {
             case format::PayloadKind::raster: return m_raster.work(i);
             case format::PayloadKind::vector: return m_vector.work(i);
+            case format::PayloadKind::raster_blocked: return m_blocked.work(i);
             case format::PayloadKind::none: break;
         }
         return m_uniform.work(node_index);
@@ -162,11 +171,13 @@ class Payloads {
     Rgba node_mean(std::uint32_t node_index) const { return m_uniform.mean(node_index); }
 
     const RasterPayload& raster() const { return m_raster; }
+    const RasterBlockedPayload& raster_blocked() const { return m_blocked; }
 
   private:
     UniformPayload m_uniform;
     RasterPayload m_raster;
     VectorPayload m_vector;
+    RasterBlockedPayload m_blocked;
 };
 
 }  // namespace areal::detail

@@ -294,4 +294,93 @@ Rgba RasterBlocked::expand(const double* values, double alpha_one) const {
     return out;
 }
 
+namespace {
+
+/// Twice the signed area of v[0..n) (shoelace, relative to v[0] so nothing large cancels).
+double twice_signed_area(const Vec2* v, int n) {
+    double a = 0;
+    for (int k = 1; k + 1 < n; ++k)
+        a += (v[k].x - v[0].x) * (v[k + 1].y - v[0].y) - (v[k + 1].x - v[0].x) * (v[k].y - v[0].y);
+    return a;
+}
+
+}  // namespace
+
+Rgba RasterBlocked::integrate_polygon(const Vec2* v, int n) const {
+    if (!valid() || v == nullptr || n < 3) return {};
+    const double Wd = double(m_width), Hd = double(m_height);
+    // The reference column: left of every vertex, so G's magnitude follows the polygon's
+    // width, not the image's (a small polygon far right stays as precise as one at u = 0).
+    double min_x = v[0].x;
+    for (int k = 1; k < n; ++k) min_x = std::min(min_x, v[k].x);
+    const int ref = std::clamp(int(std::floor(min_x * Wd)), 0, m_width - 1);
+    double acc[4] = {0, 0, 0, 0};
+    for (int k = 0; k < n; ++k) {
+        const Vec2 a = v[k], b = v[(k + 1) % n];
+        const double xa = std::clamp(a.x, 0.0, 1.0) * Wd, ya = std::clamp(a.y, 0.0, 1.0) * Hd;
+        const double xb = std::clamp(b.x, 0.0, 1.0) * Wd, yb = std::clamp(b.y, 0.0, 1.0) * Hd;
+        if (ya == yb) continue;  // dv = 0: nothing to add
+        // Walk the edge texel by texel: the next vertical and horizontal texel line it
+        // crosses, as parameters along it; each piece between crossings lies in one texel.
+        const double dx = xb - xa, dy = yb - ya;
+        const double step_x = dx > 0 ? 1.0 : -1.0, step_y = dy > 0 ? 1.0 : -1.0;
+        double line_x = dx > 0 ? std::floor(xa) + 1 : std::ceil(xa) - 1;
+        double line_y = dy > 0 ? std::floor(ya) + 1 : std::ceil(ya) - 1;
+        auto param = [](double line, double p0, double d) {
+            return d != 0.0 ? (line - p0) / d : 2.0;
+        };
+        double tx = param(line_x, xa, dx), ty = param(line_y, ya, dy);
+        double t0 = 0.0, x0 = xa, y0 = ya;
+        while (t0 < 1.0) {
+            const double t1 = std::min({tx, ty, 1.0});
+            const double x1 = t1 >= 1.0 ? xb : xa + dx * t1;
+            const double y1 = t1 >= 1.0 ? yb : ya + dy * t1;
+            if (t1 > t0) {
+                const double tm = 0.5 * (t0 + t1);
+                const int i = std::clamp(int(std::floor(xa + dx * tm)), 0, m_width - 1);
+                const int j = std::clamp(int(std::floor(ya + dy * tm)), 0, m_height - 1);
+                std::int64_t lo[4], hi[4], base[4];
+                row_prefix(i, j, lo);
+                row_prefix(i + 1, j, hi);
+                row_prefix(ref, j, base);
+                const double frac = 0.5 * ((x0 - double(i)) + (x1 - double(i)));
+                for (int c = 0; c < m_channels; ++c) {
+                    const double q = double(hi[c] - lo[c]), g = double(lo[c] - base[c]);
+                    acc[c] += (g + frac * q) * (y1 - y0);
+                }
+            }
+            if (tx <= t1) tx = param(line_x += step_x, xa, dx);
+            if (ty <= t1) ty = param(line_y += step_y, ya, dy);
+            t0 = t1;
+            x0 = x1;
+            y0 = y1;
+        }
+    }
+    const double scale = m_unit * m_texel_area;
+    for (double& x : acc) x *= scale;
+    return expand(acc, 0.5 * twice_signed_area(v, n));
+}
+
+Rgba RasterBlockedPayload::integrate_polygon(std::uint32_t, const LeafSquare&, const Vec2* pts,
+                                             std::size_t n) const {
+    if (n < 3) return {};
+    const Rgba s = m_table.integrate_polygon(pts, int(n));
+    return twice_signed_area(pts, int(n)) < 0 ? Rgba{-s.r, -s.g, -s.b, -s.a} : s;
+}
+
+Rgba RasterBlockedPayload::point(std::uint32_t, const LeafSquare& sq, double u, double v) const {
+    if (!valid()) return {};
+    // The texel under (u, v), kept inside the square's own texels on its far sides.
+    const double W = double(m_table.width()), H = double(m_table.height());
+    int i = int(std::floor(std::clamp(u, 0.0, 1.0) * W));
+    int j = int(std::floor(std::clamp(v, 0.0, 1.0) * H));
+    if (u >= sq.x0 + sq.size) i = int(std::ceil((sq.x0 + sq.size) * W)) - 1;
+    if (v >= sq.y0 + sq.size) j = int(std::ceil((sq.y0 + sq.size) * H)) - 1;
+    return m_table.texel(i, j);
+}
+
+double RasterBlockedPayload::work(std::uint32_t) const {
+    return 2.0 * (double(m_table.width()) + double(m_table.height())) + 4.0;
+}
+
 }  // namespace areal::detail

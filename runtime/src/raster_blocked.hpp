@@ -16,6 +16,7 @@
 // has checked that every field lies inside the section.
 #pragma once
 
+#include "leaf_square.hpp"
 #include "raster_sat.hpp"
 
 #include <areal/areal.hpp>
@@ -82,6 +83,14 @@ class RasterBlocked {
     Rgba edge_integral(double x0, double y0, double x1, double y1, int side, double t0,
                        double t1) const;
 
+    /// Signed integral over the polygon v[0..n) (unit-texture coordinates inside the image,
+    /// implicit closing edge; counter-clockwise in (u, v) positive), by Green's theorem:
+    /// the integral is the boundary integral of G dv with G(u) the row's running integral
+    /// from a reference column left of the polygon, G exact per texel from row sums, linear
+    /// inside a texel; each boundary piece inside one texel adds (G(start) + G(end))/2 dv.
+    /// Cost: O(texel-line crossings of the boundary). Missing alpha is the signed area.
+    Rgba integrate_polygon(const Vec2* v, int n) const;
+
     /// Expands stored channels (Y, YA, RGB, RGBA) into RGBA; missing alpha is `alpha_one`.
     Rgba expand(const double* values, double alpha_one) const;
 
@@ -114,6 +123,35 @@ class RasterBlocked {
     int m_width = 0, m_height = 0, m_channels = 0, m_blocks_x = 0, m_blocks_y = 0;
     double m_unit = 0, m_texel_area = 0, m_bytes_per_texel = 0;
     RasterSat m_axes;  ///< texel splitting only (its table is never read)
+};
+
+/// The blocked raster as a payload kind (payload.hpp, kind 3): one table for the whole unit
+/// texture, so a leaf's square needs no mapping; leaves of a collapsed tree (SPEC.md 3.6)
+/// share it, each reading only the blocks of its own texels.
+class RasterBlockedPayload {
+  public:
+    RasterBlockedPayload() = default;
+    RasterBlockedPayload(const void* section, std::uint64_t size) : m_table(section, size) {}
+
+    bool valid() const { return m_table.valid(); }
+    const RasterBlocked& table() const { return m_table; }
+
+    Rgba integrate_rect(std::uint32_t, const LeafSquare&, const UnitRect& r) const {
+        return m_table.integrate(r);
+    }
+    Rgba integrate_polygon(std::uint32_t index, const LeafSquare& sq, const Vec2* pts,
+                           std::size_t n) const;
+    Rgba point(std::uint32_t index, const LeafSquare& sq, double u, double v) const;
+    Rgba edge_integral(std::uint32_t, const LeafSquare& sq, int side, double t0,
+                       double t1) const {
+        return m_table.edge_integral(sq.x0, sq.y0, sq.x0 + sq.size, sq.y0 + sq.size, side, t0,
+                                     t1);
+    }
+    /// Texel-line crossings of a boundary round the whole leaf.
+    double work(std::uint32_t) const;
+
+  private:
+    RasterBlocked m_table;
 };
 
 }  // namespace areal::detail

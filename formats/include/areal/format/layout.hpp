@@ -109,7 +109,7 @@ struct MeansRecord {
 };
 static_assert(sizeof(MeansRecord) == 16);
 
-enum class PayloadKind : std::uint32_t { none = 0, raster = 1, vector = 2 };
+enum class PayloadKind : std::uint32_t { none = 0, raster = 1, vector = 2, raster_blocked = 3 };
 inline constexpr std::uint32_t PAYLOAD_KIND_SHIFT = 28;
 inline constexpr std::uint32_t PAYLOAD_INDEX_MASK = (1u << PAYLOAD_KIND_SHIFT) - 1;
 constexpr std::uint32_t make_payload(PayloadKind kind, std::uint32_t index) {

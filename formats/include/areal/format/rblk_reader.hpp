@@ -3,6 +3,7 @@
 // section (runtime/src/raster_blocked.cpp relies on that); the values stay untrusted.
 #pragma once
 
+#include <areal/format/layout.hpp>
 #include <areal/format/rblk_layout.hpp>
 
 #include <cstdint>
@@ -23,5 +24,14 @@ RasterBlockedRecord rblk_record(const std::uint8_t* data);
 /// the image) is present: what a payload leaf's square needs (SPEC.md 3.6).
 bool rblk_covers(const std::uint8_t* data, std::uint32_t i0, std::uint32_t j0, std::uint32_t i1,
                  std::uint32_t j1);
+
+struct TextureView;
+
+/// The reader's hook (reader.cpp, after the tree checks): validates the RBLK section when
+/// `present` and its agreement with the tree: RBLK exactly when a leaf carries payload kind 3,
+/// every such leaf's index is 0 and every block holding a texel of its square is present,
+/// INFO says raster with RBLK's dimensions. Sets view->raster_blocked(_size).
+bool check_blocked_payloads(const std::uint8_t* data, std::uint64_t offset, std::uint64_t size,
+                            bool present, TextureView* view, std::string* error);
 
 }  // namespace areal::format

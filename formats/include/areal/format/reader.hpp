@@ -28,6 +28,9 @@ struct TextureView {
     std::uint32_t leaf_count = 0;
     const RasterSatRecord* raster = nullptr;  ///< null when no node has a raster payload
     const std::int64_t* raster_table = nullptr;
+    /// RBLK (format 1.1, SPEC.md 3.6): the blocked raster table; null when absent.
+    const std::uint8_t* raster_blocked = nullptr;
+    std::uint64_t raster_blocked_size = 0;
     /// VGEO (format 1.1, SPEC.md 3.5): the vector leaves' geometry; empty when absent.
     VgeoView vector_geometry;
     /// NMEA (format 1.1): node_count x 4 node means in double, TREE order; null when the file
