@@ -379,6 +379,15 @@ bool is_unsupported_version(const void* data, std::size_t size) {
     return std::memcmp(h.magic, MAGIC, sizeof MAGIC) == 0 && h.version_major != VERSION_MAJOR;
 }
 
+ReadFailure classify_failure(const void* data, std::size_t size) {
+    if (data == nullptr || size < HEADER_SIZE) return ReadFailure::corrupt;
+    FileHeader h;
+    std::memcpy(&h, data, sizeof h);
+    if (std::memcmp(h.magic, MAGIC, sizeof MAGIC) != 0) return ReadFailure::corrupt;
+    if (h.version_major != VERSION_MAJOR) return ReadFailure::unsupported;
+    return h.version_minor > VERSION_MINOR ? ReadFailure::unsupported : ReadFailure::corrupt;
+}
+
 bool read_texture(const void* data, std::size_t size, const ReadOptions& options, TextureView* out,
                   std::string* error) {
     if (out == nullptr) return fail(error, "read_texture: null output view");

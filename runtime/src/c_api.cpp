@@ -11,6 +11,7 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <vector>
 
 struct areal_texture {
     std::atomic<long> refs{1};
@@ -55,11 +56,24 @@ int raw_wrap(const areal_wrap& field) {
     return v;
 }
 
+/// A versioned struct's struct_size against this version's (areal.h): smaller is a caller
+/// that did not initialise it (or an older layout this version does not read).
+template <class T>
+bool sized(const T* p, const char* fn, const char* what, const char* init) {
+    if (p->struct_size >= sizeof(T)) return true;
+    fail(AREAL_INVALID_ARGUMENT, (std::string(fn) + ": " + what + "->struct_size is " +
+                                  std::to_string(p->struct_size) + ", expected at least " +
+                                  std::to_string(sizeof(T)) + ": initialise it with " + init)
+                                     .c_str());
+    return false;
+}
+
 /// Converts C sample options (NULL: defaults). The enums of a C caller may hold any int:
 /// reject out-of-range values here rather than cast them into a C++ enum.
 bool to_cpp(const areal_sample_options* in, areal::SampleOptions* out, const char* fn) {
     *out = areal::SampleOptions{};
     if (in == nullptr) return true;
+    if (!sized(in, fn, "options", "areal_sample_options_default")) return false;
     const int wu = raw_wrap(in->wrap_u), wv = raw_wrap(in->wrap_v);
     if (!valid_wrap(wu) || !valid_wrap(wv)) {
         fail(AREAL_INVALID_ARGUMENT,
@@ -78,8 +92,11 @@ bool to_cpp(const areal_sample_options* in, areal::SampleOptions* out, const cha
 bool to_cpp(const areal_quad_options* in, areal::QuadOptions* out, const char* fn) {
     *out = areal::QuadOptions{};
     if (in == nullptr) return true;
+    if (!sized(in, fn, "options", "areal_quad_options_default")) return false;
+    areal_sample_options sample = in->sample;  // its size is the outer struct's version's
+    sample.struct_size = sizeof(areal_sample_options);
     areal::SampleOptions s;
-    if (!to_cpp(&in->sample, &s, fn)) return false;
+    if (!to_cpp(&sample, &s, fn)) return false;
     static_cast<areal::SampleOptions&>(*out) = s;
     out->delta = in->delta;
     out->max_level = in->max_level;
@@ -91,7 +108,9 @@ bool to_cpp(const areal_quad_options* in, areal::QuadOptions* out, const char* f
 areal_rgba to_c(const areal::Rgba& c) { return {c.r, c.g, c.b, c.a}; }
 
 areal_quad_result to_c(const areal::QuadResult& r) {
-    areal_quad_result o;
+    areal_quad_result o{};
+    o.struct_size = sizeof o;
+    o.status = to_c(r.status);
     o.color = to_c(r.color);
     o.integral = to_c(r.integral);
     o.area = r.area;
@@ -143,6 +162,7 @@ const char* areal_status_name(areal_status status) {
 void areal_sample_options_default(areal_sample_options* options) {
     if (options == nullptr) return;
     const areal::SampleOptions d;
+    options->struct_size = sizeof *options;
     options->wrap_u = static_cast<areal_wrap>(static_cast<int>(d.wrap_u));
     options->wrap_v = static_cast<areal_wrap>(static_cast<int>(d.wrap_v));
     options->border = to_c(d.border);
@@ -151,11 +171,30 @@ void areal_sample_options_default(areal_sample_options* options) {
 void areal_quad_options_default(areal_quad_options* options) {
     if (options == nullptr) return;
     const areal::QuadOptions d;
+    options->struct_size = sizeof *options;
     areal_sample_options_default(&options->sample);
     options->delta = d.delta;
     options->max_level = d.max_level;
     options->max_fragments = d.max_fragments;
     options->cover_only = d.cover_only ? 1 : 0;
+}
+
+void areal_texture_info_init(areal_texture_info* info) {
+    if (info == nullptr) return;
+    *info = areal_texture_info{};
+    info->struct_size = sizeof *info;
+}
+
+void areal_area_integral_init(areal_area_integral* integral) {
+    if (integral == nullptr) return;
+    *integral = areal_area_integral{};
+    integral->struct_size = sizeof *integral;
+}
+
+void areal_quad_result_init(areal_quad_result* result) {
+    if (result == nullptr) return;
+    *result = areal_quad_result{};
+    result->struct_size = sizeof *result;
 }
 
 areal_status areal_open_file(const char* path, int verify_checksums, areal_texture** out) {
@@ -199,6 +238,8 @@ areal_status areal_get_info(const areal_texture* texture, areal_texture_info* ou
         if (texture == nullptr)
             return fail(AREAL_INVALID_ARGUMENT, "areal_get_info: texture is NULL");
         if (out == nullptr) return fail(AREAL_INVALID_ARGUMENT, "areal_get_info: out is NULL");
+        if (!sized(out, "areal_get_info", "out", "areal_texture_info_init"))
+            return AREAL_INVALID_ARGUMENT;
         const areal::TextureInfo& i = texture->texture->info();
         out->kind = static_cast<int>(i.kind);
         out->tree_depth = i.tree_depth;
@@ -228,6 +269,8 @@ areal_status areal_integrate_rect(const areal_texture* texture, double u0, doubl
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_rect: texture is NULL");
         if (out == nullptr)
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_rect: out is NULL");
+        if (!sized(out, "areal_integrate_rect", "out", "areal_area_integral_init"))
+            return AREAL_INVALID_ARGUMENT;
         areal::SampleOptions o;
         if (!to_cpp(options, &o, "areal_integrate_rect")) return AREAL_INVALID_ARGUMENT;
         areal::AreaIntegral r;
@@ -251,6 +294,7 @@ areal_status areal_integrate_quad(const areal_texture* texture, const areal_vec2
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad: corners is NULL");
         if (out == nullptr)
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad: out is NULL");
+        if (!sized(out, "areal_integrate_quad", "out", "areal_quad_result_init")) return AREAL_INVALID_ARGUMENT;
         areal::QuadOptions o;
         if (!to_cpp(options, &o, "areal_integrate_quad")) return AREAL_INVALID_ARGUMENT;
         areal::Vec2 c[4];
@@ -274,6 +318,7 @@ areal_status areal_integrate_quad_exact(const areal_texture* texture, const area
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad_exact: corners is NULL");
         if (out == nullptr)
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad_exact: out is NULL");
+        if (!sized(out, "areal_integrate_quad_exact", "out", "areal_quad_result_init")) return AREAL_INVALID_ARGUMENT;
         areal::SampleOptions o;
         if (!to_cpp(options, &o, "areal_integrate_quad_exact")) return AREAL_INVALID_ARGUMENT;
         areal::Vec2 c[4];
@@ -287,6 +332,34 @@ areal_status areal_integrate_quad_exact(const areal_texture* texture, const area
     AREAL_C_BOUNDARY("areal_integrate_quad_exact")
 }
 
+areal_status areal_integrate_polygon(const areal_texture* texture, const areal_vec2* points,
+                                     size_t count, const areal_sample_options* options,
+                                     areal_area_integral* out) {
+    try {
+        if (texture == nullptr)
+            return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_polygon: texture is NULL");
+        if (points == nullptr)
+            return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_polygon: points is NULL");
+        if (out == nullptr)
+            return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_polygon: out is NULL");
+        if (!sized(out, "areal_integrate_polygon", "out", "areal_area_integral_init"))
+            return AREAL_INVALID_ARGUMENT;
+        areal::SampleOptions o;
+        if (!to_cpp(options, &o, "areal_integrate_polygon")) return AREAL_INVALID_ARGUMENT;
+        std::vector<areal::Vec2> p(count);
+        to_cpp(points, p.data(), count);
+        areal::AreaIntegral r;
+        areal::Error e;
+        const areal::Status s = texture->texture->integrate_polygon(p.data(), count, o, &r, &e);
+        if (s == areal::Status::ok) {
+            out->integral = to_c(r.integral);
+            out->area = r.area;
+        }
+        return finish(s, e);
+    }
+    AREAL_C_BOUNDARY("areal_integrate_polygon")
+}
+
 areal_status areal_integrate_quads(const areal_texture* texture, const areal_vec2* corners,
                                    size_t count, const areal_quad_options* options,
                                    areal_quad_result* results) {
@@ -298,35 +371,46 @@ areal_status areal_integrate_quads(const areal_texture* texture, const areal_vec
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quads: corners is NULL");
         if (results == nullptr)
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quads: results is NULL");
+        if (!sized(results, "areal_integrate_quads", "results[0]", "areal_quad_result_init"))
+            return AREAL_INVALID_ARGUMENT;
         areal::QuadOptions o;
         if (!to_cpp(options, &o, "areal_integrate_quads")) return AREAL_INVALID_ARGUMENT;
-        // Convert in bounded batches: no allocation proportional to count. When a batch
-        // fails, its quads are redone one by one to fill the results before the failing quad
-        // and to name that quad by the caller's index (the batch call only knows its own).
+        // The caller's stride: results[0].struct_size bytes per result (areal.h).
+        const std::size_t stride = results->struct_size;
+        auto* bytes = reinterpret_cast<unsigned char*>(results);
+        // Bounded batches: no allocation proportional to count; every quad is integrated.
         constexpr std::size_t BATCH = 64;
         areal::Vec2 c[4 * BATCH];
         areal::QuadResult r[BATCH];
+        areal::Status first = areal::Status::ok;
+        std::string first_message;
+        std::size_t failures = 0;
         for (std::size_t start = 0; start < count; start += BATCH) {
             const std::size_t n = count - start < BATCH ? count - start : BATCH;
             to_cpp(corners + 4 * start, c, 4 * n);
             areal::Error e;
             const areal::Status s = texture->texture->integrate_quads(c, n, o, r, &e);
-            if (s == areal::Status::ok) {
-                for (std::size_t i = 0; i < n; ++i) results[start + i] = to_c(r[i]);
-                continue;
+            for (std::size_t i = 0; s != areal::Status::ok && i < n; ++i) {
+                if (r[i].status == areal::Status::ok) continue;
+                if (failures++ == 0) {
+                    // Its own message, under the caller's index (the batch's names its own).
+                    areal::QuadResult again;
+                    areal::Error ei;
+                    first = texture->texture->integrate_quad(c + 4 * i, o, &again, &ei);
+                    first_message = "quad " + std::to_string(start + i) + ": " + ei.message;
+                }
             }
             for (std::size_t i = 0; i < n; ++i) {
-                areal::QuadResult one;
-                areal::Error ei;
-                const areal::Status si = texture->texture->integrate_quad(c + 4 * i, o, &one, &ei);
-                if (si != areal::Status::ok)
-                    return fail(to_c(si), ("areal_integrate_quads: quad " +
-                                           std::to_string(start + i) + ": " + ei.message)
-                                              .c_str());
-                results[start + i] = to_c(one);
+                areal_quad_result one = to_c(r[i]);
+                one.struct_size = std::uint32_t(stride);
+                std::memcpy(bytes + (start + i) * stride, &one, sizeof one);
             }
-            return fail(e);  // the batch failed but no single quad did: report it as it came
         }
+        if (failures > 0)
+            return fail(to_c(first), ("areal_integrate_quads: " + std::to_string(failures) +
+                                      " of " + std::to_string(count) + " quads failed; first, " +
+                                      first_message)
+                                         .c_str());
         return AREAL_OK;
     }
     AREAL_C_BOUNDARY("areal_integrate_quads")

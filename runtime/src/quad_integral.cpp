@@ -546,19 +546,30 @@ Status Texture::integrate_quads(const Vec2* corners, std::size_t count, const Qu
         if (results == nullptr)
             return fail(error, Status::invalid_argument, "integrate_quads", "results is null");
         // One quad at a time: no state is shared between quads or calls, so any number of
-        // threads may run batches on one texture at once.
+        // threads may run batches on one texture at once. A failure is the quad's own.
+        std::size_t failures = 0, first = 0;
+        Error first_error;
         for (std::size_t i = 0; i < count; ++i) {
             Error e;
             const Status s = integrate_quad(corners + 4 * i, options, results + i,
-                                            error != nullptr ? &e : nullptr);
-            if (s != Status::ok) {
-                if (error != nullptr) {
-                    error->status = s;
-                    error->message =
-                        "integrate_quads: quad " + std::to_string(i) + ": " + e.message;
-                }
-                return s;
+                                            error != nullptr && failures == 0 ? &e : nullptr);
+            if (s == Status::ok) continue;
+            results[i] = QuadResult{};
+            results[i].status = s;
+            if (failures++ == 0) {
+                first = i;
+                first_error = std::move(e);
+                first_error.status = s;
             }
+        }
+        if (failures > 0) {
+            if (error != nullptr) {
+                error->status = first_error.status;
+                error->message = "integrate_quads: " + std::to_string(failures) + " of " +
+                                 std::to_string(count) + " quads failed; first, quad " +
+                                 std::to_string(first) + ": " + first_error.message;
+            }
+            return first_error.status;
         }
         return Status::ok;
     } catch (const std::bad_alloc&) {

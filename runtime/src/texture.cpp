@@ -33,13 +33,12 @@ Status fail(Error* error, Status status, std::string message) noexcept {
     return status;
 }
 
-/// The reader reports every failure as one message. A newer major version and a feature
-/// this runtime lacks (a vector payload, SPEC.md 3.2) are unsupported; the rest is corrupt.
-Status classify_reader_error(const void* data, std::size_t size, const std::string& message) {
-    if (size >= sizeof(format::FileHeader) && format::is_unsupported_version(data, size))
-        return Status::unsupported;
-    if (message.find("unsupported") != std::string::npos) return Status::unsupported;
-    return Status::format_error;
+/// The reader's classification: another major version, or a newer minor's feature, is
+/// unsupported; the rest is corrupt (format::classify_failure, SPEC.md 5).
+Status classify_reader_error(const void* data, std::size_t size) {
+    return format::classify_failure(data, size) == format::ReadFailure::unsupported
+               ? Status::unsupported
+               : Status::format_error;
 }
 
 TextureInfo make_info(const format::TextureView& view, std::size_t file_bytes) {
@@ -75,7 +74,7 @@ Status finish_open(Texture::Impl* impl, const void* data, std::size_t size,
         return fail(error, Status::format_error, where + "empty (0 bytes), not a packed texture");
     if (!format::read_texture(data, size, ro, &impl->view, &message)) {
         if (message.empty()) message = "not a valid packed texture";
-        return fail(error, classify_reader_error(data, size, message), where + message);
+        return fail(error, classify_reader_error(data, size), where + message);
     }
     impl->info = make_info(impl->view, size);
     impl->content = detail::Content(impl->view);

@@ -23,6 +23,7 @@ struct CHandle {
 
 areal_sample_options c_options(const SampleOptions& o) {
     areal_sample_options c;
+    areal_sample_options_default(&c);
     c.wrap_u = static_cast<areal_wrap>(int(o.wrap_u));
     c.wrap_v = static_cast<areal_wrap>(int(o.wrap_v));
     c.border = {o.border.r, o.border.g, o.border.b, o.border.a};
@@ -54,6 +55,7 @@ TEST(CApi, RectMirrorsCpp) {
         const AreaIntegral cpp = lib_rect(*c.p.texture, r, o);
         const areal_sample_options co = c_options(o);
         areal_area_integral ci;
+        areal_area_integral_init(&ci);
         ASSERT_EQ(areal_integrate_rect(c.h, r.u0, r.v0, r.u1, r.v1, &co, &ci), AREAL_OK)
             << areal_last_error();
         EXPECT_EQ(ci.integral.r, cpp.integral.r) << describe(r);
@@ -64,6 +66,8 @@ TEST(CApi, RectMirrorsCpp) {
     }
     // NULL options are the defaults (periodic).
     areal_area_integral a, b;
+    areal_area_integral_init(&a);
+    areal_area_integral_init(&b);
     areal_sample_options d;
     areal_sample_options_default(&d);
     EXPECT_EQ(d.wrap_u, AREAL_WRAP_PERIODIC);
@@ -78,6 +82,7 @@ TEST(CApi, InfoMirrorsCpp) {
     CHandle c(random_image(17, 5, 2), 2);
     ASSERT_NE(c.h, nullptr);
     areal_texture_info ci;
+    areal_texture_info_init(&ci);
     ASSERT_EQ(areal_get_info(c.h, &ci), AREAL_OK);
     const TextureInfo& i = c.p.texture->info();
     EXPECT_EQ(ci.kind, int(i.kind));
@@ -111,6 +116,7 @@ TEST(CApi, OpenFileMirrorsCpp) {
     auto t = Texture::open(path, &e);
     ASSERT_TRUE(t) << e.message;
     areal_area_integral ci;
+    areal_area_integral_init(&ci);
     AreaIntegral cpp;
     ASSERT_EQ(areal_integrate_rect(h, 0.1, 0.2, 5.3, 0.4, nullptr, &ci), AREAL_OK);
     ASSERT_EQ(t->integrate_rect(0.1, 0.2, 5.3, 0.4, {}, &cpp), Status::ok);
@@ -137,8 +143,11 @@ TEST(CApi, NullArguments) {
     CHandle c(random_image(3, 3, 1));
     areal_texture* h = nullptr;
     areal_area_integral ai;
+    areal_area_integral_init(&ai);
     areal_texture_info info;
+    areal_texture_info_init(&info);
     areal_quad_result qr;
+    areal_quad_result_init(&qr);
     const areal_vec2 quad[4] = {{0, 0}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
     expect_invalid_with_message(areal_open_file(nullptr, 1, &h), "open_file path");
     expect_invalid_with_message(areal_open_file("x", 1, nullptr), "open_file out");
@@ -176,6 +185,7 @@ TEST(CApi, NullArguments) {
 TEST(CApi, BadQueriesMirrorCpp) {
     CHandle c(random_image(3, 3, 1));
     areal_area_integral ai;
+    areal_area_integral_init(&ai);
     const double nan = std::nan("");
     EXPECT_EQ(areal_integrate_rect(c.h, 0, nan, 1, 1, nullptr, &ai), AREAL_INVALID_ARGUMENT);
     EXPECT_NE(std::string(areal_last_error()).find("v0 is NaN"), std::string::npos);
@@ -203,6 +213,7 @@ TEST(CApi, RetainRelease) {
     areal_release(h);
     areal_release(h);
     areal_area_integral ai;  // one reference left: still usable (ASan would flag a free)
+    areal_area_integral_init(&ai);
     EXPECT_EQ(areal_integrate_rect(h, 0, 0, 1, 1, nullptr, &ai), AREAL_OK);
     areal_release(h);
 }
@@ -271,6 +282,7 @@ TEST(CApi, QuadsMirrorCpp) {
     qo.delta = 0.1;
     for (int k = 0; k < 20; ++k) {
         areal_quad_result cr;
+        areal_quad_result_init(&cr);
         QuadResult qr;
         Error e;
         const Status qs = c.p.texture->integrate_quad(&cq[std::size_t(4 * k)], qo, &qr, &e);
@@ -284,6 +296,7 @@ TEST(CApi, QuadsMirrorCpp) {
         if (xs == Status::ok) expect_same(cr, qr);
     }
     std::vector<areal_quad_result> cres(N);
+    areal_quad_result_init(cres.data());  // the first sets the stride
     std::vector<QuadResult> qres(N);
     Error e;
     const Status qs = c.p.texture->integrate_quads(cq.data(), N, qo, qres.data(), &e);
@@ -299,6 +312,95 @@ TEST(CApi, QuadsMirrorCpp) {
         << areal_last_error();
     set_raw_wrap(&co.sample.wrap_u, 5);
     EXPECT_EQ(areal_integrate_quad(c.h, cc.data(), &co, cres.data()), AREAL_INVALID_ARGUMENT);
+}
+
+}  // namespace
+}  // namespace areal::test
+
+namespace areal::test {
+namespace {
+
+// A batch never stops at a bad quad: every other quad is integrated, and each result says
+// how it went; the call returns the first failure's status (C++ and C alike).
+TEST(CApi, BatchesReportAStatusPerQuad) {
+    CHandle c(random_image(8, 8, 4));
+    ASSERT_NE(c.h, nullptr);
+    constexpr int N = 200;  // spans several of the C API's batches of 64
+    std::vector<Vec2> q(4 * N);
+    std::vector<areal_vec2> cq(4 * N);
+    for (int k = 0; k < N; ++k) {
+        const double x = 0.01 * k;
+        const Vec2 pts[4] = {{x, 0.1}, {x + 0.3, 0.12}, {x + 0.28, 0.4}, {x - 0.02, 0.38}};
+        for (int i = 0; i < 4; ++i) {
+            q[std::size_t(4 * k + i)] = pts[i];
+            cq[std::size_t(4 * k + i)] = {pts[i].x, pts[i].y};
+        }
+    }
+    for (int bad : {3, 70, 199}) {
+        q[std::size_t(4 * bad + 1)].x = std::nan("");
+        cq[std::size_t(4 * bad + 1)].x = std::nan("");
+    }
+    std::vector<QuadResult> r(N);
+    Error e;
+    EXPECT_EQ(c.p.texture->integrate_quads(q.data(), N, QuadOptions{}, r.data(), &e),
+              Status::invalid_argument);
+    EXPECT_NE(e.message.find("3 of 200 quads failed; first, quad 3"), std::string::npos)
+        << e.message;
+    std::vector<areal_quad_result> cr(N);
+    areal_quad_result_init(cr.data());
+    EXPECT_EQ(areal_integrate_quads(c.h, cq.data(), N, nullptr, cr.data()), AREAL_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(areal_last_error()).find("3 of 200 quads failed; first, quad 3"),
+              std::string::npos)
+        << areal_last_error();
+    for (int k = 0; k < N; ++k) {
+        const bool bad = k == 3 || k == 70 || k == 199;
+        EXPECT_EQ(r[std::size_t(k)].status, bad ? Status::invalid_argument : Status::ok) << k;
+        EXPECT_EQ(cr[std::size_t(k)].status, bad ? AREAL_INVALID_ARGUMENT : AREAL_OK) << k;
+        EXPECT_EQ(cr[std::size_t(k)].struct_size, sizeof(areal_quad_result));
+        if (bad) {
+            EXPECT_EQ(r[std::size_t(k)].area, 0.0);
+            continue;
+        }
+        QuadResult one;
+        ASSERT_EQ(c.p.texture->integrate_quad(&q[std::size_t(4 * k)], QuadOptions{}, &one),
+                  Status::ok);
+        EXPECT_EQ(r[std::size_t(k)].color.r, one.color.r) << k;
+        EXPECT_EQ(cr[std::size_t(k)].color.r, one.color.r) << k;
+    }
+}
+
+// Versioned structs: one the caller did not initialise (struct_size 0 or smaller than this
+// version's) is refused with a message naming its init function; nothing is written.
+TEST(CApi, UninitialisedStructsAreRefused) {
+    CHandle c(random_image(4, 4, 5));
+    ASSERT_NE(c.h, nullptr);
+    areal_area_integral a{};  // struct_size 0
+    EXPECT_EQ(areal_integrate_rect(c.h, 0, 0, 1, 1, nullptr, &a), AREAL_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(areal_last_error()).find("areal_area_integral_init"), std::string::npos);
+    areal_sample_options o{};
+    areal_area_integral_init(&a);
+    EXPECT_EQ(areal_integrate_rect(c.h, 0, 0, 1, 1, &o, &a), AREAL_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(areal_last_error()).find("areal_sample_options_default"),
+              std::string::npos);
+    areal_quad_options qo;
+    areal_quad_options_default(&qo);
+    qo.struct_size = 8;
+    areal_quad_result r;
+    areal_quad_result_init(&r);
+    const areal_vec2 corners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    EXPECT_EQ(areal_integrate_quad(c.h, corners, &qo, &r), AREAL_INVALID_ARGUMENT);
+    areal_texture_info info{};
+    EXPECT_EQ(areal_get_info(c.h, &info), AREAL_INVALID_ARGUMENT);
+    // A larger struct_size (a newer caller) is fine: the known fields are written.
+    areal_area_integral_init(&a);
+    a.struct_size = 4096;
+    EXPECT_EQ(areal_integrate_rect(c.h, 0, 0, 1, 1, nullptr, &a), AREAL_OK);
+    EXPECT_EQ(a.struct_size, 4096u);
+    // The polygon entry point.
+    const areal_vec2 tri[3] = {{0, 0}, {1, 0}, {0, 1}};
+    areal_area_integral_init(&a);
+    EXPECT_EQ(areal_integrate_polygon(c.h, tri, 3, nullptr, &a), AREAL_OK);
+    EXPECT_NEAR(a.area, 0.5, 1e-15);
 }
 
 }  // namespace

@@ -77,10 +77,12 @@ TEST(Concurrency, CApiHandleSharedAcrossThreads) {
             for (std::size_t n = 0; n < q.size(); ++n) {
                 const std::size_t k = (n * 7 + std::size_t(t)) % q.size();
                 areal_sample_options o;
+                areal_sample_options_default(&o);
                 o.wrap_u = static_cast<areal_wrap>(int(q[k].o.wrap_u));
                 o.wrap_v = static_cast<areal_wrap>(int(q[k].o.wrap_v));
                 o.border = {0.1, 0.2, 0.3, 0.4};
                 areal_area_integral c;
+                areal_area_integral_init(&c);
                 AreaIntegral cpp;
                 p.texture->integrate_rect(q[k].r.u0, q[k].r.v0, q[k].r.u1, q[k].r.v1, q[k].o, &cpp);
                 if (areal_integrate_rect(h, q[k].r.u0, q[k].r.v0, q[k].r.u1, q[k].r.v1, &o, &c) !=

@@ -5,6 +5,13 @@
  * linear-light premultiplied RGBA; texture-plane coordinates have u to the right and v
  * downwards, the unit texture on [0,1)^2. A texture handle may be queried from any number
  * of threads at once.
+ *
+ * Versioned structs: every struct passed by pointer starts with struct_size, which the
+ * caller sets to sizeof the struct it was compiled with, through its init function
+ * (areal_*_init, or areal_*_options_default for options), as Embree's rtcInit* functions
+ * do. The library reads and writes only the fields that size holds, so structs can grow in
+ * later versions without breaking a caller's binary. A struct_size below this version's
+ * struct is AREAL_INVALID_ARGUMENT.
  */
 #ifndef AREAL_AREAL_H
 #define AREAL_AREAL_H
@@ -60,6 +67,7 @@ typedef struct areal_vec2 {
 } areal_vec2;
 
 typedef struct areal_texture_info {
+    uint32_t struct_size; /* sizeof(this struct): set by its init function */
     int kind; /* 1 raster, 2 vector */
     int tree_depth;
     uint32_t node_count;
@@ -78,12 +86,14 @@ typedef struct areal_texture_info {
 } areal_texture_info;
 
 typedef struct areal_sample_options {
+    uint32_t struct_size; /* sizeof(this struct): set by its init function */
     areal_wrap wrap_u;
     areal_wrap wrap_v;
     areal_rgba border;
 } areal_sample_options;
 
 typedef struct areal_quad_options {
+    uint32_t struct_size; /* sizeof(this struct): set by its init function */
     areal_sample_options sample;
     double delta;           /* eq. (5) bound; 0 = exact */
     int max_level;          /* -1 = automatic */
@@ -92,6 +102,7 @@ typedef struct areal_quad_options {
 } areal_quad_options;
 
 typedef struct areal_area_integral {
+    uint32_t struct_size; /* sizeof(this struct): set by its init function */
     areal_rgba integral;
     double area;
 } areal_area_integral;
@@ -109,11 +120,13 @@ typedef struct areal_quad_stats {
 } areal_quad_stats;
 
 typedef struct areal_quad_result {
+    uint32_t struct_size; /* sizeof(this struct): set by its init function */
     areal_rgba color;
     areal_rgba integral;
     double area;
     double cover_area;
     areal_quad_stats stats;
+    areal_status status; /* this quad's status (areal_integrate_quads: one per quad) */
 } areal_quad_result;
 
 /* The message of the last failed call on this thread ("" if none). Valid until the next
@@ -121,8 +134,13 @@ typedef struct areal_quad_result {
 AREAL_API const char* areal_last_error(void);
 AREAL_API const char* areal_status_name(areal_status status);
 
+/* Defaults, struct_size included (the nested sample options too). */
 AREAL_API void areal_sample_options_default(areal_sample_options* options);
 AREAL_API void areal_quad_options_default(areal_quad_options* options);
+/* Zero the struct and set its struct_size: call before passing it to be filled. */
+AREAL_API void areal_texture_info_init(areal_texture_info* info);
+AREAL_API void areal_area_integral_init(areal_area_integral* integral);
+AREAL_API void areal_quad_result_init(areal_quad_result* result);
 
 /* Open a packed file (memory-mapped) or a caller's buffer (used in place: it must outlive
  * the handle and be 8-byte aligned). verify_checksums != 0 checks every section's CRC. */
@@ -148,7 +166,17 @@ AREAL_API areal_status areal_integrate_quad_exact(const areal_texture* texture,
                                                   const areal_vec2 corners[4],
                                                   const areal_sample_options* options,
                                                   areal_quad_result* out);
-/* corners: 4 * count points; results: count. */
+/* Exact integral over a simple polygon of count >= 3 points (either orientation), as
+ * Texture::integrate_polygon. */
+AREAL_API areal_status areal_integrate_polygon(const areal_texture* texture,
+                                               const areal_vec2* points, size_t count,
+                                               const areal_sample_options* options, /* NULL ok */
+                                               areal_area_integral* out);
+/* corners: 4 * count points; results: count structs of results[0].struct_size bytes each
+ * (initialise at least the first with areal_quad_result_init). Every quad is integrated,
+ * whatever happens to the others: each result's status says how it went (a failed one is
+ * zero apart from its status). Returns AREAL_OK when all succeeded, else the first failed
+ * quad's status, with its index in areal_last_error(). */
 AREAL_API areal_status areal_integrate_quads(const areal_texture* texture,
                                              const areal_vec2* corners, size_t count,
                                              const areal_quad_options* options,

@@ -163,6 +163,9 @@ struct QuadResult {
     double area = 0;        ///< area of the quad itself (S_PP), not of the cover
     double cover_area = 0;  ///< total fragment area S_fr (= area in exact mode)
     QuadStats stats{};
+    /// This quad's status: ok from every successful call; integrate_quads sets it per quad
+    /// (a failed quad's result is otherwise zero, and the batch goes on).
+    Status status = Status::ok;
 };
 
 /// An opened packed texture. Create with open() or open_memory(); share freely.
@@ -216,8 +219,12 @@ class AREAL_API Texture {
     Status integrate_polygon(const Vec2* points, std::size_t count, const SampleOptions& options,
                              AreaIntegral* out, Error* error = nullptr) const noexcept;
 
-    /// integrate_quad over count quads: corners[4*i .. 4*i+3] -> results[i]. Stops at the
-    /// first quad that fails (its index is in the message) and returns its status.
+    /// integrate_quad over count quads: corners[4*i .. 4*i+3] -> results[i]. Every quad is
+    /// integrated whatever happens to the others (a frame never stops at one bad pixel):
+    /// results[i].status says how each went, a failed one's result being zero apart from
+    /// it. Returns ok when all succeeded; else the first failed quad's status, and *error
+    /// names it and counts the failures. Null corners or results (with count > 0) is
+    /// invalid_argument and nothing is written.
     Status integrate_quads(const Vec2* corners, std::size_t count, const QuadOptions& options,
                            QuadResult* results, Error* error = nullptr) const noexcept;
 

@@ -29,8 +29,11 @@ int main(int argc, char** argv) {
     char path[4096];
     areal_texture* texture = NULL;
     areal_texture_info info;
+    areal_texture_info_init(&info);
     areal_area_integral rect;
+    areal_area_integral_init(&rect);
     areal_quad_result quad;
+    areal_quad_result_init(&quad);
     areal_vec2 corners[4] = {{0.25, 0.25}, {1.75, 0.5}, {2.25, 1.75}, {0.5, 1.25}};
     uint64_t storage[(TINY_FILE_BYTES + 7) / 8]; /* 8-byte aligned, as open_memory requires */
     uint8_t* bytes = (uint8_t*)storage;

@@ -49,6 +49,18 @@ struct ReadOptions {
 bool read_texture(const void* data, std::size_t size, const ReadOptions& options, TextureView* out,
                   std::string* error);
 
+/// Why read_texture() failed, for callers that map it to a status.
+enum class ReadFailure {
+    corrupt = 1,      ///< the bytes break a rule of SPEC.md this reader's version states
+    unsupported = 2,  ///< a major version this reader does not read, or a failed check in a
+                      ///< file of a newer minor version (a feature this reader lacks)
+};
+
+/// Classifies a failure of read_texture() on the same bytes (SPEC.md 5): a file of another
+/// major version, or of a newer minor version than VERSION_MINOR whose checks failed, is
+/// unsupported; every other failure is corruption. Only the header is read.
+ReadFailure classify_failure(const void* data, std::size_t size);
+
 /// True when `data` starts with the format's magic but carries a major version this reader
 /// does not understand, so callers can tell "unsupported" (Status::unsupported) from
 /// "corrupt" after read_texture() fails. False for anything shorter than the header.
