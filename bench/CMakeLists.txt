@@ -13,3 +13,7 @@ add_executable(areal_quad_bench quad_bench.cpp)
 target_include_directories(areal_quad_bench SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(areal_quad_bench PRIVATE
   areal::areal areal::format_writer OpenImageIO::OpenImageIO areal_warnings)
+
+# integrate_rect of the blocked raster payload beside the 64-bit table (issue 11; H6).
+add_executable(areal_raster_bench raster_bench.cpp)
+target_link_libraries(areal_raster_bench PRIVATE areal::areal areal_warnings)

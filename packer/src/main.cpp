@@ -102,6 +102,11 @@ int main(int argc, char** argv) {
                      "refuse to write a packed file larger than this (GiB, default 4)")
         ->check(CLI::Range(1.0 / 1024, 1024.0 * 1024));  // converted to bytes: keep it finite
 
+    std::string payload = "blocked";
+    pack->add_option("--payload", payload,
+                     "raster payload: blocked (RBLK, texels on a 2^-16 grid, ~3 bytes per texel "
+                     "and channel) or exact64 (RSAT, the exact 64-bit table, 8 bytes)")
+        ->check(CLI::IsMember({"blocked", "exact64"}));
     bool sync = false;
     pack->add_flag("--sync", sync,
                    "fsync the output before renaming it into place, so it survives a power "
@@ -139,6 +144,8 @@ int main(int argc, char** argv) {
             options.color_space = parse_color_space(colour);
             options.threads = threads;
             options.sync = sync;
+            options.payload = payload == "exact64" ? RasterPayloadChoice::exact64
+                                                   : RasterPayloadChoice::blocked;
             options.max_output_bytes =
                 std::uint64_t(max_output_gib * double(std::uint64_t(1) << 30));
             pack_command.options = options;

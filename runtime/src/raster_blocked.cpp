@@ -123,6 +123,19 @@ void RasterBlocked::prefix(const Block& b, int x, int y, std::uint64_t* out) con
     }
 }
 
+void RasterBlocked::inner(const Block& b, int x, int y, std::uint64_t* out) const {
+    const std::uint64_t ux = std::uint64_t(x), uy = std::uint64_t(y), xy = ux * uy;
+    const std::uint64_t tx = ux * (ux - 1) / 2 * uy, ty = uy * (uy - 1) / 2 * ux;
+    const std::uint64_t edges = std::uint64_t(fmt::RBLK_EDGE_ENTRIES) * b.edge_stride;
+    const std::uint64_t entry = xy > 0 ? std::uint64_t(y - 1) * SIDE + std::uint64_t(x - 1) : 0;
+    for (int c = 0; c < m_channels; ++c) {
+        std::uint64_t f = xy * b.bias[c] + tx * b.slope_x[c] + ty * b.slope_y[c];
+        if (xy > 0)
+            f += field(b.bits, edges + entry * b.local_stride + b.local_offset[c], b.local_bits[c]);
+        out[c] = f;
+    }
+}
+
 bool RasterBlocked::lattice(int X, int Y, int tx, int ty, std::uint64_t* out) const {
     Block b;
     const int bx = tx / SIDE, by = ty / SIDE;
@@ -168,6 +181,16 @@ Rgba RasterBlocked::integrate_axes(const RasterAxis& u, const RasterAxis& v) con
     std::uint64_t F[4][4][4];
     Block block;
     int loaded_x = -1, loaded_y = -1;
+    const int bx0 = u.line[0] / SIDE, by0 = v.line[0] / SIDE;
+    if ((u.line[u.count] - 1) / SIDE == bx0 && (v.line[v.count] - 1) / SIDE == by0) {
+        // One block holds the whole rectangle: corner and edge terms cancel in every block
+        // sum below, so only the block's own part is read (and shifted once at the end).
+        if (!load_block(bx0, by0, &block)) return {};
+        for (int q = 0; q <= v.count; ++q)
+            for (int p = 0; p <= u.count; ++p)
+                inner(block, u.line[p] - bx0 * SIDE, v.line[q] - by0 * SIDE, F[q][p]);
+        return combine(F, u, v, block.shift);
+    }
     for (int q = 0; q <= v.count; ++q) {
         const int Y = v.line[q], ty = q < v.count ? Y : Y - 1, by = ty / SIDE;
         for (int p = 0; p <= u.count; ++p) {
@@ -180,13 +203,20 @@ Rgba RasterBlocked::integrate_axes(const RasterAxis& u, const RasterAxis& v) con
             prefix(block, X - bx * SIDE, Y - by * SIDE, F[q][p]);
         }
     }
+    const unsigned no_shift[4] = {0, 0, 0, 0};
+    return combine(F, u, v, no_shift);
+}
+
+Rgba RasterBlocked::combine(const std::uint64_t (&F)[4][4][4], const RasterAxis& u,
+                            const RasterAxis& v, const unsigned* shift) const {
     double sum[4] = {0, 0, 0, 0};
     for (int q = 0; q < v.count; ++q)
         for (int p = 0; p < u.count; ++p) {
             const double w = u.weight[p] * v.weight[q];
             for (int c = 0; c < m_channels; ++c) {
-                const std::uint64_t s = F[q + 1][p + 1][c] - F[q + 1][p][c] - F[q][p + 1][c] +
-                                        F[q][p][c];
+                const std::uint64_t s = (F[q + 1][p + 1][c] - F[q + 1][p][c] - F[q][p + 1][c] +
+                                         F[q][p][c])
+                                        << shift[c];
                 sum[c] += w * double(std::int64_t(s));  // two's complement of the wrapped sum
             }
         }

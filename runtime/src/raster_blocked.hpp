@@ -109,10 +109,16 @@ class RasterBlocked {
         unsigned edge_offset[4] = {0, 0, 0, 0}, local_offset[4] = {0, 0, 0, 0};
         unsigned edge_stride = 0, local_stride = 0;  ///< bits per entry, all channels
     };
+    /// The weighted sum of the block sums of an F lattice (differences shifted by `shift`).
+    Rgba combine(const std::uint64_t (&F)[4][4][4], const RasterAxis& u, const RasterAxis& v,
+                 const unsigned* shift) const;
     /// Decodes block (bx, by); false when it is absent or out of range.
     bool load_block(int bx, int by, Block* b) const;
     /// F(X0 + x, Y0 + y) of block b for every channel, x, y in [0, 16].
     void prefix(const Block& b, int x, int y, std::uint64_t* out) const;
+    /// The block's own part of F, local(x, y) + P(x, y) (block units, before the shift):
+    /// corner and edges cancel in any rectangle whose four corners share the block.
+    void inner(const Block& b, int x, int y, std::uint64_t* out) const;
     /// F at lattice point (X, Y), evaluated in the block of texel (tx, ty) (which must hold
     /// the point on its boundary or inside): false when that block is absent.
     bool lattice(int X, int Y, int tx, int ty, std::uint64_t* out) const;

@@ -34,7 +34,23 @@ enum class ColorSpace {
 /// Parses "auto", "srgb" or "linear" (case-insensitive); throws PackError otherwise.
 ColorSpace parse_color_space(const std::string& text);
 
+/// The raster payload a pack writes (SPEC.md 3.3, 3.6).
+enum class RasterPayloadChoice {
+    blocked,  ///< RBLK: texels on a 2^-16 grid (per-block grid for half/float), ~3
+              ///< bytes/texel/channel
+    exact64,  ///< RSAT: the exact 64-bit table, 8 bytes/texel/channel, 2^-40-ish grid
+};
+
 struct PackOptions {
+    /// Raster payload (--payload blocked|exact64). Both integrate any rectangle exactly (to
+    /// their stored values) in O(1).
+    RasterPayloadChoice payload = RasterPayloadChoice::blocked;
+    /// Shared with the vector packer: the finest tree level kept (-1: automatic) and the
+    /// narrowest footprint the scene will sample, in unit-texture units (0: automatic). The
+    /// raster packer does not use them yet (notes/H6.md: box averaging of whole texel blocks
+    /// is the planned way).
+    int max_level = -1;
+    double finest_footprint = 0;
     ColorSpace color_space = ColorSpace::automatic;
     /// Refuse images with more texels than this before allocating anything (2^28: 16384^2).
     std::uint64_t max_texels = std::uint64_t(1) << 28;
