@@ -100,6 +100,17 @@ TEST(SvgElements, UseDefsAndSymbols) {
     EXPECT_TRUE(missing);
 }
 
+TEST(SvgElements, SwitchRendersTheFirstChildWhoseConditionsHold) {
+    const VectorScene s =
+        doc("<switch><foreignObject requiredExtensions='http://ns.adobe.com/AI'/>"
+            "<rect width='1' height='1' systemLanguage='fr'/>"
+            "<rect width='2' height='2' systemLanguage='de, en-GB'/>"
+            "<rect width='3' height='3'/></switch>");
+    ASSERT_EQ(s.shapes.size(), 1u);
+    EXPECT_NEAR(area_user(s.shapes[0]), 4, 1e-9);
+    EXPECT_TRUE(s.warnings.empty());
+}
+
 TEST(SvgElements, DisplayAndVisibility) {
     const VectorScene s =
         doc("<g display='none'><rect width='1' height='1'/></g>"

@@ -172,11 +172,51 @@ void SceneBuilder::walk(const pugi::xml_node& element, const Context& parent) {
     if (name == "use") return use(element, c);
     if (one_of(name, {"path", "rect", "circle", "ellipse", "line", "polyline", "polygon"}))
         return shape(name, element, c);
-    if (one_of(name, {"text", "tspan", "textPath", "image", "foreignObject", "switch", "video",
-                      "audio", "canvas", "iframe", "animate", "set", "animateMotion",
-                      "animateTransform", "feImage"}))
+    if (name == "switch") return switch_element(element, c);
+    if (one_of(name,
+               {"text", "tspan", "textPath", "image", "foreignObject", "video", "audio", "canvas",
+                "iframe", "animate", "set", "animateMotion", "animateTransform", "feImage"}))
         return warn(line, "<" + name + "> is not supported; skipped");
     warn(line, "unknown element <" + name + ">; skipped");
+}
+
+namespace {
+
+/// SVG 1.1 5.8.5: the conditional processing attributes of a <switch> child. No extension
+/// is supported; SVG 2 dropped requiredFeatures (always true); systemLanguage matches
+/// English, the language the packer's messages use.
+bool conditions_hold(const pugi::xml_node& e) {
+    if (e.attribute("requiredExtensions")) return false;
+    if (const pugi::xml_attribute lang = e.attribute("systemLanguage")) {
+        const std::string v = lang.value();
+        std::size_t start = 0;
+        while (start <= v.size()) {
+            std::size_t end = v.find(',', start);
+            if (end == std::string::npos) end = v.size();
+            const std::string_view tag = trim(std::string_view(v).substr(start, end - start));
+            if (tag == "en" || tag.substr(0, 3) == "en-") return true;
+            start = end + 1;
+        }
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+void SceneBuilder::switch_element(const pugi::xml_node& element, Context c) {
+    // Renders the first direct child element whose conditions hold (SVG 1.1 5.8.2), as
+    // Illustrator's exports need (a foreignObject with requiredExtensions, then the art).
+    if (c.style.opacity == 0) return;
+    if (c.style.opacity < 1) c.layer = new_layer(c.layer, c.style.opacity);
+    m_stack.push_back(element);
+    for (const pugi::xml_node& child : element.children()) {
+        if (child.type() != pugi::node_element || svg_local_name(child).empty()) continue;
+        if (!conditions_hold(child)) continue;
+        walk(child, c);
+        break;
+    }
+    m_stack.pop_back();
 }
 
 std::uint32_t SceneBuilder::new_layer(std::uint32_t parent, double opacity) {

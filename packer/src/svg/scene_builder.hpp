@@ -52,6 +52,7 @@ class SceneBuilder {
     void walk(const pugi::xml_node& element, const Context& parent);
     void walk_children(const pugi::xml_node& element, const Context& context);
     void group(const pugi::xml_node& element, Context context);
+    void switch_element(const pugi::xml_node& element, Context context);
     void nested_viewport(const pugi::xml_node& element, Context context, const pugi::xml_node& use);
     void use(const pugi::xml_node& element, const Context& context);
     void shape(const std::string& name, const pugi::xml_node& element, const Context& context);
