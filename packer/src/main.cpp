@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
                      "refuse to write a packed file larger than this (GiB, default 4)")
         ->check(CLI::Range(1.0 / 1024, 1024.0 * 1024));  // converted to bytes: keep it finite
 
-    std::string payload = "blocked";
+    std::string payload = "exact64";
     pack->add_option("--payload", payload,
                      "raster payload: blocked (RBLK, texels on a 2^-16 grid, ~3 bytes per texel "
                      "and channel) or exact64 (RSAT, the exact 64-bit table, 8 bytes)")
