@@ -166,6 +166,35 @@ TEST(SvgHostile, HugeAttributeStrings) {
     EXPECT_NEAR(t.shapes[0].rings[0][0].x, 131.072 / 100, 1e-9);
 }
 
+TEST(SvgHostile, SingularTransformsCollapseWithoutErrors) {
+    // Determinant 0: fills become zero-area rings (or vanish when all points coincide),
+    // strokes keep only what the collapsed map leaves, gradients paint nothing.
+    const VectorScene s = parse_string(
+        HEAD +
+            "<linearGradient id='g'><stop offset='0'/><stop offset='1' "
+            "stop-color='red'/></linearGradient>"
+            "<rect width='10' height='10' transform='scale(1 0)' stroke='red'/>"
+            "<rect width='10' height='10' transform='matrix(0 0 0 0 5 5)' stroke='red'/>"
+            "<rect width='10' height='10' transform='scale(0 1)' fill='url(#g)'/></svg>",
+        "singular.svg");
+    for (const SceneShape& sh : s.shapes)
+        for (const SceneRing& r : sh.rings)
+            for (const ScenePoint& p : r) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+    for (const SceneShape& sh : s.shapes) EXPECT_NE(sh.paint.kind, ScenePaint::Kind::gradient);
+}
+
+TEST(SvgHostile, MillionPointPolyline) {
+    std::string points;
+    points.reserve(12'000'000);
+    for (int i = 0; i < 1'000'000; ++i)
+        points += std::to_string(i % 100) + "," + std::to_string((i * 7) % 100) + " ";
+    const VectorScene s = parse_string(HEAD + "<polyline fill='none' stroke='none' points='" +
+                                           points + "'/><polygon points='" + points + "'/></svg>",
+                                       "million.svg");
+    ASSERT_EQ(s.shapes.size(), 1u);
+    EXPECT_EQ(s.shapes[0].rings[0].size(), 1'000'000u);
+}
+
 TEST(SvgHostile, WarningsAreCapped) {
     std::string body;
     for (int i = 0; i < 5000; ++i) body += "<text/>";
