@@ -1,5 +1,6 @@
 // areal-pack: parses arguments, calls the packer library, reports. Errors: one line on
 // stderr, "areal-pack: error: ...", exit 1 (2 for usage errors).
+#include <areal/areal.hpp>
 #include <areal/format/temporary_files.hpp>
 #include <areal/packer/inspect.hpp>
 #include <areal/packer/pack.hpp>
@@ -121,7 +122,9 @@ int main(int argc, char** argv) {
     render->add_option("FILE", input, "packed texture")->required();
     render->add_option("-o,--output", output, "image to write (.png: 8-bit sRGB; .exr: linear)")
         ->required();
-    render->add_option("--size", size, "output size WxH, e.g. 512x512")->required();
+    render->add_option("--size", size,
+                       "output size WxH, e.g. 512x512 (default: the source's own size, an SVG's "
+                       "width x height)");
     render->add_flag("--float", exr_float, "EXR: write 32-bit float instead of half");
     render->add_option("--threads", threads, "worker threads (0: all cores); output is identical")
         ->check(CLI::Range(0, 1024));
@@ -160,10 +163,19 @@ int main(int argc, char** argv) {
             std::cout << report;
         } else if (*render) {
             RenderOptions options;
-            try {
-                parse_size(size, &options);
-            } catch (const PackError& e) {
-                return fail(e.what(), 2);
+            if (size.empty()) {
+                // The source's own size (INFO): the SVG's width x height, a raster's pixels.
+                areal::Error err;
+                const auto texture = areal::Texture::open(input, &err);
+                if (!texture) throw PackError("cannot open '" + input + "': " + err.message);
+                options.width = int(texture->info().source_width);
+                options.height = int(texture->info().source_height);
+            } else {
+                try {
+                    parse_size(size, &options);
+                } catch (const PackError& e) {
+                    return fail(e.what(), 2);
+                }
             }
             options.exr_float = exr_float;
             options.threads = threads;
