@@ -179,28 +179,35 @@ Rgba RasterBlocked::integrate_axes(const RasterAxis& u, const RasterAxis& v) con
     // the texel before it, every other line in the block of the texel after it. Consecutive
     // points usually share a block, decoded once.
     std::uint64_t F[4][4][4];
-    Block block;
-    int loaded_x = -1, loaded_y = -1;
     const int bx0 = u.line[0] / SIDE, by0 = v.line[0] / SIDE;
     if ((u.line[u.count] - 1) / SIDE == bx0 && (v.line[v.count] - 1) / SIDE == by0) {
         // One block holds the whole rectangle: corner and edge terms cancel in every block
         // sum below, so only the block's own part is read (and shifted once at the end).
+        Block block;
         if (!load_block(bx0, by0, &block)) return {};
         for (int q = 0; q <= v.count; ++q)
             for (int p = 0; p <= u.count; ++p)
                 inner(block, u.line[p] - bx0 * SIDE, v.line[q] - by0 * SIDE, F[q][p]);
         return combine(F, u, v, block.shift);
     }
+    // The lattice's lines fall in at most two blocks per axis (a partial first texel and
+    // its neighbour, a partial last texel and its neighbour): at most four blocks, each
+    // decoded once.
+    Block cache[4];
+    int keys_x[4], keys_y[4], cached = 0;
     for (int q = 0; q <= v.count; ++q) {
         const int Y = v.line[q], ty = q < v.count ? Y : Y - 1, by = ty / SIDE;
         for (int p = 0; p <= u.count; ++p) {
             const int X = u.line[p], tx = p < u.count ? X : X - 1, bx = tx / SIDE;
-            if (bx != loaded_x || by != loaded_y) {
-                if (!load_block(bx, by, &block)) return {};
-                loaded_x = bx;
-                loaded_y = by;
+            int slot = 0;
+            while (slot < cached && (keys_x[slot] != bx || keys_y[slot] != by)) ++slot;
+            if (slot == cached) {
+                slot = cached < 4 ? cached++ : 3;  // more than four: reuse the last slot
+                if (!load_block(bx, by, &cache[slot])) return {};
+                keys_x[slot] = bx;
+                keys_y[slot] = by;
             }
-            prefix(block, X - bx * SIDE, Y - by * SIDE, F[q][p]);
+            prefix(cache[slot], X - bx * SIDE, Y - by * SIDE, F[q][p]);
         }
     }
     const unsigned no_shift[4] = {0, 0, 0, 0};
