@@ -67,7 +67,13 @@ class Sha256 {
 }  // namespace
 
 std::string canonical_options(const PackOptions& options) {
-    return std::string("colorspace=") + color_space_name(options.color_space);
+    // %.17g: a double's text that reads back to the same double, so two different footprints
+    // never share a key.
+    char footprint[40];
+    std::snprintf(footprint, sizeof footprint, "%.17g", options.finest_footprint);
+    return std::string("colorspace=") + color_space_name(options.color_space) +
+           ";payload=" + (options.payload == RasterPayloadChoice::blocked ? "blocked" : "exact64") +
+           ";max-level=" + std::to_string(options.max_level) + ";finest-footprint=" + footprint;
 }
 
 std::string sha256_file(const std::string& path) {

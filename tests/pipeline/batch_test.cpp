@@ -279,7 +279,8 @@ TEST_F(BatchTest, BuildKeyIgnoresPathsAndTimes) {
     EXPECT_EQ(lookup(m, META_BUILD_KEY), lookup(read_metadata(dir("p/two.areal")), META_BUILD_KEY));
     EXPECT_EQ(bytes(dir("one.areal")), bytes(dir("p/two.areal")));
     EXPECT_EQ(lookup(m, META_INPUT_SHA256), sha256_file(a));
-    EXPECT_EQ(lookup(m, META_OPTIONS), "colorspace=auto");
+    EXPECT_EQ(lookup(m, META_OPTIONS),
+              "colorspace=auto;payload=exact64;max-level=-1;finest-footprint=0");
     EXPECT_EQ(lookup(m, META_BUILD_KEY), build_key({sha256_file(a)}, {}));
     EXPECT_TRUE(std::regex_match(lookup(m, META_BUILD_KEY), std::regex("[0-9a-f]{64}")));
 }

@@ -48,7 +48,7 @@ sleep 0.02; touch c.tif
 check "update: a touched input repacks alone" grep -qx "areal-pack: 2 files: 1 packed, 1 up to date, 0 failed" u4.txt
 "$tool" info upd/a.areal >info.txt
 check "info shows the build key" grep -Eq "^  areal\.build-key = [0-9a-f]{64}$" info.txt
-check "info shows the options" grep -qx "  areal.options = colorspace=linear" info.txt
+check "info shows the options" grep -qx "  areal.options = colorspace=linear;payload=exact64;max-level=-1;finest-footprint=0" info.txt
 
 # --depfile: one rule per output, Make escapes.
 "$tool" pack a.png "my tex.png" -o dep/ --depfile dep/textures.d --quiet
@@ -65,7 +65,7 @@ cat >manifest.json <<'JSON'
 JSON
 "$tool" pack --manifest manifest.json -o man >man.txt 2>&1
 check "manifest packs" test -s man/first.areal -a -s man/c.areal
-check "manifest options per entry" bash -c '"$0" info man/c.areal | grep -qx "  areal.options = colorspace=linear"' "$tool"
+check "manifest options per entry" bash -c '"$0" info man/c.areal | grep -q "^  areal.options = colorspace=linear;"' "$tool"
 echo '[{"input": "a.png", "colourspace": "srgb"}]' >typo.json
 "$tool" pack --manifest typo.json -o man 2>typo.txt
 check "bad manifest: exit 1" test $? -eq 1
