@@ -70,9 +70,9 @@ if(TARGET areal-view)
   add_test(NAME build.viewer_links_dependencies COMMAND areal-view --version)
   set_tests_properties(build.viewer_links_dependencies PROPERTIES LABELS build
     PASS_REGULAR_EXPRESSION "Embree 3\\.[0-9]+\\.[0-9]+\n  GLFW 3\\.[0-9]+[^\n]*\n  Draco 1\\.")
-  # Until the viewer exists it says so and exits 2 (a usage error), never 0.
-  add_test(NAME build.viewer_placeholder_exit_status
-    COMMAND sh -c "\"$0\" 2>&1 | grep 'not implemented yet' && { \"$0\"; test $? -eq 2; }"
+  # Without a scene it says so and exits 2 (a usage error), never 0.
+  add_test(NAME build.viewer_usage_exit_status
+    COMMAND sh -c "\"$0\" 2>&1 | grep 'no scene file given' && { \"$0\"; test $? -eq 2; }"
             $<TARGET_FILE:areal-view>)
-  set_tests_properties(build.viewer_placeholder_exit_status PROPERTIES LABELS build)
+  set_tests_properties(build.viewer_usage_exit_status PROPERTIES LABELS build)
 endif()

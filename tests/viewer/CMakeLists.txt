@@ -10,3 +10,20 @@ target_link_libraries(viewer_test PRIVATE areal_view_core areal_format_writer GT
   areal_warnings)
 gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer)
 target_compile_definitions(viewer_test PRIVATE AREAL_VIEW_SAMPLES="${PROJECT_SOURCE_DIR}/samples/scenes")
+
+# Golden frames of the sample scenes, and the window under Xvfb (skipped without xvfb-run).
+set(VIEWER_SCENES plane_checker plane_lines cylinder_text sphere_photo torus_mesh)
+foreach(scene ${VIEWER_SCENES})
+  add_test(NAME viewer_golden_${scene}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.sh $<TARGET_FILE:areal-view>
+      ${PROJECT_SOURCE_DIR}/samples/scenes/${scene}.json
+      ${CMAKE_CURRENT_SOURCE_DIR}/golden/${scene}.png ${CMAKE_CURRENT_BINARY_DIR}/golden_out)
+  set_tests_properties(viewer_golden_${scene} PROPERTIES LABELS viewer TIMEOUT 120)
+endforeach()
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME viewer_window_xvfb
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:areal-view>
+      ${PROJECT_SOURCE_DIR}/samples/scenes/sphere_photo.json ${CMAKE_CURRENT_BINARY_DIR}/window_out)
+  set_tests_properties(viewer_window_xvfb PROPERTIES LABELS viewer TIMEOUT 120)
+endif()

@@ -54,7 +54,8 @@ TEST(CornerGrid, CornersAreEvenlySpacedOnTheImagePlane) {
 TEST(CornerGrid, BadCamerasAreRejected) {
     EXPECT_THROW(Camera::look_at({0, 0, 0}, {0, 0, 0}, {0, 1, 0}, 45, 8, 8), std::invalid_argument);
     EXPECT_THROW(Camera::look_at({0, 0, 0}, {0, 1, 0}, {0, 1, 0}, 45, 8, 8), std::invalid_argument);
-    EXPECT_THROW(Camera::look_at({0, 0, 1}, {0, 0, 0}, {0, 1, 0}, 180, 8, 8), std::invalid_argument);
+    EXPECT_THROW(Camera::look_at({0, 0, 1}, {0, 0, 0}, {0, 1, 0}, 180, 8, 8),
+                 std::invalid_argument);
     EXPECT_THROW(Camera::look_at({0, 0, 1}, {0, 0, 0}, {0, 1, 0}, 45, 0, 8), std::invalid_argument);
 }
 
@@ -103,7 +104,7 @@ TEST(Primitives, CylinderPlaneQuadAgainstClosedForms) {
     EXPECT_EQ(h.point.y, 0);
     EXPECT_TRUE(intersect_quad({{0.25, 2, 0.5}, {0.1, -1, 0.2}}, 0, INFINITY, &h));
     EXPECT_FALSE(intersect_quad({{0.25, 2, 0.5}, {0.5, -1, 0.2}}, 0, INFINITY, &h));  // x = 1.25
-    EXPECT_FALSE(intersect_plane({{0, 1, 0}, {1, 0, 0}}, 0, INFINITY, &h));  // parallel
+    EXPECT_FALSE(intersect_plane({{0, 1, 0}, {1, 0, 0}}, 0, INFINITY, &h));           // parallel
     double t = 0, b1 = 0, b2 = 0;
     ASSERT_TRUE(intersect_triangle({{0.2, 0.3, 1}, {0, 0, -1}}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0,
                                    INFINITY, &t, &b1, &b2));

@@ -21,7 +21,8 @@ using test::TestScene;
 
 double max_abs_diff(const Frame& a, const Frame& b) {
     double m = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); ++i) m = std::max(m, std::fabs(double(a.rgb[i]) - b.rgb[i]));
+    for (std::size_t i = 0; i < a.rgb.size(); ++i)
+        m = std::max(m, std::fabs(double(a.rgb[i]) - b.rgb[i]));
     return m;
 }
 
@@ -195,8 +196,9 @@ TEST(Seams, QuadsAcrossTheSeamStayCompact) {
     const Camera cam = Camera::look_at({0, 0, -3}, {0, 0, 0}, {0, 1, 0}, 30, 8, 8);
     const CellBuilder b(t.scene, tracer, cam, 3);
     // The seam (u = 0 = 1) faces a camera on -z; corners either side of it.
-    std::array<SurfaceHit, 4> c{tracer.trace(cam.corner_ray(3, 3)), tracer.trace(cam.corner_ray(5, 3)),
-                                tracer.trace(cam.corner_ray(5, 5)), tracer.trace(cam.corner_ray(3, 5))};
+    std::array<SurfaceHit, 4> c{
+        tracer.trace(cam.corner_ray(3, 3)), tracer.trace(cam.corner_ray(5, 3)),
+        tracer.trace(cam.corner_ray(5, 5)), tracer.trace(cam.corner_ray(3, 5))};
     EXPECT_GT(std::fabs(c[0].f1.x - c[1].f1.x), 0.5);  // raw F1 u jumps across the seam
     bool winds = true;
     ASSERT_TRUE(b.coherent(c, &winds));
@@ -209,7 +211,7 @@ TEST(Seams, SeamPixelsNeverIntegrateTheLongWayRound) {
     // pixel across the seam integrated the long way round would be mostly blue.
     TestScene t;
     const int tex = t.add_texture(test::image_of(400, 8, [](double u, double, double* c) {
-        c[0] = u < 0.05, c[1] = u > 0.95, c[2] = u >= 0.05 && u <= 0.95;
+        c[0] = u<0.05, c[1] = u> 0.95, c[2] = u >= 0.05 && u <= 0.95;
     }));
     t.add(PrimitiveKind::sphere, tex);
     const Rig rig(t);
@@ -231,9 +233,8 @@ TEST(Poles, PixelsAroundThePoleAreSubdividedAndMatchSupersampling) {
     // the one holding the pole a point sample. Against 32x32 supersampling (the ramp is smooth,
     // so supersampling converges fast): within 0.01 everywhere.
     TestScene t;
-    const int tex = t.add_texture(test::image_of(8, 256, [](double, double v, double* c) {
-        c[0] = c[1] = c[2] = v;
-    }));
+    const int tex = t.add_texture(
+        test::image_of(8, 256, [](double, double v, double* c) { c[0] = c[1] = c[2] = v; }));
     SceneObject& o = t.add(PrimitiveKind::sphere, tex);
     o.wrap_v = Wrap::clamp;
     const Rig rig(t);
@@ -250,7 +251,8 @@ TEST(Poles, PixelsAroundThePoleAreSubdividedAndMatchSupersampling) {
 TEST(Meshes, AMeshQuadRendersLikeTheAnalyticQuad) {
     // The unit quad as two triangles in an OBJ read through Draco, UVs (x, 1 - z) so that the
     // loader's v flip gives the planar mapping's (x, z): the same footprints, the same frame.
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "areal_view_mesh_test";
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "areal_view_mesh_test";
     std::filesystem::create_directories(dir);
     const std::string obj = (dir / "quad.obj").string();
     std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nvt 0 1\nvt 1 1\nvt 1 0\nvt 0 0\n"

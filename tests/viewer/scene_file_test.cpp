@@ -18,8 +18,9 @@ class SceneFileTest : public ::testing::Test {
   protected:
     void SetUp() override {
         m_dir = fs::temp_directory_path() /
-                ("areal_view_scene_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                 "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+                ("areal_view_scene_" +
+                 std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(m_dir);
         write("tex.png", "not really a png, but the scene only checks that it exists");
     }
@@ -39,8 +40,8 @@ class SceneFileTest : public ::testing::Test {
         return "";
     }
     static std::string with_object(const std::string& object) {
-        return R"({"camera": {"position": [0, 1, 3], "look_at": [0, 0, 0]}, "objects": [)" + object +
-               "]}";
+        return R"({"camera": {"position": [0, 1, 3], "look_at": [0, 0, 0]}, "objects": [)" +
+               object + "]}";
     }
     fs::path m_dir;
 };
@@ -89,7 +90,8 @@ TEST_F(SceneFileTest, ErrorsNameFileKeyAndExpectation) {
         {R"({"camera": {"position": [0, 1, 3], "look_at": [0, 0, 0], "zoom": 2}, "objects": []})",
          "s.json: /camera/zoom: unknown key"},
         {with_object(R"({"primitive": "cone", "texture": "tex.png"})"),
-         "s.json: /objects/0/primitive: expected one of plane, quad, sphere, cylinder, mesh, got \"cone\""},
+         "s.json: /objects/0/primitive: expected one of plane, quad, sphere, cylinder, mesh, got "
+         "\"cone\""},
         {with_object(R"({"primitive": "plane"})"), "s.json: /objects/0/texture: missing"},
         {with_object(R"({"primitive": "plane", "texture": "nope.png"})"),
          "s.json: /objects/0/texture: expected an existing texture file"},
@@ -101,21 +103,24 @@ TEST_F(SceneFileTest, ErrorsNameFileKeyAndExpectation) {
          "s.json: /objects/0/wrap: expected one of periodic, clamp, mirror, border"},
         {with_object(R"({"primitive": "plane", "texture": "tex.png", "transform": {"scale": 0}})"),
          "s.json: /objects/0/transform/scale: expected a positive number"},
-        {with_object(R"({"primitive": "plane", "texture": "tex.png", "uv_transform": {"skew": 1}})"),
+        {with_object(
+             R"({"primitive": "plane", "texture": "tex.png", "uv_transform": {"skew": 1}})"),
          "s.json: /objects/0/uv_transform/skew: unknown key"},
-        {with_object(R"({"primitive": "mesh", "texture": "tex.png"})"), "s.json: /objects/0/mesh: missing"},
+        {with_object(R"({"primitive": "mesh", "texture": "tex.png"})"),
+         "s.json: /objects/0/mesh: missing"},
         {with_object(R"({"primitive": "sphere", "mesh": "x.drc", "texture": "tex.png"})"),
          "s.json: /objects/0/mesh: only for primitive \"mesh\""},
     };
     for (const Case& c : cases) {
         const std::string e = error_of(c.text);
-        EXPECT_EQ(e.rfind(c.expected, 0), 0u) << "scene: " << c.text << "\n  got: " << e
-                                              << "\n  expected to start: " << c.expected;
+        EXPECT_EQ(e.rfind(c.expected, 0), 0u)
+            << "scene: " << c.text << "\n  got: " << e << "\n  expected to start: " << c.expected;
     }
 }
 
 TEST_F(SceneFileTest, CorruptAndUnusableMeshesAreErrorsNotCrashes) {
-    const std::string garbage = write("bad.drc", std::string("DRACO\x02\x02\x01\x01\x00\x00\xff\xff\xff", 14));
+    const std::string garbage =
+        write("bad.drc", std::string("DRACO\x02\x02\x01\x01\x00\x00\xff\xff\xff", 14));
     EXPECT_THROW(load_mesh(garbage), SceneError);
     for (std::size_t n = 0; n < 64; ++n) {
         // Truncations and byte flips of a real Draco file.
@@ -135,7 +140,8 @@ TEST_F(SceneFileTest, CorruptAndUnusableMeshesAreErrorsNotCrashes) {
         }
     }
     const std::string obj = write("flat.obj", "v 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n");
-    const std::string scene = write("m.json", with_object(R"({"primitive": "mesh", "mesh": "flat.obj",
+    const std::string scene =
+        write("m.json", with_object(R"({"primitive": "mesh", "mesh": "flat.obj",
                                                               "texture": "tex.png"})"));
     try {
         load_session(scene);
@@ -149,13 +155,15 @@ TEST_F(SceneFileTest, CorruptAndUnusableMeshesAreErrorsNotCrashes) {
 TEST_F(SceneFileTest, ChartsSplitAtUvSeams) {
     // Two triangles sharing an edge by position: one chart when they share the points, two
     // when the OBJ gives the shared edge different texture coordinates (a seam).
-    const std::string joined = write("joined.obj",
-                                     "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
-                                     "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n");
-    const std::string seam = write("seam.obj",
-                                   "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
-                                   "vt 0.5 0.5\nvt 0.2 0.2\n"
-                                   "f 1/1 2/2 3/3\nf 1/5 3/6 4/4\n");
+    const std::string joined =
+        write("joined.obj",
+              "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+              "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n");
+    const std::string seam =
+        write("seam.obj",
+              "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+              "vt 0.5 0.5\nvt 0.2 0.2\n"
+              "f 1/1 2/2 3/3\nf 1/5 3/6 4/4\n");
     EXPECT_EQ(load_mesh(joined).chart_count, 1u);
     EXPECT_EQ(load_mesh(seam).chart_count, 2u);
 }

@@ -52,7 +52,8 @@ struct Rig {
     explicit Rig(const TestScene& t) {
         tracer = std::make_unique<Tracer>(t.scene, t.meshes);
         textures = std::make_unique<TextureSet>(t.scene);
-        for (std::size_t i = 0; i < t.textures.size(); ++i) textures->set(int(i), t.textures[i].texture);
+        for (std::size_t i = 0; i < t.textures.size(); ++i)
+            textures->set(int(i), t.textures[i].texture);
         renderer = std::make_unique<Renderer>(t.scene, *tracer, *textures);
     }
     Frame render(const Camera& cam, const RenderOptions& o) const {
@@ -63,7 +64,8 @@ struct Rig {
 };
 
 /// A W x H image from a colour function of the texel centre (u, v) in [0, 1)^2, alpha 1.
-inline areal::test::Image image_of(int w, int h, const std::function<void(double, double, double*)>& f) {
+inline areal::test::Image image_of(int w, int h,
+                                   const std::function<void(double, double, double*)>& f) {
     areal::test::Image img(w, h);
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {

@@ -1,5 +1,8 @@
 #include "cells.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace areal::view {
 
 Vec2 CellBuilder::texture_point(const SurfaceHit& hit) const {
@@ -7,10 +10,29 @@ Vec2 CellBuilder::texture_point(const SurfaceHit& hit) const {
     return {p.x, p.y};
 }
 
-bool CellBuilder::coherent(const std::array<SurfaceHit, 4>& c, bool* winds_axis) const {
+bool CellBuilder::coherent(const std::array<SurfaceHit, 4>& c, bool* winds_axis,
+                           double cell) const {
     *winds_axis = false;
     for (const SurfaceHit& h : c)
         if (h.object < 0 || h.object != c[0].object || h.surface != c[0].surface) return false;
+    if (m_scene.objects[std::size_t(c[0].object)].kind == PrimitiveKind::mesh) {
+        double t_min = c[0].t, t_max = c[0].t;
+        for (const SurfaceHit& h : c) t_min = std::min(t_min, h.t), t_max = std::max(t_max, h.t);
+        // The cell's width at depth t_min (pinhole: 2 tan(fov/2) / height per pixel); a depth
+        // difference far beyond it is a jump, not a slope.
+        const double width =
+            t_min * cell * 2 * std::tan(m_camera.vfov_deg() * PI / 360) / m_camera.height();
+        if (t_max - t_min > SELF_OCCLUSION_RATIO * width) return false;
+        if (m_scene.objects[std::size_t(c[0].object)].mapping == Mapping::uv)
+            for (std::size_t k = 0; k < 4; ++k) {
+                const SurfaceHit& a = c[k];
+                const SurfaceHit& b = c[(k + 1) % 4];
+                const double uv_step = std::hypot(a.f1.x - b.f1.x, a.f1.y - b.f1.y);
+                const double predicted =
+                    std::max(a.uv_density, b.uv_density) * length(a.point - b.point);
+                if (uv_step > UV_SEAM_RATIO * predicted + 1e-12) return false;
+            }
+    }
     if (is_angular(m_scene.objects[std::size_t(c[0].object)].mapping) &&
         axis_winding({c[0].angle, c[1].angle, c[2].angle, c[3].angle}) != 0) {
         // The cell encloses a pole (or the cylinder's axis): its footprint is not a
@@ -60,7 +82,7 @@ void CellBuilder::cell(double x0, double y0, double size, int depth,
                        const std::array<SurfaceHit, 4>& c, int pixel, RowWork& row) const {
     const double weight = size * size;
     bool winds = false;
-    if (coherent(c, &winds)) {
+    if (coherent(c, &winds, size)) {
         QuadJob job{footprint(c), weight, pixel, c[0].object};
         const int tex = m_scene.objects[std::size_t(c[0].object)].texture;
         Quad2 q;

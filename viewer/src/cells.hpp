@@ -31,6 +31,12 @@ struct RowWork {
     std::vector<FinestFootprint> finest;  ///< per texture
 };
 
+/// See CellBuilder::coherent: 8 allows surfaces seen up to ~83 degrees from face-on.
+constexpr double SELF_OCCLUSION_RATIO = 8;
+/// See CellBuilder::coherent: a UV step this many times what the triangles' UV density
+/// predicts from the 3D step is a seam (allows UV maps stretched up to about 16:1).
+constexpr double UV_SEAM_RATIO = 4;
+
 class CellBuilder {
   public:
     CellBuilder(const SceneDescription& scene, const Tracer& tracer, const Camera& camera,
@@ -43,9 +49,15 @@ class CellBuilder {
     /// A point sample job for a hit (no-op on a miss: the caller adds background).
     bool point_job(const SurfaceHit& hit, int pixel, double weight, RowWork& row) const;
 
-    /// Whether four hits form one quad: the same object and surface, and (for angular
-    /// mappings) not winding around the mapping's axis.
-    bool coherent(const std::array<SurfaceHit, 4>& c, bool* winds_axis) const;
+    /// Whether four hits form one quad: the same object and surface, (for angular mappings)
+    /// not winding around the mapping's axis, and (meshes, the only primitives that can hide
+    /// parts of themselves) no depth jump: adjacent corners at most SELF_OCCLUSION_RATIO times
+    /// the cell's width at that depth apart, so a torus in front of its own far side is an
+    /// edge, not one quad across both; and (mesh UVs) no UV jump between adjacent corners
+    /// beyond UV_SEAM_RATIO times what the surface distance predicts, which catches the seam
+    /// of a chart that wraps round to meet itself (a torus's u = 0 = 4). `cell` is the cell's
+    /// side in pixels.
+    bool coherent(const std::array<SurfaceHit, 4>& c, bool* winds_axis, double cell = 1) const;
 
     /// The footprint quad of four coherent hits: F1 points, u unwrapped to the first corner's
     /// period for angular mappings, then F2.

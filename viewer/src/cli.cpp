@@ -4,13 +4,14 @@
 #include "image_io.hpp"
 #include "progress_bar.hpp"
 #include "session.hpp"
-#include "viewer_window.hpp"
 #include "view_bench.hpp"
+#include "viewer_window.hpp"
 
 #include <GLFW/glfw3.h>
 #include <draco/core/draco_version.h>
 #include <embree3/rtcore.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -27,6 +28,7 @@ const char* USAGE =
     "usage: areal-view SCENE.json [-o FRAME.exr|png] [options]   render headless\n"
     "       areal-view SCENE.json --window [options]             interactive window\n"
     "       areal-view --bench OUT_DIR SCENE.json...             frame times and errors\n"
+    "       areal-view --compare A.png B.png [--max-diff X] [--max-rmse Y] [--diff-out D.png]\n"
     "       areal-view --version | --help\n"
     "\n"
     "Ray traces the scene with Embree through every pixel corner and filters its textures by\n"
@@ -92,11 +94,13 @@ Args parse_args(int argc, char** argv) {
         else if (arg == "--mode") {
             const char* m = value(i, "--mode");
             if (!parse_mode(m, &a.render.mode))
-                usage_error(std::string("--mode: expected point, ss, areal or exact, got '") + m + "'");
+                usage_error(std::string("--mode: expected point, ss, areal or exact, got '") + m +
+                            "'");
         } else if (arg == "--ss") a.render.supersample = parse_int(value(i, "--ss"), "--ss", 1, 64);
         else if (arg == "--delta") {
             a.render.delta = parse_double(value(i, "--delta"), "--delta");
-            if (!(a.render.delta > 0)) usage_error("--delta: expected a number > 0 (use --mode exact for 0)");
+            if (!(a.render.delta > 0))
+                usage_error("--delta: expected a number > 0 (use --mode exact for 0)");
         } else if (arg == "--cover-only") a.render.cover_only = true;
         else if (arg == "--size") {
             const char* s = value(i, "--size");
@@ -106,7 +110,8 @@ Args parse_args(int argc, char** argv) {
                 w <= 0 || h <= 0 || w > 16384 || h > 16384)
                 usage_error(std::string("--size: expected WxH (1..16384), got '") + s + "'");
             a.width = w, a.height = h;
-        } else if (arg == "--depth") a.render.silhouette_depth = parse_int(value(i, "--depth"), "--depth", 0, 6);
+        } else if (arg == "--depth")
+            a.render.silhouette_depth = parse_int(value(i, "--depth"), "--depth", 0, 6);
         else if (arg == "--heatmap") a.heatmap = true;
         else if (arg == "--heat-scale") {
             a.heat_scale = parse_double(value(i, "--heat-scale"), "--heat-scale");
@@ -114,7 +119,8 @@ Args parse_args(int argc, char** argv) {
         } else if (arg == "--quiet") a.quiet = true;
         else if (arg == "--window") a.window = true;
         else if (arg == "--screenshot-after")
-            a.screenshot_after = parse_int(value(i, "--screenshot-after"), "--screenshot-after", 1, 1000);
+            a.screenshot_after =
+                parse_int(value(i, "--screenshot-after"), "--screenshot-after", 1, 1000);
         else if (arg == "--bench") {
             a.bench_dir = value(i, "--bench");
             for (++i; i < argc; ++i) a.bench_scenes.push_back(argv[i]);
@@ -147,6 +153,45 @@ Camera camera_of(const Session& s, const Args& a) {
     return cam;
 }
 
+/// --compare: linear-light difference of two images; exit 0 within the bounds, 1 outside
+/// (writing the heat-map of the difference to --diff-out if given), 2 on bad usage.
+int run_compare(int argc, char** argv) {
+    std::vector<std::string> files;
+    double max_diff = INFINITY, max_rmse = INFINITY;
+    std::string diff_out;
+    for (int i = 2; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto next = [&]() -> const char* {
+            if (i + 1 >= argc) usage_error(arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--max-diff") max_diff = parse_double(next(), "--max-diff");
+        else if (arg == "--max-rmse") max_rmse = parse_double(next(), "--max-rmse");
+        else if (arg == "--diff-out") diff_out = next();
+        else if (!arg.empty() && arg[0] == '-')
+            usage_error("--compare: unknown option '" + arg + "'");
+        else files.push_back(arg);
+    }
+    if (files.size() != 2) usage_error("--compare needs exactly two images");
+    const Frame a = read_frame(files[0]), b = read_frame(files[1]);
+    if (a.width != b.width || a.height != b.height) {
+        std::fprintf(stderr, "compare: sizes differ: %dx%d vs %dx%d\n", a.width, a.height, b.width,
+                     b.height);
+        return 1;
+    }
+    const HeatMap h = heat_map(a, b);
+    const bool ok = h.max_diff <= max_diff && h.rmse <= max_rmse;
+    std::printf(
+        "compare %s %s: max |difference| %.6g (bound %.6g), RMSE %.6g (bound %.6g), linear: %s\n",
+        files[0].c_str(), files[1].c_str(), h.max_diff, max_diff, h.rmse, max_rmse,
+        ok ? "ok" : "OUTSIDE");
+    if (!ok && !diff_out.empty()) {
+        write_frame(h.image, diff_out);
+        std::printf("difference heat-map (scale 0 .. %.4g): %s\n", h.scale, diff_out.c_str());
+    }
+    return ok ? 0 : 1;
+}
+
 int run_headless(const Args& a) {
     if (a.output.empty()) usage_error("no output: give -o FRAME.png|exr (or --window)");
     auto session = load_session(a.scene);
@@ -166,8 +211,10 @@ int run_headless(const Args& a) {
         session->renderer->render(cam, exact, &reference);
         const HeatMap h = heat_map(frame, reference, a.heat_scale);
         if (!a.quiet)
-            std::fprintf(stderr, "heat-map: |%s - exact|, max over RGB, linear; scale 0 .. %.4g; RMSE %.4g\n",
-                         mode_name(a.render.mode), h.scale, h.rmse);
+            std::fprintf(
+                stderr,
+                "heat-map: |%s - exact|, max over RGB, linear; scale 0 .. %.4g; RMSE %.4g\n",
+                mode_name(a.render.mode), h.scale, h.rmse);
         write_frame(h.image, a.output);
     } else {
         write_frame(frame, a.output);
@@ -184,6 +231,14 @@ int run_cli(int argc, char** argv) {
         std::fputs(USAGE, stdout);
         std::fputs(window_keys_help(), stdout);
         return 0;
+    }
+    if (argc >= 2 && std::strcmp(argv[1], "--compare") == 0) {
+        try {
+            return run_compare(argc, argv);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "areal-view: error: %s\n", e.what());
+            return 2;
+        }
     }
     const Args a = parse_args(argc, argv);
     try {

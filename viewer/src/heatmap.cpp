@@ -49,7 +49,8 @@ HeatMap heat_map(const Frame& frame, const Frame& reference, double scale) {
     for (std::size_t p = 0; p < diff.size(); ++p) {
         double d = 0;
         for (std::size_t c = 0; c < 3; ++c)
-            d = std::max(d, std::fabs(double(frame.rgb[3 * p + c]) - double(reference.rgb[3 * p + c])));
+            d = std::max(
+                d, std::fabs(double(frame.rgb[3 * p + c]) - double(reference.rgb[3 * p + c])));
         diff[p] = d;
         h.max_diff = std::max(h.max_diff, d);
     }
@@ -57,7 +58,8 @@ HeatMap heat_map(const Frame& frame, const Frame& reference, double scale) {
     h.image.width = frame.width;
     h.image.height = frame.height;
     h.image.rgb.resize(frame.rgb.size());
-    for (std::size_t p = 0; p < diff.size(); ++p) heat_colour(diff[p] / h.scale, &h.image.rgb[3 * p]);
+    for (std::size_t p = 0; p < diff.size(); ++p)
+        heat_colour(diff[p] / h.scale, &h.image.rgb[3 * p]);
     // The legend: the ramp along the bottom, labelled 0 and the scale.
     const int bar_h = std::max(4, frame.height / 40);
     const int y0 = frame.height - bar_h;

@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 
 bool is_float_format(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     return ext == ".exr" || ext == ".hdr" || ext == ".tif" || ext == ".tiff";
 }
 
@@ -41,10 +42,12 @@ std::vector<std::uint8_t> to_srgb8(const Frame& f) {
 
 void write_frame(const Frame& frame, const std::string& path) {
     const bool linear = is_float_format(path);
-    const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + fs::path(path).extension().string();
+    const std::string tmp =
+        path + ".tmp-" + std::to_string(::getpid()) + fs::path(path).extension().string();
     auto out = OIIO::ImageOutput::create(path);
     if (!out) throw std::runtime_error(path + ": no image format for this extension");
-    OIIO::ImageSpec spec(frame.width, frame.height, 3, linear ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+    OIIO::ImageSpec spec(frame.width, frame.height, 3,
+                         linear ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
     spec.attribute("Software", "areal-view");
     bool ok = out->open(tmp, spec);

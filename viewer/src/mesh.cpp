@@ -53,12 +53,10 @@ TriangleMesh load_mesh(const std::string& path) {
         throw SceneError(path + ": cannot read the mesh: " + result.status().error_msg_string());
     const std::unique_ptr<draco::Mesh> mesh = std::move(result).value();
     if (!mesh || mesh->num_faces() == 0) throw SceneError(path + ": the mesh has no triangles");
-    const draco::PointAttribute* pos =
-        mesh->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+    const draco::PointAttribute* pos = mesh->GetNamedAttribute(draco::GeometryAttribute::POSITION);
     if (!pos || pos->num_components() != 3)
         throw SceneError(path + ": the mesh has no 3-component POSITION attribute");
-    const draco::PointAttribute* tex =
-        mesh->GetNamedAttribute(draco::GeometryAttribute::TEX_COORD);
+    const draco::PointAttribute* tex = mesh->GetNamedAttribute(draco::GeometryAttribute::TEX_COORD);
     if (tex && tex->num_components() < 2) tex = nullptr;
 
     TriangleMesh out;
@@ -77,7 +75,8 @@ TriangleMesh load_mesh(const std::string& path) {
             float t[2] = {0, 0};
             if (!tex->ConvertValue<float>(tex->mapped_index(pi), 2, t) ||
                 !(std::isfinite(t[0]) && std::isfinite(t[1])))
-                throw SceneError(path + ": point " + std::to_string(i) + ": bad texture coordinate");
+                throw SceneError(path + ": point " + std::to_string(i) +
+                                 ": bad texture coordinate");
             // OBJ and glTF put v = 0 at the bottom of the image; the texture plane has v down.
             out.uvs[i] = {t[0], 1.0 - double(t[1])};
         }

@@ -14,10 +14,10 @@
 namespace areal::view {
 
 struct TriangleMesh {
-    std::vector<Vec3> positions;               ///< object space, per point
-    std::vector<Point2> uvs;                   ///< per point; empty when the mesh has none
+    std::vector<Vec3> positions;  ///< object space, per point
+    std::vector<Point2> uvs;      ///< per point; empty when the mesh has none
     std::vector<std::array<std::uint32_t, 3>> triangles;  ///< point indices
-    std::vector<std::uint32_t> chart;          ///< per triangle: its UV chart
+    std::vector<std::uint32_t> chart;                     ///< per triangle: its UV chart
     std::size_t chart_count = 0;
 };
 

@@ -32,7 +32,7 @@ bool intersect_plane(const Ray& r, double t_min, double t_max, PrimitiveHit* hit
     if (!accept(t, t_min, t_max)) return false;
     hit->t = t;
     hit->point = r.origin + r.direction * t;
-    hit->point.y = 0;  // on the plane exactly, whatever the rounding
+    hit->point.y = 0;               // on the plane exactly, whatever the rounding
     hit->back = r.direction.y > 0;  // normal +y
     return true;
 }
@@ -63,8 +63,8 @@ bool intersect_sphere(const Ray& r, double t_min, double t_max, PrimitiveHit* hi
 bool intersect_cylinder(const Ray& r, double t_min, double t_max, PrimitiveHit* hit) {
     const Vec3 o = r.origin, d = r.direction;
     double t0 = 0, t1 = 0;
-    if (!solve_quadratic(d.x * d.x + d.z * d.z, o.x * d.x + o.z * d.z,
-                         o.x * o.x + o.z * o.z - 1, &t0, &t1))
+    if (!solve_quadratic(d.x * d.x + d.z * d.z, o.x * d.x + o.z * d.z, o.x * o.x + o.z * o.z - 1,
+                         &t0, &t1))
         return false;
     for (const double t : {t0, t1}) {
         if (!accept(t, t_min, t_max)) continue;

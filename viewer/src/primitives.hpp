@@ -16,7 +16,7 @@ namespace areal::view {
 
 struct PrimitiveHit {
     double t = 0;
-    Vec3 point;       ///< object space
+    Vec3 point;         ///< object space
     bool back = false;  ///< the ray meets the surface from its inner side (normal . d > 0)
 };
 

@@ -8,7 +8,9 @@
 namespace areal::view {
 
 ProgressBar::ProgressBar(bool enabled)
-    : m_enabled(enabled && ::isatty(2)), m_start(std::chrono::steady_clock::now()), m_last(m_start) {}
+    : m_enabled(enabled && ::isatty(2)),
+      m_start(std::chrono::steady_clock::now()),
+      m_last(m_start) {}
 
 Progress ProgressBar::callback() {
     if (!m_enabled) return {};
@@ -21,7 +23,8 @@ Progress ProgressBar::callback() {
         m_last = now;
         constexpr int WIDTH = 40;
         const int filled = total > 0 ? done * WIDTH / total : WIDTH;
-        std::fprintf(stderr, "\r[%s%s] %3d%% integrating", std::string(std::size_t(filled), '#').c_str(),
+        std::fprintf(stderr, "\r[%s%s] %3d%% integrating",
+                     std::string(std::size_t(filled), '#').c_str(),
                      std::string(std::size_t(WIDTH - filled), '.').c_str(),
                      total > 0 ? done * 100 / total : 100);
         std::fflush(stderr);

@@ -26,7 +26,8 @@ double estimated_work(const QuadJob& j, double delta, int tree_depth) {
     double x0 = j.corners[0].x, x1 = x0, y0 = j.corners[0].y, y1 = y0, perimeter = 0, a2 = 0;
     for (std::size_t k = 0; k < 4; ++k) {
         const Vec2 p = j.corners[k], q = j.corners[(k + 1) % 4];
-        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+        y1 = std::max(y1, p.y);
         perimeter += std::hypot(q.x - p.x, q.y - p.y);
         a2 += p.x * q.y - q.x * p.y;
     }
@@ -56,19 +57,23 @@ GroupResult integrate_group(const Texture& texture, const QuadOptions& options, 
     results.assign(jobs.size(), QuadResult{});
     ok.assign(jobs.size(), 1);
     corners.clear();
-    for (const std::size_t i : normal) corners.insert(corners.end(), jobs[i]->corners.begin(), jobs[i]->corners.end());
+    for (const std::size_t i : normal)
+        corners.insert(corners.end(), jobs[i]->corners.begin(), jobs[i]->corners.end());
     std::vector<QuadResult> batch(normal.size());
-    if (texture.integrate_quads(corners.data(), normal.size(), options, batch.data()) == Status::ok) {
+    if (texture.integrate_quads(corners.data(), normal.size(), options, batch.data()) ==
+        Status::ok) {
         for (std::size_t n = 0; n < normal.size(); ++n) results[normal[n]] = batch[n];
     } else {
         for (std::size_t n = 0; n < normal.size(); ++n)
-            ok[normal[n]] = texture.integrate_quad(&corners[4 * n], options, &results[normal[n]]) == Status::ok;
+            ok[normal[n]] =
+                texture.integrate_quad(&corners[4 * n], options, &results[normal[n]]) == Status::ok;
     }
     for (const std::size_t i : heavy) {
         QuadOptions relaxed = options;
         relaxed.cover_only = true;
         const double at_delta = options.delta > 0 ? options.delta : 1e-3;
-        relaxed.delta = std::min(1.0, at_delta * estimated_work(*jobs[i], at_delta, depth) / budget);
+        relaxed.delta =
+            std::min(1.0, at_delta * estimated_work(*jobs[i], at_delta, depth) / budget);
         relaxed.delta = std::max(relaxed.delta, at_delta);
         ok[i] = texture.integrate_quad(jobs[i]->corners.data(), relaxed, &results[i]) == Status::ok;
         ++out.relaxed;
@@ -122,7 +127,8 @@ RowResult integrate_row(const SceneDescription& scene, TextureSet& textures,
     std::vector<double> rgb(3 * std::size_t(width), 0.0);
     const double* bg = scene.background;
     for (int x = 0; x < width; ++x)
-        for (int k = 0; k < 3; ++k) rgb[3 * std::size_t(x) + std::size_t(k)] = row.background[std::size_t(x)] * bg[k];
+        for (int k = 0; k < 3; ++k)
+            rgb[3 * std::size_t(x) + std::size_t(k)] = row.background[std::size_t(x)] * bg[k];
     RowResult rr;
     std::vector<const QuadJob*> group;
     std::vector<Vec2> corners;
@@ -187,7 +193,8 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
         const auto t0 = Clock::now();
         grid.resize(index.count());
         tbb::parallel_for(0, H + 1, [&](int j) {
-            for (int i = 0; i <= W; ++i) grid[index(i, j)] = m_tracer.trace(camera.corner_ray(i, j));
+            for (int i = 0; i <= W; ++i)
+                grid[index(i, j)] = m_tracer.trace(camera.corner_ray(i, j));
         });
         st.rays = index.count();
         st.rays_wall = seconds_since(t0);
@@ -209,8 +216,8 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
             const double w = 1.0 / (double(n) * double(n));
             for (int b = 0; b < n; ++b)
                 for (int a = 0; a < n; ++a) {
-                    const SurfaceHit h = m_tracer.trace(
-                        camera.ray_through(i + (a + 0.5) / n, j + (b + 0.5) / n));
+                    const SurfaceHit h =
+                        m_tracer.trace(camera.ray_through(i + (a + 0.5) / n, j + (b + 0.5) / n));
                     ++row.rays;
                     if (!builder.point_job(h, i, w, row)) row.background[std::size_t(i)] += w;
                 }

@@ -43,7 +43,7 @@ struct RenderOptions {
     /// (about anisotropy / delta fragments), as does the exact integral's cost; such a footprint
     /// gets the cover at the delta that this many fragments reach (the runtime's achieved
     /// error is then at most that delta), and is counted in FrameStats::relaxed.
-    double fragment_budget = 4096;
+    double fragment_budget = 512;
 };
 
 /// Where the time went and what happened. Times in seconds: `*_wall` for the stages that run
@@ -54,13 +54,13 @@ struct FrameStats {
     double integrate_wall = 0;  ///< the runtime
     double total_wall = 0;
     std::uint64_t rays = 0;
-    std::uint64_t quads = 0;             ///< quads (and point samples) handed to the runtime
-    std::uint64_t refused = 0;           ///< quads the runtime refused (drawn magenta)
-    std::uint64_t mixed_pixels = 0;      ///< pixels subdivided (silhouettes, seams, poles)
-    std::uint64_t axis_cells = 0;        ///< cells whose corners wind around a mapping axis
-    std::uint64_t point_cells = 0;       ///< last-level cells point sampled
-    std::uint64_t relaxed = 0;           ///< footprints over the work bound (see fragment_budget)
-    double relaxed_delta_max = 0;        ///< the largest delta they were integrated at
+    std::uint64_t quads = 0;              ///< quads (and point samples) handed to the runtime
+    std::uint64_t refused = 0;            ///< quads the runtime refused (drawn magenta)
+    std::uint64_t mixed_pixels = 0;       ///< pixels subdivided (silhouettes, seams, poles)
+    std::uint64_t axis_cells = 0;         ///< cells whose corners wind around a mapping axis
+    std::uint64_t point_cells = 0;        ///< last-level cells point sampled
+    std::uint64_t relaxed = 0;            ///< footprints over the work bound (see fragment_budget)
+    double relaxed_delta_max = 0;         ///< the largest delta they were integrated at
     std::vector<FinestFootprint> finest;  ///< per texture (areal and exact modes)
 };
 
@@ -68,7 +68,9 @@ struct Frame {
     int width = 0, height = 0;
     std::vector<float> rgb;  ///< linear RGB, row-major, top row first
     FrameStats stats;
-    float* at(int x, int y) { return &rgb[3 * (std::size_t(y) * std::size_t(width) + std::size_t(x))]; }
+    float* at(int x, int y) {
+        return &rgb[3 * (std::size_t(y) * std::size_t(width) + std::size_t(x))];
+    }
     const float* at(int x, int y) const {
         return &rgb[3 * (std::size_t(y) * std::size_t(width) + std::size_t(x))];
     }

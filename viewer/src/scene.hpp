@@ -56,7 +56,9 @@ struct CameraSpec {
     Vec3 position{0, 1, 3}, look_at{0, 0, 0}, up{0, 1, 0};
     double vfov_deg = 45;
     int width = 640, height = 480;
-    Camera camera() const { return Camera::look_at(position, look_at, up, vfov_deg, width, height); }
+    Camera camera() const {
+        return Camera::look_at(position, look_at, up, vfov_deg, width, height);
+    }
 };
 
 struct SceneDescription {

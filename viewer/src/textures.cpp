@@ -29,8 +29,8 @@ bool set_finest_footprint(O&, double, long) {
 }
 
 template <typename O>
-auto pack_in_memory(const std::string& input, const O& options, std::vector<std::uint8_t>* out,
-                    int) -> decltype(pack_to_memory(input, options), bool()) {
+auto pack_in_memory(const std::string& input, const O& options, std::vector<std::uint8_t>* out, int)
+    -> decltype(pack_to_memory(input, options), bool()) {
     *out = pack_to_memory(input, options);
     return true;
 }
@@ -45,9 +45,8 @@ std::shared_ptr<const Texture> pack_via_file(const std::string& input,
                                              const packer::PackOptions& options, Error* err,
                                              std::uint64_t* bytes) {
     static std::atomic<unsigned> counter{0};
-    const fs::path tmp = fs::temp_directory_path() /
-                         ("areal-view-" + std::to_string(::getpid()) + "-" +
-                          std::to_string(counter++) + ".areal");
+    const fs::path tmp = fs::temp_directory_path() / ("areal-view-" + std::to_string(::getpid()) +
+                                                      "-" + std::to_string(counter++) + ".areal");
     const packer::PackSummary summary = packer::pack_file(input, tmp.string(), options);
     *bytes = summary.packed_bytes;
     auto texture = Texture::open(tmp.string(), err);
@@ -98,8 +97,7 @@ const LoadedTexture& TextureSet::get(int i, double finest_footprint) {
         }
     }
     if (!t->texture)
-        throw SceneError(m_scene->path + ": " + src.pointer + ": " + src.path + ": " +
-                         err.message);
+        throw SceneError(m_scene->path + ": " + src.pointer + ": " + src.path + ": " + err.message);
     if (!t->packed_bytes) t->packed_bytes = t->texture->info().file_bytes;
     slot = std::move(t);
     return *slot;

@@ -33,11 +33,14 @@ void bounds_callback(const RTCBoundsFunctionArguments* args) {
         whi = {std::max(whi.x, p.x), std::max(whi.y, p.y), std::max(whi.z, p.z)};
     }
     // Pad by float rounding so the float box contains the double surface.
-    const double pad = 1e-5 * (1 + std::max({std::fabs(wlo.x), std::fabs(wlo.y), std::fabs(wlo.z),
-                                             std::fabs(whi.x), std::fabs(whi.y), std::fabs(whi.z)}));
+    const double pad =
+        1e-5 * (1 + std::max({std::fabs(wlo.x), std::fabs(wlo.y), std::fabs(wlo.z),
+                              std::fabs(whi.x), std::fabs(whi.y), std::fabs(whi.z)}));
     RTCBounds* b = args->bounds_o;
-    b->lower_x = float(wlo.x - pad), b->lower_y = float(wlo.y - pad), b->lower_z = float(wlo.z - pad);
-    b->upper_x = float(whi.x + pad), b->upper_y = float(whi.y + pad), b->upper_z = float(whi.z + pad);
+    b->lower_x = float(wlo.x - pad), b->lower_y = float(wlo.y - pad),
+    b->lower_z = float(wlo.z - pad);
+    b->upper_x = float(whi.x + pad), b->upper_y = float(whi.y + pad),
+    b->upper_z = float(whi.z + pad);
 }
 
 void intersect_callback(const RTCIntersectFunctionNArguments* args) {
@@ -112,6 +115,7 @@ struct Tracer::State {
     std::vector<int> planes;  ///< objects that are infinite planes
     std::vector<TriangleMesh> meshes;
     std::vector<std::vector<Vec3>> world_positions;  ///< per object (meshes), double
+    std::vector<std::vector<double>> uv_density;     ///< per object (meshes), per triangle
 
     ~State() {
         if (rtc) rtcReleaseScene(rtc);
@@ -136,11 +140,24 @@ struct Tracer::State {
         std::vector<Vec3>& world = world_positions[std::size_t(index)];
         world.reserve(m.positions.size());
         for (const Vec3& p : m.positions) world.push_back(o.to_world.point(p));
+        std::vector<double>& density = uv_density[std::size_t(index)];
+        density.reserve(m.triangles.size());
+        for (const auto& t : m.triangles) {
+            const double world_area =
+                length(cross(world[t[1]] - world[t[0]], world[t[2]] - world[t[0]]));
+            double uv_area = 0;
+            if (!m.uvs.empty()) {
+                const Point2 a = m.uvs[t[0]], b = m.uvs[t[1]], c = m.uvs[t[2]];
+                uv_area = std::fabs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+            }
+            density.push_back(world_area > 0 ? std::sqrt(uv_area / world_area) : 0);
+        }
         RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
             g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), world.size()));
-        auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangles.size()));
+        auto* t = static_cast<unsigned*>(
+            rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(unsigned), m.triangles.size()));
         if (!v || !t) {
             rtcReleaseGeometry(g);
             throw SceneError(o.mesh_path + ": Embree could not allocate the mesh buffers");
@@ -183,6 +200,8 @@ struct Tracer::State {
         h.object = index;
         h.t = t;
         h.surface = m.chart[prim] * 2 + (dot(n, ray.direction) > 0 ? 1 : 0);
+        h.point = world_p;
+        h.uv_density = uv_density[std::size_t(index)][prim];
         h.f1 = apply_mapping(o.mapping, o.to_object.point(world_p), uv, &h.angle);
         return h;
     }
@@ -195,6 +214,7 @@ struct Tracer::State {
         h.object = index;
         h.t = ph.t;
         h.surface = ph.back ? 1 : 0;
+        h.point = ray.origin + ray.direction * ph.t;
         h.f1 = apply_mapping(o.mapping, ph.point, {}, &h.angle);
         return h;
     }
@@ -207,6 +227,7 @@ Tracer::Tracer(const SceneDescription& scene, std::vector<TriangleMesh> meshes)
     s.meshes = std::move(meshes);
     s.meshes.resize(scene.objects.size());
     s.world_positions.resize(scene.objects.size());
+    s.uv_density.resize(scene.objects.size());
     s.device = rtcNewDevice(nullptr);
     if (!s.device) throw SceneError("Embree: cannot create a device");
     s.rtc = rtcNewScene(s.device);
@@ -246,8 +267,7 @@ SurfaceHit Tracer::trace(const Ray& ray) const {
         const int index = s.object_of_geometry[rh.hit.geomID];
         if (s.scene->objects[std::size_t(index)].kind == PrimitiveKind::mesh)
             best = s.refine_mesh(index, rh.hit.primID, ray, rh.ray.tfar, rh.hit.u, rh.hit.v);
-        else
-            best = s.refine_analytic(index, ray);
+        else best = s.refine_analytic(index, ray);
     }
     for (const int index : s.planes) {
         const SurfaceHit h = s.refine_analytic(index, ray);

@@ -24,10 +24,14 @@ struct SurfaceHit {
     /// times two plus one on the back side; a pixel is a single quad only when its corners
     /// share the object and the surface.
     std::uint32_t surface = 0;
-    double t = 0;
+    double t = 0;      ///< distance along the (unit) ray
     Point2 f1;         ///< F1 of the hit: texture-plane point before F2 (u periodic, period 1,
                        ///< for cylindrical and spherical mappings)
     double angle = 0;  ///< angle around the mapping's axis (angular mappings), radians
+    Vec3 point;        ///< world-space hit point
+    /// Meshes: sqrt(UV area / world area) of the hit triangle, the UV distance per unit of
+    /// surface distance there (0 for analytic primitives).
+    double uv_density = 0;
 };
 
 class Tracer {

@@ -150,7 +150,8 @@ class Worker {
     std::thread m_thread;
 };
 
-void draw_overlay(std::vector<std::uint8_t>& rgb, int w, int h, const std::vector<std::string>& lines) {
+void draw_overlay(std::vector<std::uint8_t>& rgb, int w, int h,
+                  const std::vector<std::string>& lines) {
     auto put = [&](int x, int y, std::uint8_t v) {
         if (x < 0 || y < 0 || x >= w || y >= h) return;
         std::uint8_t* p = &rgb[3 * (std::size_t(y) * std::size_t(w) + std::size_t(x))];
@@ -260,7 +261,8 @@ void draw_texture(GLuint tex, const Shown& s, bool show_keys, int fb_w, int fb_h
     glClear(GL_COLOR_BUFFER_BIT);
     glBindTexture(GL_TEXTURE_2D, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, s.width, s.height, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, s.width, s.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 rgb.data());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glEnable(GL_TEXTURE_2D);
@@ -276,12 +278,14 @@ void draw_texture(GLuint tex, const Shown& s, bool show_keys, int fb_w, int fb_h
 std::string title_of(const ViewState& v, const Shown& s) {
     char buf[256];
     const RenderOptions& r = v.render;
-    std::snprintf(buf, sizeof buf, "areal-view  %s%s%s  delta %.4g%s  %.3f s%s  (keys: --help, K)",
-                  mode_name(r.mode),
-                  r.mode == Mode::supersample ? (" " + std::to_string(r.supersample) + "x" +
-                                                 std::to_string(r.supersample)).c_str() : "",
-                  v.heat ? " heat-map" : "", r.delta, r.cover_only ? " cover-only" : "",
-                  s.stats.total_wall, s.full ? "" : " (coarse)");
+    std::snprintf(
+        buf, sizeof buf, "areal-view  %s%s%s  delta %.4g%s  %.3f s%s  (keys: --help, K)",
+        mode_name(r.mode),
+        r.mode == Mode::supersample
+            ? (" " + std::to_string(r.supersample) + "x" + std::to_string(r.supersample)).c_str()
+            : "",
+        v.heat ? " heat-map" : "", r.delta, r.cover_only ? " cover-only" : "", s.stats.total_wall,
+        s.full ? "" : " (coarse)");
     return buf;
 }
 
@@ -299,8 +303,8 @@ int run_window(Session& session, const WindowOptions& opt) {
     }
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
-    GLFWwindow* win = glfwCreateWindow(opt.camera.width(), opt.camera.height(), "areal-view",
-                                       nullptr, nullptr);
+    GLFWwindow* win =
+        glfwCreateWindow(opt.camera.width(), opt.camera.height(), "areal-view", nullptr, nullptr);
     if (!win) {
         glfwTerminate();
         std::fprintf(stderr, "areal-view: error: cannot create an OpenGL 2.1 window\n");
@@ -309,7 +313,8 @@ int run_window(Session& session, const WindowOptions& opt) {
     glfwMakeContextCurrent(win);
     glfwSwapInterval(1);
     Input in{Orbit(opt.camera, session.scene.camera.look_at),
-             Orbit(opt.camera, session.scene.camera.look_at), ViewState{opt.camera, opt.render, false}};
+             Orbit(opt.camera, session.scene.camera.look_at),
+             ViewState{opt.camera, opt.render, false}};
     in.show_keys = opt.screenshot_after == 0;
     glfwSetWindowUserPointer(win, &in);
     glfwSetKeyCallback(win, on_key);
@@ -344,15 +349,18 @@ int run_window(Session& session, const WindowOptions& opt) {
                 draw_texture(tex, shown, in.show_keys, in.fb_w, in.fb_h);
                 if (fresh) glfwSetWindowTitle(win, title_of(in.view, shown).c_str());
                 if (fresh && shown.full) ++full_frames;
-                if (opt.screenshot_after > 0 && fresh && shown.full && full_frames >= opt.screenshot_after) {
+                if (opt.screenshot_after > 0 && fresh && shown.full &&
+                    full_frames >= opt.screenshot_after) {
                     const bool ok = save_window(in.fb_w, in.fb_h, opt.screenshot_path);
-                    std::fprintf(stderr, "%s %s\n", ok ? "wrote" : "could not write", opt.screenshot_path.c_str());
+                    std::fprintf(stderr, "%s %s\n", ok ? "wrote" : "could not write",
+                                 opt.screenshot_path.c_str());
                     code = ok ? 0 : 1;
                     break;
                 }
                 if (in.save) {
                     const std::string path = "areal-view-" + std::to_string(++shots) + ".png";
-                    std::fprintf(stderr, "%s %s\n", save_window(in.fb_w, in.fb_h, path) ? "wrote" : "could not write",
+                    std::fprintf(stderr, "%s %s\n",
+                                 save_window(in.fb_w, in.fb_h, path) ? "wrote" : "could not write",
                                  path.c_str());
                     in.save = false;
                 }

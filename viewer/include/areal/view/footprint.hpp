@@ -36,11 +36,11 @@ double signed_area(const Quad2& quad);
 
 /// Measures of one footprint, in texture-plane units.
 struct QuadMeasure {
-    double area = 0;         ///< |signed area|
-    double width = 0;        ///< sqrt(area): the side of the square of the same area
-    double minor = 0;        ///< the smaller singular value of the pixel Jacobian
-    double major = 0;        ///< the larger one
-    double anisotropy = 0;   ///< major / minor (inf when degenerate)
+    double area = 0;        ///< |signed area|
+    double width = 0;       ///< sqrt(area): the side of the square of the same area
+    double minor = 0;       ///< the smaller singular value of the pixel Jacobian
+    double major = 0;       ///< the larger one
+    double anisotropy = 0;  ///< major / minor (inf when degenerate)
 };
 
 /// Area, width and the singular values of the Jacobian [dP/dx dP/dy] estimated from the
