@@ -255,6 +255,12 @@ void apply_options(const json& object, const std::string& where, PackOptions* op
             } catch (const PackError& e) {
                 throw PackError(where + ": " + e.what());
             }
+        } else if (key == "payload") {
+            if (!value.is_string() ||
+                (value.get<std::string>() != "blocked" && value.get<std::string>() != "exact64"))
+                throw PackError(where + ": 'payload' must be \"blocked\" or \"exact64\"");
+            options->payload = value.get<std::string>() == "blocked" ? RasterPayloadChoice::blocked
+                                                                     : RasterPayloadChoice::exact64;
         } else if (key == "max_output_gib") {
             if (!value.is_number() || !(value.get<double>() >= 1.0 / 1024) ||
                 !(value.get<double>() <= 1024.0 * 1024))

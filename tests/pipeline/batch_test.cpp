@@ -310,7 +310,8 @@ TEST_F(BatchTest, ManifestEntries) {
     const std::string manifest = text_file("m.json",
                                            R"({"defaults": {"colorspace": "linear"},
             "textures": [{"input": "assets/a.png", "output": "out/a.areal"},
-                         {"input": "assets/b.png", "colorspace": "srgb"}]})");
+                         {"input": "assets/b.png", "colorspace": "srgb",
+                          "payload": "blocked"}]})");
     auto entries = entries_from_manifest(manifest, "", {});
     ASSERT_EQ(entries.size(), 2u);
     EXPECT_EQ(entries[0].input, dir("assets/a.png"));
@@ -318,6 +319,8 @@ TEST_F(BatchTest, ManifestEntries) {
     EXPECT_EQ(entries[0].options.color_space, ColorSpace::linear);
     EXPECT_EQ(entries[1].output, dir("b.areal"));
     EXPECT_EQ(entries[1].options.color_space, ColorSpace::srgb);
+    EXPECT_EQ(entries[1].options.payload, RasterPayloadChoice::blocked);
+    EXPECT_EQ(entries[0].options.payload, RasterPayloadChoice::exact64);
     entries = entries_from_manifest(manifest, dir("elsewhere"), {});
     EXPECT_EQ(entries[1].output, dir("elsewhere/b.areal"));
 
@@ -337,6 +340,8 @@ TEST_F(BatchTest, ManifestEntries) {
     EXPECT_NE(error_of(R"([{"input": "a.png", "colorspace": "cmyk"}])").find("cmyk"),
               std::string::npos);
     EXPECT_NE(error_of(R"({"texture": []})").find("unknown key 'texture'"), std::string::npos);
+    EXPECT_NE(error_of(R"([{"input": "a.png", "payload": "zip"}])").find("'payload'"),
+              std::string::npos);
 }
 
 TEST(Progress, TextAndBar) {

@@ -81,7 +81,8 @@ std::vector<BatchEntry> entries_for_inputs(const std::vector<std::string>& input
 
 /// Entries of a JSON manifest:
 ///   {"defaults": {OPTIONS}, "textures": [{"input": "a.png", "output": "a.areal", OPTIONS}, ...]}
-/// or just the array; OPTIONS are "colorspace" ("auto", "srgb", "linear") and "max_output_gib".
+/// or just the array; OPTIONS are "colorspace" ("auto", "srgb", "linear"), "payload"
+/// ("blocked", "exact64") and "max_output_gib".
 /// Relative paths are relative to the manifest's directory; an entry without "output" goes
 /// to output_in_directory(input, output_directory or the manifest's directory). Throws
 /// PackError naming the manifest and the entry for any syntax error, unknown key or bad value.
