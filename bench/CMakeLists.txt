@@ -17,3 +17,6 @@ target_link_libraries(areal_quad_bench PRIVATE
 # integrate_rect of the blocked raster payload beside the 64-bit table (issue 11; H6).
 add_executable(areal_raster_bench raster_bench.cpp)
 target_link_libraries(areal_raster_bench PRIVATE areal::areal areal_warnings)
+
+# areal_quad_micro: the quad integral alone per footprint class (bench/micro.cmake).
+include(micro.cmake)

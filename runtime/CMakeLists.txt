@@ -8,7 +8,6 @@ add_library(areal
   src/payload.cpp
   src/vector_payload.cpp
   src/content.cpp
-  src/polygon_clip.cpp
   src/raster_green.cpp
   src/wrap_axis.cpp
   src/rect_integral.cpp

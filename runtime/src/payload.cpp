@@ -64,8 +64,7 @@ double UniformPayload::work(std::uint32_t) const { return 1.0; }
 RasterPayload::RasterPayload(const format::TextureView& view)
     : m_sat(view.raster, view.raster_table) {}
 
-Rgba RasterPayload::integrate_rect(std::uint32_t, const LeafSquare& sq, const UnitRect& r) const {
-    if (is_unit_square(sq)) return m_sat.integrate(r);
+Rgba RasterPayload::integrate_rect_in(const LeafSquare& sq, const UnitRect& r) const {
     const UnitRect l{local(r.u0, sq.x0, sq.size), local(r.v0, sq.y0, sq.size),
                      local(r.u1, sq.x0, sq.size), local(r.v1, sq.y0, sq.size)};
     return scaled(m_sat.integrate(l), sq.size * sq.size);

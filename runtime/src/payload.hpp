@@ -85,7 +85,11 @@ class RasterPayload {
     bool valid() const { return m_sat.valid(); }
     const RasterSat& table() const { return m_sat; }
 
-    Rgba integrate_rect(std::uint32_t index, const LeafSquare& sq, const UnitRect& r) const;
+    /// Inline: the cover's hot path (one fragment, one call into the table).
+    Rgba integrate_rect(std::uint32_t, const LeafSquare& sq, const UnitRect& r) const {
+        if (sq.x0 == 0.0 && sq.y0 == 0.0 && sq.size == 1.0) return m_sat.integrate(r);
+        return integrate_rect_in(sq, r);
+    }
     Rgba integrate_polygon(std::uint32_t index, const LeafSquare& sq, const Vec2* pts,
                            std::size_t n) const;
     Rgba point(std::uint32_t index, const LeafSquare& sq, double u, double v) const;
@@ -94,6 +98,8 @@ class RasterPayload {
     double work(std::uint32_t index) const;
 
   private:
+    Rgba integrate_rect_in(const LeafSquare& sq, const UnitRect& r) const;
+
     RasterSat m_sat;
 };
 

@@ -133,7 +133,11 @@ TEST(Writer, FailedRenameLeavesNothing) {
     const Bytes a(10, 1);
     std::string error;
     EXPECT_FALSE(write_file_atomic(out.string(), {{TAG_INFO, a.data(), a.size()}}, &error));
-    EXPECT_NE(error.find("cannot rename"), std::string::npos) << error;
+    // Refused up front (a directory is not a regular file the writer replaces), or, by a
+    // writer that tries, at the rename: either way nothing is left and the directory stays.
+    EXPECT_TRUE(error.find("cannot rename") != std::string::npos ||
+                error.find("not a regular file") != std::string::npos)
+        << error;
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"t.areal"});
     EXPECT_TRUE(fs::is_directory(out / "keep"));
 }

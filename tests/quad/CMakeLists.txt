@@ -10,7 +10,16 @@ add_executable(quad_test
   quad_switch_test.cpp
   quad_hostile_test.cpp
   content_kinds_test.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/src/fragment_cover.cpp)
+  walk_approx_test.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/fragment_cover.cpp
+  # The walk and its payloads, for walk_approx_test (libareal hides them).
+  ${PROJECT_SOURCE_DIR}/runtime/src/content.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/payload.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/raster_green.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/raster_sat.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/raster_blocked.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/vector_payload.cpp
+  $<TARGET_OBJECTS:areal_format_reader>)
 target_include_directories(quad_test PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/runtime/src)
 find_package(Threads REQUIRED)
