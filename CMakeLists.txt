@@ -16,6 +16,7 @@ option(AREAL_BUILD_BENCH "Build the benchmarks" ON)
 option(AREAL_WERROR "Treat warnings in project code as errors" OFF)
 option(AREAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AREAL_SHARED "Build libareal as a shared library (OFF: a static archive)" ON)
+option(AREAL_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)  # CMAKE_INSTALL_LIBDIR etc. for every directory's install rules
@@ -24,6 +25,12 @@ include(AREALInstall)  # relocatable tool run path, pkg-config file
 
 if(AREAL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(AREAL_FUZZ)
+  # Coverage instrumentation and sanitizers for everything the harnesses call.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -3,7 +3,12 @@
 add_library(areal_packer STATIC
   src/colour.cpp
   src/pack.cpp
+  src/raster_source.cpp
+  src/raster_table.cpp
   src/raster_blocked_build.cpp
+  src/raster_blocked_build_pack.cpp
+  src/memory_budget.cpp
+  src/stderr_filter.cpp
   src/inspect.cpp)
 target_include_directories(areal_packer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(areal_packer PRIVATE AREAL_PACKER_VERSION="${PROJECT_VERSION}")

@@ -181,6 +181,186 @@ void refresh_checksums(std::vector<std::uint8_t>& bytes) {
     std::memcpy(bytes.data() + offsetof(FileHeader, header_crc32), &h.header_crc32, 4);
 }
 
+namespace {
+
+const char* file_type_name(mode_t mode) {
+    if (S_ISDIR(mode)) return "a directory";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a regular file";
+}
+
+std::string directory_of(const std::string& path) {
+    const std::size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+}
+
+/// The body of an atomic write: writes everything to `fd`, returns false with errno set.
+using BodyWriter = bool (*)(int fd, const void* context);
+
+/// Resolves `path` (resolve_output_path), removes stale temporaries of earlier killed runs,
+/// writes the body to a fresh temporary file beside the target, checks that the file holds
+/// `expected_size` bytes, flushes and renames it over the target.
+bool write_atomic(const std::string& path, BodyWriter body, const void* context,
+                  std::uint64_t expected_size, std::string* error, bool sync) {
+    std::string target;
+    if (!resolve_output_path(path, &target, error)) return false;
+    remove_stale_temporary_files(target);
+    // The replaced file's permission bits carry over (a file made read-only for others
+    // stays so); a new file gets 0666 less the umask, as any tool's output.
+    struct stat old {};
+    const bool replacing = ::stat(target.c_str(), &old) == 0 && S_ISREG(old.st_mode);
+
+    // O_EXCL: never reuse someone else's file.
+    static std::atomic<unsigned> counter{0};
+    std::string tmp;
+    int fd = -1;
+    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+        tmp = temporary_path(target, counter++);
+        fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd < 0 && errno != EEXIST) break;
+    }
+    if (fd < 0) {
+        set_error(error, "cannot create temporary file '" + tmp + "': " + errno_text(errno));
+        return false;
+    }
+    const TemporaryFile guard(tmp);  // unlinked if a signal interrupts the write
+    auto fail = [&](const std::string& what, int err) {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        set_error(error, what + " '" + tmp + "': " + errno_text(err));
+        return false;
+    };
+    if (replacing) ::fchmod(fd, old.st_mode & 07777);  // best effort
+    if (!body(fd, context)) return fail("cannot write", errno);
+    // A write that reported success but left the file short (a file system that lies, or a
+    // writer bug) must not be renamed into place.
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) return fail("cannot stat", errno);
+    if (std::uint64_t(st.st_size) != expected_size)
+        return fail("short write (" + std::to_string(st.st_size) + " of " +
+                        std::to_string(expected_size) + " bytes) to",
+                    EIO);
+    if (sync && ::fsync(fd) != 0) return fail("cannot flush", errno);
+    if (::close(fd) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        set_error(error, "cannot close '" + tmp + "': " + errno_text(err));
+        return false;
+    }
+    // Checked again just before the rename: a FIFO or device put there meanwhile is not
+    // replaced either (a narrower window, not none: rename has no "only over a file" flag).
+    std::string again;
+    if (!resolve_output_path(path, &again, error)) {
+        ::unlink(tmp.c_str());
+        return false;
+    }
+    if (again != target) {
+        ::unlink(tmp.c_str());
+        set_error(error, "cannot write '" + path + "': its link target changed while writing");
+        return false;
+    }
+    if (::rename(tmp.c_str(), target.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        set_error(error, "cannot rename '" + tmp + "' to '" + target + "': " + errno_text(err));
+        return false;
+    }
+    // Make the rename itself durable (best effort: some file systems refuse to fsync a
+    // directory, and the file is complete either way).
+    const int dfd = sync ? ::open(directory_of(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)
+                         : -1;
+    if (dfd >= 0) {
+        ::fsync(dfd);
+        ::close(dfd);
+    }
+    return true;
+}
+
+struct SectionsBody {
+    const Layout* layout;
+    const std::vector<SectionSpan>* sections;
+};
+
+bool write_sections(int fd, const void* context) {
+    const auto& c = *static_cast<const SectionsBody*>(context);
+    const Layout& l = *c.layout;
+    static const std::uint8_t ZEROS[SECTION_ALIGNMENT] = {};
+    if (!write_all(fd, &l.header, sizeof l.header) ||
+        !write_all(fd, l.table.data(), l.table.size() * sizeof(SectionEntry)))
+        return false;
+    std::uint64_t at = sizeof l.header + l.table.size() * sizeof(SectionEntry);
+    for (std::size_t i = 0; i < c.sections->size(); ++i) {
+        if (!write_all(fd, ZEROS, std::size_t(l.table[i].offset - at))) return false;
+        if (!write_all(fd, (*c.sections)[i].data, (*c.sections)[i].size)) return false;
+        at = l.table[i].offset + (*c.sections)[i].size;
+    }
+    return true;
+}
+
+struct BytesBody {
+    const void* data;
+    std::size_t size;
+};
+
+bool write_bytes(int fd, const void* context) {
+    const auto& c = *static_cast<const BytesBody*>(context);
+    return write_all(fd, c.data, c.size);
+}
+
+}  // namespace
+
+bool resolve_output_path(const std::string& path, std::string* target, std::string* error) {
+    if (path.empty()) {
+        set_error(error, "no output path given");
+        return false;
+    }
+    std::string p = path;
+    // Follow a chain of links by hand: std::filesystem's canonical() refuses dangling ones
+    // and weakly_canonical() treats them as absent names, which would rename over the link.
+    for (int hops = 0;; ++hops) {
+        struct stat st {};
+        if (::lstat(p.c_str(), &st) != 0) {
+            if (errno != ENOENT) {
+                set_error(error, "cannot write '" + path + "': " + errno_text(errno));
+                return false;
+            }
+            struct stat dir {};
+            const std::string d = directory_of(p);
+            if (::stat(d.c_str(), &dir) != 0 || !S_ISDIR(dir.st_mode)) {
+                set_error(error, "cannot write '" + path + "': directory '" + d +
+                                     "' does not exist");
+                return false;
+            }
+            break;
+        }
+        if (S_ISREG(st.st_mode)) break;
+        if (!S_ISLNK(st.st_mode)) {
+            set_error(error, "cannot write '" + path + "': " +
+                                 (p == path ? std::string("it") : "its link target '" + p + "'") +
+                                 " is " + file_type_name(st.st_mode) +
+                                 ", not a regular file (refused: only regular files are replaced)");
+            return false;
+        }
+        if (hops >= 40) {
+            set_error(error, "cannot write '" + path + "': too many levels of symbolic links");
+            return false;
+        }
+        std::string link(std::size_t(st.st_size > 0 ? st.st_size : 255) + 1, '\0');
+        const ssize_t n = ::readlink(p.c_str(), link.data(), link.size());
+        if (n < 0 || std::size_t(n) >= link.size()) {
+            set_error(error, "cannot read the symbolic link '" + p + "': " + errno_text(errno));
+            return false;
+        }
+        link.resize(std::size_t(n));
+        p = (link.empty() || link[0] == '/') ? link : directory_of(p) + "/" + link;
+    }
+    *target = p;
+    return true;
+}
+
 bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& sections,
                        std::string* error, bool sync) {
     Layout l;
@@ -190,65 +370,14 @@ bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& 
         set_error(error, e.what());
         return false;
     }
+    const SectionsBody body{&l, &sections};
+    return write_atomic(path, write_sections, &body, l.file_size, error, sync);
+}
 
-    // The temporary file lives beside the output so the final rename stays within one file
-    // system (rename is atomic only there). O_EXCL: never reuse someone else's file.
-    static std::atomic<unsigned> counter{0};
-    std::string tmp;
-    int fd = -1;
-    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-        tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-        fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST) break;
-    }
-    if (fd < 0) {
-        set_error(error, "cannot create temporary file '" + tmp + "': " + errno_text(errno));
-        return false;
-    }
-    const TemporaryFile guard(tmp);  // unlinked if a signal interrupts the write
-    auto fail = [&](const std::string& what) {
-        const int err = errno;
-        ::close(fd);
-        ::unlink(tmp.c_str());
-        set_error(error, what + " '" + tmp + "': " + errno_text(err));
-        return false;
-    };
-
-    static const std::uint8_t ZEROS[SECTION_ALIGNMENT] = {};
-    std::uint64_t at = 0;
-    if (!write_all(fd, &l.header, sizeof l.header) ||
-        !write_all(fd, l.table.data(), l.table.size() * sizeof(SectionEntry)))
-        return fail("cannot write");
-    at = sizeof l.header + l.table.size() * sizeof(SectionEntry);
-    for (std::size_t i = 0; i < sections.size(); ++i) {
-        if (!write_all(fd, ZEROS, std::size_t(l.table[i].offset - at))) return fail("cannot write");
-        if (!write_all(fd, sections[i].data, sections[i].size)) return fail("cannot write");
-        at = l.table[i].offset + sections[i].size;
-    }
-    if (sync && ::fsync(fd) != 0) return fail("cannot flush");
-    if (::close(fd) != 0) {
-        const int err = errno;
-        ::unlink(tmp.c_str());
-        set_error(error, "cannot close '" + tmp + "': " + errno_text(err));
-        return false;
-    }
-    if (::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int err = errno;
-        ::unlink(tmp.c_str());
-        set_error(error, "cannot rename '" + tmp + "' to '" + path + "': " + errno_text(err));
-        return false;
-    }
-    // Make the rename itself durable (best effort: some file systems refuse to fsync a
-    // directory, and the file is complete either way).
-    const std::size_t slash = path.find_last_of('/');
-    const std::string dir =
-        slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-    const int dfd = sync ? ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC) : -1;
-    if (dfd >= 0) {
-        ::fsync(dfd);
-        ::close(dfd);
-    }
-    return true;
+bool write_bytes_atomic(const std::string& path, const void* data, std::size_t size,
+                        std::string* error, bool sync) {
+    const BytesBody body{data, size};
+    return write_atomic(path, write_bytes, &body, size, error, sync);
 }
 
 }  // namespace areal::format

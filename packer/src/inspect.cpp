@@ -34,7 +34,9 @@ std::string tag_text(std::uint32_t tag) {
 
 /// The whole file in an 8-byte aligned buffer (the reader views it in place).
 std::vector<std::uint64_t> read_whole(const std::string& path, std::size_t* size) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer; fstat then
+    // refuses it. (No effect on a regular file's reads.)
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) throw PackError("cannot open '" + path + "': " + std::strerror(errno));
     struct stat st {};
     if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {

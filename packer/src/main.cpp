@@ -14,37 +14,8 @@
 #include <iostream>
 #include <string>
 
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace {
-
-/// Points stderr at /dev/null while the library works. Some image libraries print their own
-/// diagnostics there (libpng's default error handler writes "libpng error: ..." before
-/// OpenImageIO turns the failure into an error message, which our one line already carries),
-/// and the CLI's contract is one line per error.
-class QuietStderr {
-  public:
-    QuietStderr() {
-        std::fflush(stderr);
-        m_saved = ::dup(2);
-        const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-        if (m_saved >= 0 && null_fd >= 0) ::dup2(null_fd, 2);
-        if (null_fd >= 0) ::close(null_fd);
-    }
-    ~QuietStderr() {
-        std::fflush(stderr);
-        if (m_saved >= 0) {
-            ::dup2(m_saved, 2);
-            ::close(m_saved);
-        }
-    }
-    QuietStderr(const QuietStderr&) = delete;
-    QuietStderr& operator=(const QuietStderr&) = delete;
-
-  private:
-    int m_saved = -1;
-};
 
 int fail(const std::string& message, int code) {
     std::string line = message;
@@ -68,6 +39,7 @@ int main(int argc, char** argv) {
     std::string input, output, colour = "auto", size;
     int threads = 0;
     double max_output_gib = 4.0;
+    double max_memory_gib = 0;  // 0: the memory available when the job starts
     bool exr_float = false;
 
     CLI::App* pack = app.add_subcommand("pack", "pack an image (PNG, JPEG, TIFF, OpenEXR, ...)");
@@ -103,6 +75,12 @@ int main(int argc, char** argv) {
                      "refuse to write a packed file larger than this (GiB, default 4)")
         ->check(CLI::Range(1.0 / 1024, 1024.0 * 1024));  // converted to bytes: keep it finite
 
+    const char* memory_help =
+        "refuse, before allocating, a job needing more memory than this (GiB; default: the "
+        "memory available now, from /proc/meminfo and the cgroup limit)";
+    pack->add_option("--max-memory", max_memory_gib, memory_help)
+        ->check(CLI::Range(1.0 / 1024, 1024.0 * 1024));
+
     std::string payload = "exact64";
     pack->add_option("--payload", payload,
                      "raster payload: blocked (RBLK, texels on a 2^-16 grid, ~3 bytes per texel "
@@ -128,6 +106,8 @@ int main(int argc, char** argv) {
     render->add_flag("--float", exr_float, "EXR: write 32-bit float instead of half");
     render->add_option("--threads", threads, "worker threads (0: all cores); output is identical")
         ->check(CLI::Range(0, 1024));
+    render->add_option("--max-memory", max_memory_gib, memory_help)
+        ->check(CLI::Range(1.0 / 1024, 1024.0 * 1024));
 
     try {
         app.parse(argc, argv);
@@ -151,16 +131,13 @@ int main(int argc, char** argv) {
                                                    : RasterPayloadChoice::blocked;
             options.max_output_bytes =
                 std::uint64_t(max_output_gib * double(std::uint64_t(1) << 30));
+            options.max_memory_bytes =
+                std::uint64_t(max_memory_gib * double(std::uint64_t(1) << 30));
             pack_command.options = options;
             pack_command.batch.threads = threads;
             return run_pack_command(pack_command);
         } else if (*info) {
-            std::string report;
-            {
-                QuietStderr quiet;
-                report = describe_file(input);
-            }
-            std::cout << report;
+            std::cout << describe_file(input);
         } else if (*render) {
             RenderOptions options;
             if (size.empty()) {
@@ -179,10 +156,9 @@ int main(int argc, char** argv) {
             }
             options.exr_float = exr_float;
             options.threads = threads;
-            {
-                QuietStderr quiet;
-                render_file(input, output, options);
-            }
+            options.max_memory_bytes =
+                std::uint64_t(max_memory_gib * double(std::uint64_t(1) << 30));
+            render_file(input, output, options);
             std::cout << "rendered " << input << " -> " << output << " (" << options.width << "x"
                       << options.height << ")\n";
         }

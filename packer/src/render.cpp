@@ -3,12 +3,15 @@
 #include <areal/packer/colour.hpp>
 #include <areal/packer/pack.hpp>
 #include <areal/packer/render.hpp>
+#include "memory_budget.hpp"
 #include "one_line.hpp"
+#include "stderr_filter.hpp"
 
-#include <areal/format/temporary_files.hpp>
+#include <areal/format/writer.hpp>
 
 #include <areal/areal.hpp>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -19,10 +22,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <new>
 #include <regex>
 #include <vector>
 
-#include <unistd.h>
+#include <sys/stat.h>
 
 namespace areal::packer {
 
@@ -62,11 +66,20 @@ void render_file(const std::string& input, const std::string& output,
     const bool png = ext == ".png";
     if (!png && ext != ".exr")
         throw PackError("cannot write '" + output + "': the output must be .png or .exr");
-    std::error_code ec;
-    const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
-    if (!fs::is_directory(parent, ec))
-        throw PackError("cannot write '" + output + "': directory '" + parent.string() +
-                        "' does not exist");
+    std::string target, werr;
+    if (!areal::format::resolve_output_path(output, &target, &werr)) throw PackError(werr);
+    // stat, not open: a FIFO would block the runtime's open.
+    struct stat st {};
+    if (::stat(input.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+        throw PackError("cannot open '" + input + "': not a regular file");
+
+    // The means (4 doubles a pixel) and the encoded pixels, known from the size alone.
+    const std::uint64_t pixels = std::uint64_t(W) * std::uint64_t(H);
+    const std::uint64_t encoded = pixels * 4 * (png ? 1 : (options.exr_float ? 4 : 2));
+    const std::uint64_t needed = pixels * 4 * sizeof(double) + encoded + 2 * encoded +
+                                 std::uint64_t(H) * sizeof(RowError) + (16u << 20);
+    check_memory("rendering " + std::to_string(W) + "x" + std::to_string(H) + " pixels", needed,
+                 options.max_memory_bytes, "--max-memory");
 
     areal::Error err;
     const std::shared_ptr<const areal::Texture> tex = areal::Texture::open(input, &err);
@@ -80,7 +93,14 @@ void render_file(const std::string& input, const std::string& output,
     const int C = grey ? (has_alpha ? 2 : 1) : (has_alpha ? 4 : 3);
 
     // Means, linear premultiplied RGBA, row 0 = v in [0, 1/H) (the top of the source).
-    std::vector<double> mean(std::size_t(W) * std::size_t(H) * 4);
+    std::vector<double> mean;
+    try {
+        mean.resize(std::size_t(pixels) * 4);
+    } catch (const std::bad_alloc&) {
+        throw_out_of_memory("the means of " + std::to_string(W) + "x" + std::to_string(H) +
+                                " pixels",
+                            pixels * 4 * sizeof(double), "--max-memory");
+    }
     std::vector<RowError> errors(static_cast<std::size_t>(H));
     auto render_rows = [&] {
         tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& r) {
@@ -132,7 +152,11 @@ void render_file(const std::string& input, const std::string& output,
         // clamp, encode. We hand OIIO straight values and say so, so it does not divide again.
         spec.attribute("oiio:ColorSpace", "sRGB");
         spec.attribute("oiio:UnassociatedAlpha", 1);
-        bpix.resize(std::size_t(W) * std::size_t(H) * std::size_t(C));
+        try {
+            bpix.resize(std::size_t(W) * std::size_t(H) * std::size_t(C));
+        } catch (const std::bad_alloc&) {
+            throw_out_of_memory("the 8-bit pixels", pixels * std::uint64_t(C), "--max-memory");
+        }
         auto to8 = [](double v) {
             return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
         };
@@ -153,7 +177,11 @@ void render_file(const std::string& input, const std::string& output,
     } else {
         spec.attribute("oiio:ColorSpace", "Linear");
         spec.attribute("compression", "zip");
-        fpix.resize(std::size_t(W) * std::size_t(H) * std::size_t(C));
+        try {
+            fpix.resize(std::size_t(W) * std::size_t(H) * std::size_t(C));
+        } catch (const std::bad_alloc&) {
+            throw_out_of_memory("the float pixels", pixels * std::uint64_t(C) * 4, "--max-memory");
+        }
         for (std::size_t i = 0; i < std::size_t(W) * std::size_t(H); ++i) {
             const double* p = &mean[i * 4];
             float* q = &fpix[i * std::size_t(C)];
@@ -164,31 +192,38 @@ void render_file(const std::string& input, const std::string& output,
         }
     }
 
-    // Written beside the output under a hidden temporary name (keeping the extension, which
-    // is how OIIO picks the format) and renamed into place.
-    const fs::path tmp =
-        parent / ("." + out.filename().string() + ".tmp-" + std::to_string(::getpid()) + ext);
-    const areal::format::TemporaryFile guard(tmp.string());  // unlinked on SIGINT/SIGTERM
-    auto fail = [&](const std::string& what) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-        throw PackError("cannot write '" + output + "': " + one_line(what));
-    };
+    // Encoded in memory, then written by the format writer: OpenImageIO's PNG writer does
+    // not report a short write (a full disk gave a truncated PNG and "rendered"), and the
+    // writer checks every byte, the final size, and renames atomically.
+    std::vector<unsigned char> encoded_bytes;
     {
-        auto o = OIIO::ImageOutput::create(tmp.string());
-        if (!o) fail(OIIO::geterror());
-        if (!o->open(tmp.string(), spec)) fail(o->geterror());
-        const bool ok = png ? o->write_image(OIIO::TypeDesc::UINT8, bpix.data())
-                            : o->write_image(OIIO::TypeDesc::FLOAT, fpix.data());
-        if (!ok) {
-            const std::string e = o->geterror();
-            o->close();
-            fail(e);
+        const StderrFilter filter;
+        auto fail = [&](const std::string& what) {
+            throw PackError("cannot encode '" + output + "': " + one_line(what));
+        };
+        OIIO::Filesystem::IOVecOutput memory(encoded_bytes);
+        try {
+            auto o = OIIO::ImageOutput::create(png ? "png" : "exr", &memory);
+            if (!o) fail(OIIO::geterror());
+            if (!o->supports("ioproxy")) fail("this OpenImageIO cannot encode to memory");
+            if (!o->open(output, spec)) fail(o->geterror());
+            const bool ok = png ? o->write_image(OIIO::TypeDesc::UINT8, bpix.data())
+                                : o->write_image(OIIO::TypeDesc::FLOAT, fpix.data());
+            if (!ok) {
+                const std::string e = o->geterror();
+                o->close();
+                fail(e);
+            }
+            if (!o->close()) fail(o->geterror());
+        } catch (const std::bad_alloc&) {
+            throw_out_of_memory("the encoded image", encoded, "--max-memory");
         }
-        if (!o->close()) fail(o->geterror());
     }
-    fs::rename(tmp, out, ec);
-    if (ec) fail(ec.message());
+    fpix = {};
+    bpix = {};
+    if (!areal::format::write_bytes_atomic(output, encoded_bytes.data(), encoded_bytes.size(),
+                                           &werr, false))
+        throw PackError("cannot write '" + output + "': " + one_line(werr));
 }
 
 }  // namespace areal::packer

@@ -8,10 +8,13 @@ add_executable(packer_test
   inspect_test.cpp
   atomic_test.cpp
   render_test.cpp
+  faults_test.cpp
   cli_test.cpp)
 target_link_libraries(packer_test PRIVATE areal_packer areal_packer_render areal_format_writer
   OpenImageIO::OpenImageIO GTest::gtest_main areal_warnings)
 target_compile_definitions(packer_test PRIVATE AREAL_PACK_EXE="$<TARGET_FILE:areal-pack>")
+# faults_test checks the packer's internal stderr filter directly.
+target_include_directories(packer_test PRIVATE ${PROJECT_SOURCE_DIR}/packer/src)
 add_dependencies(packer_test areal-pack)
 # The environment reaches the areal-pack child processes of the CLI tests too. Full unwinding
 # (fast_unwind_on_malloc=0) is what lets the suppression see the OpenImageIO frame.

@@ -359,6 +359,10 @@ TEST(PackErrors, ValuesTooLargeOrNotFinite) {
         ADD_FAILURE() << "accepted";
     } catch (const PackError& e) {
         EXPECT_NE(std::string(e.what()).find("too large"), std::string::npos) << e.what();
+        // Numbers for people: %g, not a 39-digit %f expansion.
+        EXPECT_NE(std::string(e.what()).find("values up to 3e+38 are"), std::string::npos)
+            << e.what();
+        EXPECT_EQ(std::string(e.what()).find("000000"), std::string::npos) << e.what();
     }
     img.at(2, 1, 1) = std::numeric_limits<double>::infinity();
     img.at(3, 2, 0) = std::numeric_limits<double>::quiet_NaN();
@@ -394,7 +398,9 @@ TEST(PackErrors, SizeLimitsRefusedBeforeWork) {
         pack_file(dir / "s.png", dir / "s.areal", o);
         ADD_FAILURE();
     } catch (const PackError& e) {
-        EXPECT_NE(std::string(e.what()).find("more than the limit of 10000"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("would be 10.4 KiB (10648 bytes), more than the limit "
+                                             "of 9.77 KiB (10000 bytes)"),
+                  std::string::npos)
             << e.what();
     }
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"s.png"});

@@ -39,8 +39,9 @@ std::uint64_t assembled_size(const std::vector<SectionSpan>& sections);
 /// hide. Does nothing if `bytes` is shorter than the header or the table.
 void refresh_checksums(std::vector<std::uint8_t>& bytes);
 
-/// Writes the same bytes assemble_file would, streaming, to a temporary file beside `path`,
-/// flushes it (fsync, unless `sync` is false) and renames it over `path`. On any failure
+/// Writes the same bytes assemble_file would, streaming, to a temporary file beside `path`
+/// (temporary_path(); stale ones of earlier killed runs are removed first), flushes it (fsync,
+/// unless `sync` is false) and renames it over `path` (after resolve_output_path()). On any failure
 /// removes the temporary file, leaves `path` untouched, sets *error to one line and returns
 /// false. The rename makes the replacement atomic either way (a killed run leaves the old
 /// output or none, never a partial one; its temporary file is removed on SIGINT/SIGTERM/
@@ -49,5 +50,21 @@ void refresh_checksums(std::vector<std::uint8_t>& bytes);
 /// loss, at the price of waiting for the disk.
 bool write_file_atomic(const std::string& path, const std::vector<SectionSpan>& sections,
                        std::string* error, bool sync = true);
+
+/// The output rules every areal tool follows (docs/FAULTS.md), applied to `path`:
+/// - it does not exist: it is the target (its directory must exist);
+/// - a regular file: it is the target, replaced atomically (its permission bits are kept);
+/// - a symbolic link (or a chain of them): its final target is, and is replaced atomically
+///   while the link stays a link; a dangling link creates its target;
+/// - a directory, FIFO, character or block device or socket: refused, never opened (a FIFO
+///   would block; renaming over `-o /dev/null` as root would replace the system's one).
+/// Sets *target to the path that will be replaced and returns true, or sets *error to one
+/// line and returns false.
+bool resolve_output_path(const std::string& path, std::string* target, std::string* error);
+
+/// write_file_atomic for bytes already in memory (an encoded image): the same output rules,
+/// temporary file, short-write and ENOSPC checks, and rename.
+bool write_bytes_atomic(const std::string& path, const void* data, std::size_t size,
+                        std::string* error, bool sync = true);
 
 }  // namespace areal::format

@@ -58,6 +58,11 @@ struct PackOptions {
     /// Refuse to produce a packed file larger than this many bytes (default 4 GiB). The
     /// summed-area table is held in memory while packing, so this also bounds memory.
     std::uint64_t max_output_bytes = std::uint64_t(4) << 30;
+    /// Memory budget for the whole pack, in bytes (0: the memory available when the pack
+    /// starts, from /proc/meminfo and the cgroup limit). What a pack needs is computed from the
+    /// image header (the table, OpenImageIO's buffer for PNG, a strip of rows; pack_to_memory
+    /// also the assembled file) and compared with it before anything large is allocated.
+    std::uint64_t max_memory_bytes = 0;
     /// Worker threads (0: all cores). The output does not depend on it.
     int threads = 0;
     /// fsync the file before renaming it into place, so the new output survives a power loss
@@ -93,8 +98,17 @@ struct PackSummary {
 /// premultiplied colour, builds the summed-area table and writes `output` atomically (a
 /// temporary file beside it, renamed into place). On failure nothing is written or changed
 /// and PackError is thrown. The output bytes depend only on the input and the options.
+/// The output rules (areal::format::resolve_output_path, docs/FAULTS.md): an existing regular
+/// file is replaced, a symbolic link's target is replaced (the link stays), and a directory,
+/// FIFO, device or socket is refused. An input that is not a regular file is refused without
+/// being opened.
 PackSummary pack_file(const std::string& input, const std::string& output,
                       const PackOptions& options = {});
+
+/// Packs `input` (any image OpenImageIO reads; an .svg once the vector packer lands) into
+/// memory: the bytes pack_file would write. Throws PackError as pack_file does.
+std::vector<std::uint8_t> pack_to_memory(const std::string& input, const PackOptions& options = {},
+                                         PackSummary* summary = nullptr);
 
 /// Names of the codes in PackSummary / INFO, for reports.
 const char* source_format_name(std::uint32_t code) noexcept;    ///< "u8", "half", ...

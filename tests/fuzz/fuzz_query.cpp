@@ -1,0 +1,154 @@
+// libFuzzer harness: the runtime's footprint queries (integrate_quad, integrate_quad_exact,
+// integrate_rect, integrate_polygon) over a fixed set of valid textures of every content kind
+// the harness can build (fuzz_textures.hpp), with the texture, wrap modes, options and
+// corners all taken from the input. Coordinates come either as raw doubles (any bit pattern:
+// NaN, infinities, subnormals, huge) or as small integers over a power-of-two scale, which is
+// where texel-line and tile-border coincidences live.
+//
+// Invariants: no crash or UB (ASan/UBSan); a failure returns a status with a one-line
+// message; a success with finite input has a finite colour and a non-negative area; a cover
+// that claims an area error meets delta unless it says it was level-capped, and its claimed
+// error matches its reported areas (the 28 / 6.125 with area_error 0).
+#include "fuzz_textures.hpp"
+
+#include <areal/areal.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+/// An invariant: on violation, say which and abort (the fuzzer keeps the input).
+#define AREAL_FUZZ_CHECK(condition)                                                       \
+    do {                                                                                  \
+        if (!(condition)) {                                                               \
+            std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #condition); \
+            std::abort();                                                                 \
+        }                                                                                 \
+    } while (0)
+
+namespace {
+
+
+struct Textures {
+    std::vector<areal::fuzz::AlignedFile> files;
+    std::vector<std::shared_ptr<const areal::Texture>> textures;
+    Textures() {
+        for (const auto& bytes : areal::fuzz::seed_textures()) {
+            files.push_back(areal::fuzz::aligned(bytes));
+            areal::Error e;
+            auto t = areal::Texture::open_memory(files.back().data(), files.back().size, &e);
+            if (!t) std::abort();  // the seeds must be valid
+            textures.push_back(t);
+        }
+    }
+};
+
+/// Reads the input front to back; past its end everything is zero.
+struct Input {
+    const std::uint8_t* p;
+    std::size_t n;
+    std::uint8_t byte() {
+        if (!n) return 0;
+        --n;
+        return *p++;
+    }
+    double small(double scale) {
+        const std::uint8_t lo = byte(), hi = byte();
+        return double(std::int16_t(std::uint16_t(lo | hi << 8))) * scale;
+    }
+    double raw_double() {
+        std::uint64_t bits = 0;
+        for (int k = 0; k < 8; ++k) bits |= std::uint64_t(byte()) << (8 * k);
+        double d;
+        std::memcpy(&d, &bits, sizeof d);
+        return d;
+    }
+};
+
+bool finite(const areal::Rgba& c) {
+    return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a);
+}
+
+void check_status(areal::Status s, const areal::Error& e) {
+    if (s != areal::Status::ok) AREAL_FUZZ_CHECK(!e.message.empty() && e.message.find('\n') == std::string::npos);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    static const Textures all;
+    Input in{data, size};
+    const auto& tex = *all.textures[in.byte() % all.textures.size()];
+    areal::QuadOptions o;
+    const std::uint8_t modes = in.byte();
+    o.wrap_u = areal::Wrap(modes & 3);
+    o.wrap_v = areal::Wrap((modes >> 2) & 3);
+    o.cover_only = (modes >> 4) & 1;
+    static const double DELTAS[] = {0.05, 0.0, 1e-6, 0.5, 1.0, 0.01, 1e-3, 0.25};
+    o.delta = DELTAS[(modes >> 5) & 7];
+    const std::uint8_t limits = in.byte();
+    if (limits & 1) o.max_fragments = std::uint64_t(1) << (limits >> 3);
+    if (limits & 2) o.max_level = int(limits >> 3);
+    o.border = {0.25, 0.5, 0.75, 1.0};
+
+    // Corners: raw doubles, or integers / 2^s (s from the input) around the unit square.
+    areal::Vec2 q[4];
+    const std::uint8_t coords = in.byte();
+    bool all_finite = true;
+    for (auto& v : q) {
+        if (coords & 1) {
+            v.x = in.raw_double();
+            v.y = in.raw_double();
+        } else {
+            const double scale = std::ldexp(1.0, -int(coords >> 1 & 31));
+            v.x = in.small(scale);
+            v.y = in.small(scale);
+        }
+        all_finite = all_finite && std::isfinite(v.x) && std::isfinite(v.y);
+    }
+
+    areal::Error e;
+    areal::QuadResult r;
+    areal::Status s = tex.integrate_quad(q, o, &r, &e);
+    check_status(s, e);
+    if (s == areal::Status::ok) {
+        AREAL_FUZZ_CHECK(all_finite);  // non-finite corners must be refused
+        AREAL_FUZZ_CHECK(finite(r.color) && finite(r.integral) && r.area >= 0 && std::isfinite(r.area));
+        const bool cover = r.stats.set != areal::FragmentSet::none;
+        if (cover && r.area > 0) {
+            if (!(r.stats.flags & areal::QUAD_LEVEL_CAPPED))
+                AREAL_FUZZ_CHECK(r.stats.area_error <= o.delta * (1 + 1e-9) + 1e-12);
+            // The claimed error is the reported areas' (eq. 5), to rounding.
+            const double err = std::fabs(r.cover_area - r.area) / r.area;
+            AREAL_FUZZ_CHECK(std::fabs(err - r.stats.area_error) <= 1e-6 * (1 + err));
+        }
+    }
+    s = tex.integrate_quad_exact(q, o, &r, &e);
+    check_status(s, e);
+    if (s == areal::Status::ok) AREAL_FUZZ_CHECK(finite(r.integral) && r.area >= 0);
+
+    const double u0 = std::fmin(q[0].x, q[2].x), u1 = std::fmax(q[0].x, q[2].x);
+    const double v0 = std::fmin(q[0].y, q[2].y), v1 = std::fmax(q[0].y, q[2].y);
+    areal::AreaIntegral a;
+    s = tex.integrate_rect(u0, v0, u1, v1, o, &a, &e);
+    check_status(s, e);
+    if (s == areal::Status::ok) AREAL_FUZZ_CHECK(finite(a.integral) && a.area >= 0);
+#ifdef AREAL_FUZZ_HAVE_POLYGON
+    // Up to 12 more vertices after the quad's four.
+    std::vector<areal::Vec2> poly(q, q + 4);
+    const int extra = in.byte() % 13;
+    for (int k = 0; k < extra; ++k) {
+        const double scale = std::ldexp(1.0, -int(coords >> 1 & 31));
+        const double x = in.small(scale);
+        poly.push_back({x, in.small(scale)});
+    }
+    s = tex.integrate_polygon(poly.data(), poly.size(), o, &a, &e);
+    check_status(s, e);
+    if (s == areal::Status::ok) AREAL_FUZZ_CHECK(finite(a.integral) && a.area >= 0);
+#endif
+    return 0;
+}
