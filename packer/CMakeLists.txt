@@ -28,12 +28,13 @@ target_link_libraries(areal-pack PRIVATE areal_packer areal_packer_render CLI11:
   areal_warnings)
 areal_install_tool(areal-pack)  # cmake/AREALInstall.cmake: $ORIGIN run path
 
-# Vector art (issue 7; H3b): composition with CGAL, the tree, VGEO. CGAL stays in these files.
-target_sources(areal_packer PRIVATE src/vector/compose.cpp src/vector/vector_tree.cpp
-  src/vector/vgeo_write.cpp src/vector/vector_pack.cpp src/vector/vector_pack_svg.cpp)
-target_link_libraries(areal_packer PRIVATE CGAL::CGAL)
-
 # Many textures per run, META contents for --update, progress (issue 12; H5).
 target_sources(areal_packer PRIVATE src/metadata.cpp src/batch.cpp src/progress.cpp)
 target_link_libraries(areal_packer PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)
 target_sources(areal-pack PRIVATE src/pack_command.cpp)
+
+# Vector art (issue 7; H3b): composition with CGAL, the tree, VGEO. CGAL stays in these files.
+target_sources(areal_packer PRIVATE src/vector/compose.cpp src/vector/vector_tree.cpp
+  src/vector/vgeo_write.cpp src/vector/vector_pack.cpp src/vector/vector_pack_svg.cpp
+  src/vector/svg_bridge.cpp)
+target_link_libraries(areal_packer PRIVATE CGAL::CGAL)

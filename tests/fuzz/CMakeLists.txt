@@ -58,6 +58,7 @@ if(AREAL_BUILD_TOOLS)
   # Each input is a temporary file through OpenImageIO: about 4 ms.
   areal_fuzz_harness(import CORPUS import MUTATIONS 500 SOURCES fuzz_import.cpp
                      LIBS areal_packer areal::areal)
+  areal_fuzz_harness(svg CORPUS svg SOURCES svg_parse_fuzz.cpp LIBS areal_packer)  # H3a
   # Regenerates the committed seeds (scripts/fuzz.sh --seeds); not run by the tests.
   add_executable(fuzz_make_seeds make_seeds.cpp)
   target_link_libraries(fuzz_make_seeds PRIVATE areal_format_writer OpenImageIO::OpenImageIO
