@@ -773,7 +773,9 @@ std::string shape_section(const std::vector<Scene>& scenes, const std::vector<Co
 
 /// The cost of one quad with everything hot in cache, separated into a fixed part and a part
 /// per fragment: a square 3 texels wide, turned 30 degrees, integrated 100 000 times in a row
-/// (the loop timed as a whole: mean ns per call).
+/// (the loop timed as a whole: mean ns per call). The cover is forced (cover_only): the
+/// default takes the exact integral for so small a quad (0 fragments), which would say
+/// nothing about the cost per fragment.
 std::string hot_quad_section(const areal::Texture& texture) {
     const double side = 3.0 / TEXTURE_SIDE, c = std::cos(PI / 6), s = std::sin(PI / 6);
     const areal::Vec2 o{0.3, 0.3};
@@ -783,8 +785,10 @@ std::string hot_quad_section(const areal::Texture& texture) {
                               {o.x - side * s, o.y + side * c}};
     std::ostringstream out;
     out << "## One quad, hot cache\n\nA square 3 texels wide turned 30 degrees, integrated "
-           "100 000 times in a row on the noise texture (the loop timed as a whole), to "
-           "separate the fixed cost of a quad from the cost per fragment.\n\n"
+           "100 000 times in a row on the noise texture (the loop timed as a whole), with the "
+           "article's cover forced (QuadOptions::cover_only; the default would take the exact "
+           "integral here), to separate the fixed cost of a quad from the cost per "
+           "fragment.\n\n"
            "| mode | ns per call | fragments | level k (eq. 9) | refinements |\n"
            "|---|---:|---:|---:|---:|\n";
     std::vector<double> deltas = DELTAS;
@@ -792,6 +796,7 @@ std::string hot_quad_section(const areal::Texture& texture) {
     for (double delta : deltas) {
         areal::QuadOptions qopt;
         qopt.delta = delta;
+        qopt.cover_only = true;
         areal::QuadResult res;
         double sink = 0;
         constexpr int REPEATS = 100000;

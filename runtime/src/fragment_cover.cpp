@@ -191,8 +191,8 @@ int level_eq9(double perimeter, double area, double delta) {
 }
 
 int level_cap(const QuadGeometry& g, int tree_depth, int max_level) {
-    // The issue asks for [0, depth]; but a magnified quad (inside one texel, so inside one
-    // leaf) could then never meet eq. (5) <= delta, which it also asks for. The grid lines of
+    // Clamping k into [0, depth] would leave a magnified quad (inside one texel, so inside
+    // one leaf) unable ever to meet eq. (5) <= delta. The grid lines of
     // levels below the leaves subdivide the leaves virtually (the fragments are still
     // integrated exactly by the leaf's payload), so k may go past the tree depth: by default
     // up to depth + 24, and never so far that 2^-k nears the ulp of the quad's coordinates.

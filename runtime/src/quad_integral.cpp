@@ -19,7 +19,7 @@
 //      does). Each child fragment's weighted colour, eq. (3), comes from the content walk.
 //      The walk is ours (the article defers it): a raster file is one payload leaf backed by
 //      an exact summed-area table, so a child fragment of any size costs O(1), and the cost
-//      trap of the issue (a strip one level-k column wide gets no help from coarser nodes,
+//      trap (a strip one level-k column wide gets no help from coarser nodes,
 //      so a naive walk costs its height in level-k cells) does not arise: the format avoids
 //      it. Tree content (vector art) uses the same walk, whose covered nodes contribute
 //      mean * area without descending.
@@ -179,8 +179,9 @@ bool exact_integral(const detail::Content& content, const QuadGeometry& g,
 /// footprints (horizon, minification), where crossings grow with the footprint but the cover
 /// does not, keep the article's cover. The rule compares texel-line crossings with the
 /// fragment count eq. (9) gives before coarsening (about twice the count built), with an
-/// allowance for the cover's larger fixed cost; measured in bench/quad_micro.cpp (lead's
-/// note in docs/BENCHMARKS.md). Uniform content is always cheaper exactly (mean * area).
+/// allowance for the cover's larger fixed cost; measured with bench/quad_micro.cpp (the
+/// break-even: ~0.3 us + a few ns per crossing exactly against ~0.45 us + ~9 ns per fragment
+/// for the cover). Uniform content is always cheaper exactly (mean * area).
 bool exact_is_cheaper(const detail::Content& content, const QuadGeometry& g, double delta) {
     if (content.uniform_root()) return true;
     if (!content.raster_root()) return false;
