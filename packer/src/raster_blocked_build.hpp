@@ -15,6 +15,16 @@
 
 namespace areal::packer {
 
+/// std::llround (half away from zero) without the library call, for |x| < 2^62: x minus its
+/// truncation is exact, so the comparison with 1/2 decides exactly as llround does.
+inline std::int64_t round_half_away(double x) {
+    std::int64_t r = std::int64_t(x);
+    const double frac = x - double(r);
+    if (frac >= 0.5) ++r;
+    else if (frac <= -0.5) --r;
+    return r;
+}
+
 /// The quantisation grid (SPEC.md 3.6) and how wide a block's local sums may grow.
 struct BlockedGrid {
     format::RblkGrid grid = format::RblkGrid::fixed16;

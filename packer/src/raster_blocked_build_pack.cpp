@@ -100,7 +100,7 @@ class RasterTreeBuilder {
     std::int64_t q(int i, int j, int c) const {
         const std::int64_t* slot = m_t.table() + std::size_t(j + 1) * m_t.row +
                                    std::size_t(i + 1) * std::size_t(m_C) + std::size_t(c);
-        return std::llround(std::ldexp(load_double(slot), 16));  // SPEC.md 3.6 fixed grid
+        return round_half_away(load_double(slot) * 65536.0);  // SPEC.md 3.6 fixed grid
     }
 
     bool uniform(const Span& s, std::int64_t* first) const {
@@ -121,7 +121,7 @@ class RasterTreeBuilder {
             for (int i = s.i0; i < s.i1; ++i) {
                 const double wx = std::min(s.x1, double(i + 1)) - std::max(s.x0, double(i));
                 for (int c = 0; c < m_C; ++c)
-                    integral[c] += wx * wy * std::ldexp(double(q(i, j, c)), -16) * texel_area;
+                    integral[c] += wx * wy * (double(q(i, j, c)) / 65536.0) * texel_area;
             }
         }
         for (int by = s.j0 / SIDE; by <= (s.j1 - 1) / SIDE; ++by)
