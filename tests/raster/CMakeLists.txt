@@ -14,4 +14,12 @@ if(TARGET areal_packer)
   target_link_libraries(raster_blocked_test PRIVATE areal_packer TBB::tbb GTest::gtest_main
     areal_warnings)
   gtest_discover_tests(raster_blocked_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS raster)
+
+  # The public API on files packed both ways (needs the packer and OpenImageIO).
+  add_executable(raster_blocked_api_test blocked_api_test.cpp)
+  target_compile_definitions(raster_blocked_api_test PRIVATE
+    AREAL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+  target_link_libraries(raster_blocked_api_test PRIVATE areal::areal areal_packer
+    OpenImageIO::OpenImageIO GTest::gtest_main areal_warnings)
+  gtest_discover_tests(raster_blocked_api_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS raster)
 endif()
