@@ -28,6 +28,8 @@ struct RowWork {
     std::vector<QuadJob> jobs;
     std::vector<double> background;  ///< per pixel: the fraction showing the background
     std::uint64_t rays = 0, mixed_pixels = 0, axis_cells = 0, point_cells = 0;
+    std::uint64_t integrated = 0;         ///< jobs already integrated (and cleared) in stage 2
+    bool done = false;                    ///< the row's pixels are final
     std::vector<FinestFootprint> finest;  ///< per texture
 };
 

@@ -200,11 +200,24 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
         st.rays_wall = seconds_since(t0);
     }
 
-    // Stage 2: quads per pixel (or point samples per sub-pixel for the sampling modes).
+    // Stage 2: quads per pixel (or point samples per sub-pixel for the sampling modes). The
+    // sampling modes integrate each row as soon as it is built (N^2 jobs per pixel would not
+    // fit in memory for a whole frame); their stage times are then split in proportion to
+    // the threads' time in tracing and in the runtime.
+    const bool fused = !areal_like;
+    if (fused)
+        for (std::size_t t = 0; t < texture_count; ++t) (void)m_textures.get(int(t), 0);
+    std::vector<RowResult> row_results(static_cast<std::size_t>(H));
+    std::vector<double> trace_s(static_cast<std::size_t>(H)),
+        integrate_s(static_cast<std::size_t>(H));
+    std::atomic<int> done{0};
+    std::atomic<bool> cancelled{false};
     const auto t1 = Clock::now();
     const int n = options.mode == Mode::supersample ? std::max(1, options.supersample) : 1;
     tbb::parallel_for(0, H, [&](int j) {
+        if (cancelled.load(std::memory_order_relaxed)) return;
         RowWork& row = rows[std::size_t(j)];
+        const auto r0 = Clock::now();
         for (int i = 0; i < W; ++i) {
             if (areal_like) {
                 builder.pixel(i, j,
@@ -222,15 +235,34 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
                     if (!builder.point_job(h, i, w, row)) row.background[std::size_t(i)] += w;
                 }
         }
+        if (!fused) return;
+        const auto r1 = Clock::now();
+        row_results[std::size_t(j)] =
+            integrate_row(m_scene, m_textures, options, row, frame->at(0, j), W);
+        row.integrated = row.jobs.size();
+        row.jobs = {};
+        row.done = true;
+        trace_s[std::size_t(j)] = std::chrono::duration<double>(r1 - r0).count();
+        integrate_s[std::size_t(j)] = seconds_since(r1);
+        const int d = ++done;
+        if (progress && !progress(d, H)) cancelled = true;
     });
     st.quads_wall = seconds_since(t1);
     for (const RowWork& r : rows) {
         st.rays += r.rays;
-        st.quads += r.jobs.size();
+        st.quads += r.jobs.size() + r.integrated;
         st.mixed_pixels += r.mixed_pixels;
         st.axis_cells += r.axis_cells;
         st.point_cells += r.point_cells;
         for (std::size_t t = 0; t < texture_count; ++t) st.finest[t].merge(r.finest[t]);
+    }
+    if (fused) {
+        double tr = 0, in = 0;
+        for (int j = 0; j < H; ++j)
+            tr += trace_s[std::size_t(j)], in += integrate_s[std::size_t(j)];
+        const double stage = st.quads_wall;
+        st.quads_wall = tr + in > 0 ? stage * tr / (tr + in) : stage;
+        st.integrate_wall = stage - st.quads_wall;
     }
     grid.clear();
     grid.shrink_to_fit();
@@ -241,18 +273,15 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
 
     // Stage 3: the runtime.
     const auto t2 = Clock::now();
-    std::atomic<int> done{0};
-    std::atomic<bool> cancelled{false};
-    std::vector<RowResult> row_results(static_cast<std::size_t>(H));
     tbb::parallel_for(0, H, [&](int j) {
-        if (cancelled.load(std::memory_order_relaxed)) return;
+        if (cancelled.load(std::memory_order_relaxed) || rows[std::size_t(j)].done) return;
         row_results[std::size_t(j)] =
             integrate_row(m_scene, m_textures, options, rows[std::size_t(j)], frame->at(0, j), W);
         rows[std::size_t(j)] = RowWork{};
         const int d = ++done;
         if (progress && !progress(d, H)) cancelled = true;
     });
-    st.integrate_wall = seconds_since(t2);
+    if (!fused) st.integrate_wall = seconds_since(t2);
     for (const RowResult& r : row_results) {
         st.refused += r.refused;
         st.relaxed += r.relaxed;
