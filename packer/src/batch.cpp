@@ -72,6 +72,9 @@ std::uint64_t estimate_working_set(const std::string& input) {
     std::string ext = fs::path(input).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".svg") return 64 * MiB;
+    // Only regular files are opened: a FIFO would block here (issue 9); the pack refuses it.
+    std::error_code ec;
+    if (!fs::is_regular_file(input, ec)) return 0;
     auto in = OIIO::ImageInput::open(input);
     if (!in) {
         (void)OIIO::geterror();  // clear the thread's pending error; the pack reports it

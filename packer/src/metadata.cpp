@@ -77,8 +77,14 @@ std::string canonical_options(const PackOptions& options) {
 }
 
 std::string sha256_file(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK + fstat: a FIFO would block the open (issue 9); refuse it.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) throw PackError("cannot open '" + path + "': " + std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        throw PackError("input '" + path + "' is not a regular file");
+    }
     Sha256 sha;
     std::vector<char> buf(1 << 20);
     for (;;) {

@@ -337,6 +337,16 @@ TEST(Faults, FifoInputsAreRefusedWithoutBlocking) {
     EXPECT_TRUE(contains(r.message, "not a regular file")) << r.message;
     r = in_child([&] { pack_to_memory(fifo, one_thread()); }, limits);
     EXPECT_EQ(r.code, 1) << r.message << " signal " << r.signal;
+    // The tool too: its batch layer sizes and hashes inputs before packing them. timeout(1)
+    // exits 124 if the command hangs; areal-pack's own failure is exit status 1.
+    for (const std::string& args :
+         {"pack '" + fifo + "' -o '" + (dir / "o.areal") + "'", "info '" + fifo + "'",
+          "render '" + fifo + "' -o '" + (dir / "o.png") + "' --size 4x4"}) {
+        const std::string cmd =
+            "timeout 20 '" + std::string(AREAL_PACK_EXE) + "' " + args + " >/dev/null 2>&1";
+        const int status = std::system(cmd.c_str());
+        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << args << ": " << status;
+    }
 }
 
 /// A PNG of `size` bytes or so whose header claims w x h RGB texels and whose body is a
