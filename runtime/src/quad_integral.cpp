@@ -148,11 +148,12 @@ constexpr double EXACT_SWITCH_PER_FRAGMENT = 1.0;
 /// The region's exact integral (exact mode and the cover's fallback). Returns false when
 /// the work estimate is beyond EXACT_WORK_LIMIT.
 bool exact_integral(const detail::Content& content, const QuadGeometry& g,
-                    const SampleOptions& options, QuadResult* r) {
+                    const SampleOptions& options, QuadResult* r,
+                    double work_limit = detail::EXACT_WORK_LIMIT) {
     double work = 0;
     for (int p = 0; p < g.polygon_count; ++p)
         work += detail::exact_work_estimate(content, g.polygon[p], g.polygon_size[p]);
-    if (!(work <= detail::EXACT_WORK_LIMIT)) return false;
+    if (!(work <= work_limit)) return false;
     detail::WalkCounters counters;
     Rgba sum;
     // Reduced coordinates: the integral is the plane's (the shift is a whole period).
@@ -453,7 +454,7 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
             // Work bound: the cover eq. (5) needs is over max_fragments (or, for a concave
             // quad whose cover stopped converging, over any bound). The exact integral
             // instead, whose cost is the boundary's, not the cover's.
-            if (exact_integral(impl.content, g, options, &r)) {
+            if (exact_integral(impl.content, g, options, &r, detail::FALLBACK_WORK_LIMIT)) {
                 r.stats.flags |= QUAD_FALLBACK_EXACT;
                 *out = r;
                 return Status::ok;

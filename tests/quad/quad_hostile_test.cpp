@@ -7,6 +7,8 @@
 
 #include <cstring>
 #include <limits>
+#include <chrono>
+#include <cstdio>
 #include <thread>
 
 namespace areal::test {
@@ -141,6 +143,38 @@ TEST(Hostile, SubnormalAndHugeSlopesGiveASoundCover) {
         }
         expect_sound_cover(*p.texture, q, rng() % 2 ? 0.5 : 0.05);
     }
+}
+
+}  // namespace
+}  // namespace areal::test
+
+namespace areal::test {
+namespace {
+
+// The work of one integrate_quad is bounded: a long thin bow-tie over a 512^2 texture,
+// spanning 300 tiles, comes back in well under a second whichever path it takes (a cover
+// that meets delta, the exact fallback within its 2^20 bound, or the finest cover within
+// max_fragments flagged QUAD_LEVEL_CAPPED with its achieved error), and the flags say which.
+TEST(Hostile, LongBowTieIsBoundedAndFlagged) {
+    const PackedTexture p = make_texture(random_image(512, 512, 9));
+    const Quad q = {Vec2{0.1, 0.1}, Vec2{300.1, 0.35}, Vec2{0.1, 0.35}, Vec2{300.1, 0.1}};
+    QuadOptions o;
+    o.delta = 0.01;
+    QuadResult r;
+    const auto t0 = std::chrono::steady_clock::now();
+    ASSERT_EQ(p.texture->integrate_quad(q.data(), o, &r), Status::ok);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_TRUE(r.stats.flags & QUAD_SELF_INTERSECTING);
+    const bool capped = (r.stats.flags & QUAD_LEVEL_CAPPED) != 0;
+    const bool fallback = (r.stats.flags & QUAD_FALLBACK_EXACT) != 0;
+    EXPECT_TRUE(capped || fallback || r.stats.area_error <= o.delta) << r.stats.flags;
+    if (capped) {
+        EXPECT_GT(r.stats.area_error, 0.0);
+    }
+    EXPECT_LT(ms, 1000.0) << "one quad took " << ms << " ms";
+    std::printf("[ info ] long bow-tie: %.1f ms, flags %u, area error %.3g, %llu fragments\n", ms,
+                r.stats.flags, r.stats.area_error, (unsigned long long)r.stats.fragments);
 }
 
 }  // namespace

@@ -111,7 +111,9 @@ enum class FragmentSet : int {
 enum QuadFlags : std::uint32_t {
     QUAD_DEGENERATE = 1u << 0,  ///< zero area: the colour is a point sample (see integrate_quad)
     QUAD_SELF_INTERSECTING = 1u << 1,  ///< bow-tie: integrated over both lobes
-    QUAD_LEVEL_CAPPED = 1u << 2,       ///< k hit max_level before the area error met delta
+    /// k hit max_level, or the work bound (max_fragments, with the exact fallback also over
+    /// its bound), before the area error met delta: stats.area_error says what was achieved.
+    QUAD_LEVEL_CAPPED = 1u << 2,
     /// The cover would exceed max_fragments, or would not converge to delta (a concave quad
     /// whose strips cross it twice); the exact integral was used instead.
     QUAD_FALLBACK_EXACT = 1u << 3,
@@ -148,7 +150,11 @@ struct QuadOptions : SampleOptions {
     /// lines stop being representable at the quad's coordinates).
     int max_level = -1;
     /// Work bound: a cover with more fragments than this is not built; the exact integral is
-    /// used instead and QUAD_FALLBACK_EXACT set.
+    /// used instead and QUAD_FALLBACK_EXACT set, when its estimated work is within the
+    /// fallback's bound (2^20 texel-line crossings and tiles, ~8 ms). When it is not (a huge,
+    /// thin quad), the finest cover within max_fragments is built instead and
+    /// QUAD_LEVEL_CAPPED set, its achieved error in stats.area_error. So one call costs at
+    /// most about max_fragments fragments (~9 ns each) or the fallback's bound.
     std::uint64_t max_fragments = std::uint64_t(1) << 22;
     /// Always integrate the article's cover, even where the exact integral costs less (small
     /// footprints on raster: a few texel-line crossings against the dozens of fragments eq.
