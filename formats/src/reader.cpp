@@ -8,8 +8,8 @@
 
 #include <areal/format/crc32.hpp>
 #include <areal/format/meta.hpp>
-#include <areal/format/vgeo_reader.hpp>
 #include <areal/format/rblk_reader.hpp>
+#include <areal/format/vgeo_reader.hpp>
 
 #include <cinttypes>
 #include <cmath>
