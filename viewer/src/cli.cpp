@@ -45,6 +45,8 @@ const char* USAGE =
     "  --heatmap             write |frame - exact| as a heat-map with its scale\n"
     "  --heat-scale X        fixed heat-map scale (default: the frame's maximum)\n"
     "  --quiet               no timings, footprints or progress bar\n"
+    "  --pack-full-depth     pack images/SVGs on the fly at full depth (not to the view's\n"
+    "                        finest footprint)\n"
     "  --window              open the interactive viewer\n"
     "  --screenshot-after N  window: after N complete full-resolution frames, save the\n"
     "                        window's pixels to -o and exit (for tests)\n"
@@ -55,7 +57,7 @@ struct Args {
     std::vector<std::string> bench_scenes;
     RenderOptions render;
     int width = 0, height = 0;
-    bool heatmap = false, quiet = false, window = false;
+    bool heatmap = false, quiet = false, window = false, full_depth = false;
     double heat_scale = 0;
     int screenshot_after = 0;
 };
@@ -195,6 +197,7 @@ int run_compare(int argc, char** argv) {
 int run_headless(const Args& a) {
     if (a.output.empty()) usage_error("no output: give -o FRAME.png|exr (or --window)");
     auto session = load_session(a.scene);
+    session->textures->set_full_depth(a.full_depth);
     const Camera cam = camera_of(*session, a);
     ProgressBar bar(!a.quiet);
     Frame frame;

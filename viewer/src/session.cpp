@@ -32,6 +32,13 @@ void print_footprints(const Session& session, const FrameStats& stats, std::FILE
     for (std::size_t t = 0; t < session.scene.textures.size() && t < stats.finest.size(); ++t) {
         const FinestFootprint& f = stats.finest[t];
         const TextureSource& src = session.scene.textures[t];
+        if (session.textures->loaded(int(t))) {
+            const LoadedTexture& lt = session.textures->get(int(t));
+            if (lt.packed_here)
+                std::fprintf(out, "packed %s on the fly: %llu bytes, %s\n", src.path.c_str(),
+                             static_cast<unsigned long long>(lt.packed_bytes),
+                             lt.depth_limited ? "to the finest footprint below" : "full depth");
+        }
         if (f.count() == 0) {
             std::fprintf(out, "footprint %s: not seen in this frame\n", src.path.c_str());
             continue;

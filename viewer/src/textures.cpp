@@ -81,7 +81,7 @@ const LoadedTexture& TextureSet::get(int i, double finest_footprint) {
         t->texture = Texture::open(src.path, &err);
     } else {
         packer::PackOptions options;
-        if (finest_footprint > 0)
+        if (finest_footprint > 0 && !m_full_depth)
             t->depth_limited = set_finest_footprint(options, finest_footprint, 0);
         t->packed_here = true;
         t->packed_for_footprint = t->depth_limited ? finest_footprint : 0;

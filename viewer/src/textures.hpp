@@ -29,6 +29,8 @@ class TextureSet {
     explicit TextureSet(const SceneDescription& scene) : m_scene(&scene) {
         m_loaded.resize(scene.textures.size());
     }
+    /// Pack on the fly at full depth, ignoring the views' finest footprint (for comparisons).
+    void set_full_depth(bool full) { m_full_depth = full; }
     /// Opens or packs texture i (once; later calls return the same). finest_footprint (unit-
     /// texture units, 0 = unknown) is passed to the packer when it packs on the fly. Throws
     /// SceneError naming the scene key and the file.
@@ -41,6 +43,7 @@ class TextureSet {
     const SceneDescription* m_scene;
     std::vector<std::unique_ptr<LoadedTexture>> m_loaded;
     mutable std::mutex m_mutex;
+    bool m_full_depth = false;
 };
 
 }  // namespace areal::view
