@@ -83,7 +83,12 @@ void render_file(const std::string& input, const std::string& output,
 
     areal::Error err;
     const std::shared_ptr<const areal::Texture> tex = areal::Texture::open(input, &err);
-    if (!tex) throw PackError("cannot open '" + input + "': " + one_line(err.message));
+    if (!tex) {
+        // The runtime's message usually names the file already; say it once.
+        const std::string m = one_line(err.message);
+        throw PackError(m.find(input) != std::string::npos ? m
+                                                           : "cannot open '" + input + "': " + m);
+    }
     const areal::TextureInfo& info = tex->info();
     // Alpha iff the source had one (wherever it stood among the source's channels); grey iff
     // the source had no colour channels besides it.

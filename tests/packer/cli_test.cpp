@@ -79,7 +79,8 @@ TEST(Cli, HelpAndVersion) {
 
 TEST(Cli, UsageErrorsExit2) {
     TempDir dir;
-    for (const char* args : {"", "frobnicate", "pack", "pack x.png", "render x.areal -o y.png",
+    // (render without --size is not a usage error: the size defaults to the source's.)
+    for (const char* args : {"", "frobnicate", "pack", "pack x.png", "render x.areal",
                              "pack x.png -o y.areal --colorspace rec709"}) {
         const CliRun r = run(dir, args);
         EXPECT_EQ(r.code, 2) << "'" << args << "': " << r.err;

@@ -20,7 +20,10 @@ TEST(Inspect, ReportsHeaderSectionsTreeAndSource) {
     const PackSummary s = pack_file(dir / "brick.png", dir / "b.areal");
     const std::string r = describe_file(dir / "b.areal");
     const Packed p(dir / "b.areal");
-    EXPECT_TRUE(contains(r, "areal packed texture 1.0")) << r;
+    const std::string version = "areal packed texture " +
+                                std::to_string(areal::format::VERSION_MAJOR) + "." +
+                                std::to_string(areal::format::VERSION_MINOR);
+    EXPECT_TRUE(contains(r, version)) << r;
     // Every section with its offset, size and CRC as the table holds them.
     for (std::uint32_t i = 0; i < p.view.header->section_count; ++i) {
         areal::format::SectionEntry e;
