@@ -45,6 +45,9 @@ targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
 cmake --build "$build" --target "${targets[@]}" -j "$jobs"
 
+# OpenImageIO 2.4's PNG reader leaks a string when libpng longjmps out of a read: a known
+# third-party leak, suppressed as in the packer tests.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/packer/lsan.supp:fast_unwind_on_malloc=0}
 status=0
 for h in "${harnesses[@]}"; do
     corpus=$root/tests/fuzz/corpus/$h

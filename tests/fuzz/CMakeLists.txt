@@ -36,7 +36,9 @@ function(areal_fuzz_harness name)
     add_test(NAME fuzz_smoke_${name}
              COMMAND fuzz_${name} -runs=2000 -seed=1 -rss_limit_mb=2048
                      -artifact_prefix=${work}/ ${work} ${CORPUS}/${F_CORPUS})
-    set_tests_properties(fuzz_smoke_${name} PROPERTIES TIMEOUT 120)
+    # OpenImageIO 2.4's PNG reader leaks a string when libpng longjmps (tests/packer/lsan.supp).
+    set_tests_properties(fuzz_smoke_${name} PROPERTIES TIMEOUT 120 ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/packer/lsan.supp:fast_unwind_on_malloc=0")
   endif()
 endfunction()
 
