@@ -3,7 +3,9 @@
 # when present), configures and builds a Release areal-pack, packs a texture from samples/,
 # prints what was packed (areal-pack info), renders the packed texture back to an image at
 # the source's size (every pixel the exact mean over its square: a round trip) and at half
-# size (an exact box-filtered resize), and says where the files are.
+# size (an exact box-filtered resize); then packs an SVG sample (vector art composed exactly
+# into a tree) and renders it at its own size, renders a sample 3D scene headless with the
+# viewer (areal-view), and says where the files are.
 #
 # Usage: scripts/quickstart.sh [IMAGE]      (default: samples/sprite_rgba.png, else the first
 #                                            image in samples/)
@@ -55,8 +57,8 @@ step "configure ($build)"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DAREAL_BUILD_TOOLS=ON -DAREAL_BUILD_TESTS=OFF -DAREAL_BUILD_BENCH=OFF
 
-step "build areal-pack (-j $jobs)"
-cmake --build "$build" --parallel "$jobs" --target areal-pack
+step "build areal-pack and areal-view (-j $jobs)"
+cmake --build "$build" --parallel "$jobs" --target areal-pack areal-view
 
 pack="$build/packer/areal-pack"
 [ -x "$pack" ] || pack="$(find "$build" -type f -name areal-pack -perm -u+x | head -n 1)"
@@ -76,6 +78,11 @@ t0=$(date +%s%N)
 "$pack" pack "$sample" -o "$packed"
 t1=$(date +%s%N)
 printf 'packed in %d ms\n' "$(((t1 - t0) / 1000000))"
+
+# The compact raster payload (SPEC 3.6): texels on a 2^-16 grid, uniform squares collapsed.
+compact="$out/$name.blocked.areal"
+step "pack $sample --payload blocked"
+"$pack" pack "$sample" -o "$compact" --payload blocked
 
 step "info $packed"
 "$pack" info "$packed"
@@ -117,11 +124,33 @@ if [ -n "$dims" ]; then
     "$pack" render "$packed" -o "$half" --size "${hw}x${hh}"
 fi
 
+# Vector art: an SVG composed exactly (CGAL) into a tree of classification squares whose
+# leaves keep their local boundaries; rendered at the SVG's own width x height.
+svg="$root/samples/vector_map.svg"
+svg_packed="$out/vector_map.areal"
+svg_render="$out/vector_map.render.png"
+step "pack $svg"
+"$pack" pack "$svg" -o "$svg_packed"
+"$pack" info "$svg_packed" | sed -n '1,12p'
+step "render $svg_packed (the SVG's own size)"
+"$pack" render "$svg_packed" -o "$svg_render"
+
+# The viewer, headless: corner rays through Embree, each pixel's footprint quad integrated.
+view="$build/viewer/areal-view"
+scene="$root/samples/scenes/sphere_photo.json"
+frame="$out/sphere_photo.png"
+step "areal-view $scene (headless, areal filtering, delta 0.05)"
+"$view" "$scene" -o "$frame" --size 640x480
+
 src_bytes=$(stat -c %s "$sample")
 packed_bytes=$(stat -c %s "$packed")
 step "files"
 printf '  source:  %s (%d bytes on disk)\n' "$sample" "$src_bytes"
-printf '  packed:  %s (%d bytes)\n' "$packed" "$packed_bytes"
+printf '  packed:  %s (%d bytes, exact 64-bit table)\n' "$packed" "$packed_bytes"
+printf '  compact: %s (%d bytes, blocked 2^-16 payload)\n' "$compact" "$(stat -c %s "$compact")"
 printf '  render:  %s (%s, each pixel the exact mean over its square)\n' "$render" "$size"
 [ -z "$half" ] || printf '  resize:  %s (%dx%d)\n' "$half" "$hw" "$hh"
-printf '  tool:    %s (try: %s --help)\n' "$pack" "$pack"
+printf '  svg:     %s -> %s (%d bytes) -> %s\n' "$svg" "$svg_packed" \
+    "$(stat -c %s "$svg_packed")" "$svg_render"
+printf '  viewer:  %s (samples/scenes/sphere_photo.json, 640x480)\n' "$frame"
+printf '  tools:   %s, %s (try --help)\n' "$pack" "$view"

@@ -4,10 +4,12 @@
 #include <areal/packer/pack.hpp>
 
 #include <areal/format/reader.hpp>
+#include <areal/format/vgeo.hpp>
 #include "raster_blocked_build.hpp"
 
 #include <cerrno>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -119,8 +121,10 @@ std::string describe_file(const std::string& path) {
       << (root.first_child ? "internal node"
           : fmt::payload_kind(root.payload) == fmt::PayloadKind::raster_blocked
               ? "payload leaf (blocked raster table, RBLK)"
+          : fmt::payload_kind(root.payload) == fmt::PayloadKind::vector
+              ? "payload leaf (vector geometry, VGEO)"
           : root.payload ? "payload leaf (raster summed-area table, RSAT)"
-                           : "uniform leaf (one colour throughout)")
+                         : "uniform leaf (one colour throughout)")
       << "\n";
     std::snprintf(
         buf, sizeof buf, "root mean:    %.9g %.9g %.9g %.9g (linear premultiplied RGBA)\n",
@@ -133,6 +137,13 @@ std::string describe_file(const std::string& path) {
           << " (texel values within 2^-" << v.raster->fraction_bits + 1 << ")\n";
     }
     if (v.raster_blocked) describe_rblk(v, &o);  // raster_blocked_build.hpp
+    if (v.vector_geometry.record) {
+        std::uint64_t segments = 0;
+        for (std::uint32_t i = 0; i < v.vector_geometry.leaf_count; ++i)
+            segments += v.vector_geometry.leaves[i].segment_count;
+        o << "vector leaves: " << v.vector_geometry.leaf_count << " leaves, " << segments
+          << " boundary segments (" << sizeof(fmt::VgeoSegment) << " bytes each)\n";
+    }
     o << "source:       "
       << (v.source_name.empty() ? std::string("(unnamed)") : std::string(v.source_name)) << ": "
       << info.source_width << "x" << info.source_height << ", " << info.source_channels
@@ -140,10 +151,20 @@ std::string describe_file(const std::string& path) {
       << source_format_name(info.source_format) << ", "
       << source_transfer_name(info.source_transfer) << ", " << source_alpha_name(info.source_alpha)
       << "\n";
-    o << "source size:  " << info.source_bytes << " bytes uncompressed\n";
-    std::snprintf(buf, sizeof buf, "%.2f",
-                  info.source_bytes ? double(size) / double(info.source_bytes) : 0.0);
-    o << "packed size:  " << size << " bytes = " << buf << "x the source's uncompressed size\n";
+    if (info.kind == 1) {
+        o << "source size:  " << info.source_bytes << " bytes uncompressed\n";
+        std::snprintf(buf, sizeof buf, "%.2f",
+                      info.source_bytes ? double(size) / double(info.source_bytes) : 0.0);
+        o << "packed size:  " << size << " bytes = " << buf << "x the source's uncompressed size\n";
+    } else {
+        // Vector art has no uncompressed size; the fair comparison is the raster that would
+        // resolve the tree's finest squares: 2^depth x 2^depth RGBA8.
+        const double side = std::ldexp(1.0, int(info.tree_depth));
+        std::snprintf(buf, sizeof buf, "%.3g", double(size) / (side * side * 4.0));
+        o << "packed size:  " << size << " bytes = " << buf << "x an RGBA8 raster of "
+          << std::uint64_t(side) << "x" << std::uint64_t(side)
+          << " texels (one per finest square)\n";
+    }
     o << "generator:    " << std::string(v.generator) << " (packer version "
       << version_text(info.packer_version) << ")\n";
     o << describe_metadata(words.data(), size);  // META (SPEC.md 3.4), metadata.cpp

@@ -14,7 +14,6 @@
 #include <iostream>
 #include <string>
 
-
 namespace {
 
 int fail(const std::string& message, int code) {
@@ -86,6 +85,22 @@ int main(int argc, char** argv) {
                      "raster payload: blocked (RBLK, texels on a 2^-16 grid, ~3 bytes per texel "
                      "and channel) or exact64 (RSAT, the exact 64-bit table, 8 bytes)")
         ->check(CLI::IsMember({"blocked", "exact64"}));
+    int max_level = -1;
+    pack->add_option("--max-level", max_level,
+                     "the finest tree level kept (SVG inputs; 1..24): squares of 2^-N of the "
+                     "texture; default: from --finest-footprint, else 16, and never deeper "
+                     "than the art needs")
+        ->check(CLI::Range(1, 24));
+    double finest_footprint = 0;
+    pack->add_option("--finest-footprint", finest_footprint,
+                     "the texture-plane width of the smallest pixel footprint the scene will "
+                     "produce, in unit-texture units (areal-view prints it): no level finer "
+                     "than it is kept (SVG inputs)")
+        ->check(CLI::Range(1e-9, 1.0));
+    bool strict = false;
+    pack->add_flag("--strict", strict,
+                   "SVG inputs: unsupported content (text, filters, masks, ...) is an error, "
+                   "not a warning");
     bool sync = false;
     pack->add_flag("--sync", sync,
                    "fsync the output before renaming it into place, so it survives a power "
@@ -127,8 +142,11 @@ int main(int argc, char** argv) {
             options.color_space = parse_color_space(colour);
             options.threads = threads;
             options.sync = sync;
-            options.payload = payload == "exact64" ? RasterPayloadChoice::exact64
-                                                   : RasterPayloadChoice::blocked;
+            options.max_level = max_level;
+            options.finest_footprint = finest_footprint;
+            options.strict = strict;
+            options.payload =
+                payload == "exact64" ? RasterPayloadChoice::exact64 : RasterPayloadChoice::blocked;
             options.max_output_bytes =
                 std::uint64_t(max_output_gib * double(std::uint64_t(1) << 30));
             options.max_memory_bytes =

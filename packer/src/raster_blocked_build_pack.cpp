@@ -1,6 +1,8 @@
 // The blocked raster payload's pack step: tree, presence of blocks, section, root.
 #include "raster_blocked_build_pack.hpp"
 
+#include "memory_budget.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -23,8 +25,13 @@ constexpr int SIDE = int(fmt::RBLK_BLOCK_SIDE);
 class RasterTreeBuilder {
   public:
     RasterTreeBuilder(const RasterTable& table, std::uint32_t max_level)
-        : m_t(table), m_W(table.width), m_H(table.height), m_C(table.channels),
-          m_max_level(max_level), m_bw((m_W + SIDE - 1) / SIDE), m_bh((m_H + SIDE - 1) / SIDE) {
+        : m_t(table),
+          m_W(table.width),
+          m_H(table.height),
+          m_C(table.channels),
+          m_max_level(max_level),
+          m_bw((m_W + SIDE - 1) / SIDE),
+          m_bh((m_H + SIDE - 1) / SIDE) {
         present.assign(std::size_t(m_bw) * std::size_t(m_bh), 0);
     }
 
@@ -72,7 +79,7 @@ class RasterTreeBuilder {
 
   private:
     struct Span {
-        int i0, i1, j0, j1;  ///< texels overlapping the square
+        int i0, i1, j0, j1;     ///< texels overlapping the square
         double x0, x1, y0, y1;  ///< the square in texel coordinates (dyadic: exact)
     };
 
@@ -112,8 +119,8 @@ class RasterTreeBuilder {
         return true;
     }
 
-    void payload_leaf(std::uint32_t, std::uint64_t, std::uint64_t, const Span& s,
-                      double* integral, fmt::BuildNode* node) {
+    void payload_leaf(std::uint32_t, std::uint64_t, std::uint64_t, const Span& s, double* integral,
+                      fmt::BuildNode* node) {
         const double texel_area = 1.0 / (double(m_W) * double(m_H));
         for (int c = 0; c < m_C; ++c) integral[c] = 0;
         for (int j = s.j0; j < s.j1; ++j) {
@@ -171,16 +178,15 @@ bool pack_blocked(const std::string& input, const PackOptions& options,
     const BlockedGrid grid =
         blocked_grid_for(source_format, std::uint64_t(W) * std::uint64_t(H), max_abs);
     if (grid.fraction_bits < 0)
-        throw PackError("'" + input + "': values up to " + std::to_string(max_abs) +
-                        " are too large for the blocked raster table");
+        throw PackError("'" + input + "': values up to " + format_number(max_abs) +
+                        " are too large for the blocked raster table (use --payload exact64)");
     BlockedImage image;
     image.width = W;
     image.height = H;
     image.channels = C;
     image.row = [&table, W, C](int j, double* out) {
         // Pass 1 stored texel (i, j) as a double in slot F[j+1][i+1] (raster_source.hpp).
-        const std::int64_t* slots =
-            table.table() + std::size_t(j + 1) * table.row + std::size_t(C);
+        const std::int64_t* slots = table.table() + std::size_t(j + 1) * table.row + std::size_t(C);
         std::memcpy(out, slots, std::size_t(W) * std::size_t(C) * sizeof(double));
     };
     // The tree of uniform and detailed squares (fixed grid: one quantisation everywhere).

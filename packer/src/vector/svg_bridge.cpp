@@ -19,6 +19,7 @@ VectorPackOptions vector_options(const PackOptions& o) {
     VectorPackOptions v;
     v.max_level = o.max_level;
     v.finest_footprint = o.finest_footprint;
+    v.strict = o.strict;
     v.threads = o.threads;
     v.sync = o.sync;
     v.max_output_bytes = o.max_output_bytes;

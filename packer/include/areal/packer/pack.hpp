@@ -52,6 +52,9 @@ struct PackOptions {
     /// is the planned way).
     int max_level = -1;
     double finest_footprint = 0;
+    /// SVG inputs: content the vector packer cannot represent (text, filters, masks, ...) is
+    /// an error instead of a warning naming the element and its line.
+    bool strict = false;
     ColorSpace color_space = ColorSpace::automatic;
     /// Refuse images with more texels than this before allocating anything (2^28: 16384^2).
     std::uint64_t max_texels = std::uint64_t(1) << 28;
