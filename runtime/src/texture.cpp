@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <new>
 #include <string>
 #include <utility>
@@ -188,6 +189,16 @@ Status Texture::integrate_rect(double u0, double v0, double u1, double v1,
         out->integral =
             detail::integrate_plane_rect(m_impl->content, u0, v0, u1, v1, options, &counters);
         out->area = area;
+        // A finite area can still need a non-finite intermediate: clamp extends the content's
+        // finest band, so a piece 1e308 wide weighs its band by 1e308 / band width. Such a
+        // rectangle is outside what a double can integrate; say so instead of returning inf.
+        if (!finite_rgba(out->integral)) {
+            char extent[96];
+            std::snprintf(extent, sizeof extent, "%.6g x %.6g", u1 - u0, v1 - v0);
+            return fail(error, Status::invalid_argument,
+                        std::string("integrate_rect: the integral overflows a double (extent ") +
+                            extent + " against the content's finest band)");
+        }
         return Status::ok;
     } catch (const std::bad_alloc&) {
         return fail(error, Status::out_of_memory, "integrate_rect: out of memory");

@@ -46,16 +46,15 @@ areal_fuzz_harness(reader CORPUS reader MUTATIONS 200000 SOURCES fuzz_reader.cpp
                    LIBS areal::areal areal_format_writer)
 areal_fuzz_harness(reader_fixcrc CORPUS reader MUTATIONS 100000 SOURCES fuzz_reader.cpp
                    LIBS areal::areal areal_format_writer DEFINES AREAL_FUZZ_FIX_CHECKSUMS)
-# The query replay runs the corpus only: its mutations find the runtime faults recorded in
-# regressions/query (issue 9, runtime side). fuzz_regressions_query and
-# fuzz_replay_query_mutations are disabled until those are fixed; enable them then.
+# The query replay's mutations found the runtime faults recorded in regressions/query (issue
+# 9, runtime side: a subnormal-slope cover, a clamp rectangle whose band weight overflows);
+# both are fixed, and the regressions and 20,000 mutations run in every test pass.
 areal_fuzz_harness(query CORPUS query MUTATIONS 0 SOURCES fuzz_query.cpp
                    LIBS areal::areal areal_format_writer DEFINES ${POLYGON_DEFINE})
 add_test(NAME fuzz_replay_query_mutations
          COMMAND fuzz_query_replay ${CORPUS}/query --mutations 20000)
 add_test(NAME fuzz_regressions_query
          COMMAND fuzz_query_replay ${CMAKE_CURRENT_SOURCE_DIR}/regressions/query)
-set_tests_properties(fuzz_replay_query_mutations fuzz_regressions_query PROPERTIES DISABLED TRUE)
 if(AREAL_BUILD_TOOLS)
   # Each input is a temporary file through OpenImageIO: about 4 ms.
   areal_fuzz_harness(import CORPUS import MUTATIONS 500 SOURCES fuzz_import.cpp
