@@ -2,6 +2,7 @@
 // carries one. Every byte is hostile: lengths are checked against what is left before they
 // are used, so no sum can overflow and nothing is read past the section.
 #include <areal/format/meta.hpp>
+#include "reader_fail.hpp"
 
 #include <areal/format/layout.hpp>
 
@@ -13,20 +14,7 @@
 namespace areal::format {
 namespace {
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-bool fail(std::string* error, const char* fmt, ...) {
-    if (error) {
-        char buf[512];
-        va_list args;
-        va_start(args, fmt);
-        std::vsnprintf(buf, sizeof buf, fmt, args);
-        va_end(args);
-        error->assign(buf);
-    }
-    return false;
-}
+using detail::fail;  // reader_fail.hpp
 
 std::uint32_t load_u32(const std::uint8_t* p) {
     std::uint32_t v;

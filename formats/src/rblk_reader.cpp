@@ -4,6 +4,7 @@
 // block's header, bit stream and slack lie inside the section, and bytes no field uses are
 // zero (no CRC-free place carries anything).
 #include <areal/format/rblk_reader.hpp>
+#include "reader_fail.hpp"
 
 #include <areal/format/reader.hpp>
 
@@ -16,20 +17,7 @@ namespace areal::format {
 
 namespace {
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-bool fail(std::string* error, const char* fmt, ...) {
-    if (error) {
-        char buf[512];
-        va_list args;
-        va_start(args, fmt);
-        std::vsnprintf(buf, sizeof buf, fmt, args);
-        va_end(args);
-        error->assign(buf);
-    }
-    return false;
-}
+using detail::fail;  // reader_fail.hpp
 
 using ull = unsigned long long;
 
@@ -69,8 +57,8 @@ bool check_record(const RasterBlockedRecord& r, std::uint64_t size, std::uint64_
     }
     if (r.blocks_x != (r.width + 15) / 16 || r.blocks_y != (r.height + 15) / 16)
         return fail(error,
-                    "RBLK section (offset %llu): %" PRIu32 "x%" PRIu32
-                    " blocks for a %" PRIu32 "x%" PRIu32 " image (must be ceil(side / 16))",
+                    "RBLK section (offset %llu): %" PRIu32 "x%" PRIu32 " blocks for a %" PRIu32
+                    "x%" PRIu32 " image (must be ceil(side / 16))",
                     ull(at), r.blocks_x, r.blocks_y, r.width, r.height);
     if (r.reserved0 != 0 || !all_zero(r.reserved, sizeof r.reserved))
         return fail(error, "RBLK section (offset %llu): reserved bytes are not zero", ull(at));
@@ -92,7 +80,8 @@ bool check_block(const RasterBlockedRecord& r, const std::uint8_t* area, std::ui
     const std::uint32_t C = r.channels;
     const std::uint64_t header = rblk_header_bytes(C);
     if (offset > r.data_size || r.data_size - offset < header)
-        return fail(error, "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32
+        return fail(error,
+                    "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32
                     ") header at data offset %llu runs past the data area",
                     ull(at), bx, by, ull(offset));
     RasterBlockHeader h;
@@ -108,11 +97,11 @@ bool check_block(const RasterBlockedRecord& r, const std::uint8_t* area, std::ui
         if (!ok || h.reserved[c] != 0)
             return fail(error,
                         "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32
-                        ") channel %" PRIu32 ": shift %u, local bits %u, edge bits %u, "
+                        ") channel %" PRIu32
+                        ": shift %u, local bits %u, edge bits %u, "
                         "reserved %u (SPEC.md 3.6: 1..32 local, 1..56 edge, shift %s, unused 0)",
                         ull(at), bx, by, c, unsigned(h.shift[c]), unsigned(h.local_bits[c]),
-                        unsigned(h.edge_bits[c]), unsigned(h.reserved[c]),
-                        fixed ? "0" : "0..62");
+                        unsigned(h.edge_bits[c]), unsigned(h.reserved[c]), fixed ? "0" : "0..62");
         if (used) {
             edge_sum += h.edge_bits[c];
             local_sum += h.local_bits[c];
@@ -120,11 +109,12 @@ bool check_block(const RasterBlockedRecord& r, const std::uint8_t* area, std::ui
     }
     const std::uint64_t n = rblk_block_bytes(C, edge_sum, local_sum);
     if (r.data_size - offset < n)
-        return fail(error, "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32
+        return fail(error,
+                    "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32
                     ") of %llu bytes at data offset %llu runs past the data area",
                     ull(at), bx, by, ull(n), ull(offset));
-    const std::uint64_t bits = std::uint64_t(RBLK_EDGE_ENTRIES) * edge_sum +
-                               std::uint64_t(RBLK_BLOCK_ENTRIES) * local_sum;
+    const std::uint64_t bits =
+        std::uint64_t(RBLK_EDGE_ENTRIES) * edge_sum + std::uint64_t(RBLK_BLOCK_ENTRIES) * local_sum;
     const std::uint64_t used_bytes = header + (bits + 7) / 8;
     const std::uint8_t* p = area + offset;
     const unsigned tail_bits = unsigned(bits % 8);
@@ -149,7 +139,8 @@ RasterBlockedRecord rblk_record(const std::uint8_t* data) {
 bool check_rblk(const std::uint8_t* data, std::uint64_t size, std::uint64_t at,
                 std::string* error) {
     if (size < sizeof(RasterBlockedRecord))
-        return fail(error, "RBLK section (offset %llu): size %llu is smaller than the 64-byte record",
+        return fail(error,
+                    "RBLK section (offset %llu): size %llu is smaller than the 64-byte record",
                     ull(at), ull(size));
     const RasterBlockedRecord r = rblk_record(data);
     if (!check_record(r, size, at, error)) return false;

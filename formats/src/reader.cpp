@@ -5,6 +5,7 @@
 // it cannot overflow (a + b <= size is tested as b <= size && a <= size - b). The only
 // allocation is the error message.
 #include <areal/format/reader.hpp>
+#include "reader_fail.hpp"
 
 #include <areal/format/crc32.hpp>
 #include <areal/format/meta.hpp>
@@ -20,21 +21,7 @@
 namespace areal::format {
 namespace {
 
-/// printf-style one-line error into *error (the reader's only allocation).
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-bool fail(std::string* error, const char* fmt, ...) {
-    if (error) {
-        char buf[512];
-        va_list args;
-        va_start(args, fmt);
-        std::vsnprintf(buf, sizeof buf, fmt, args);
-        va_end(args);
-        error->assign(buf);
-    }
-    return false;
-}
+using detail::fail;  // reader_fail.hpp
 
 /// A tag as text: four printable ASCII characters, or hex when any is not printable.
 struct TagText {
@@ -331,14 +318,14 @@ bool check_nmea(const Located& s, TextureView* view, std::string* error) {
         return fail(error,
                     "NMEA section (offset %llu): size %llu, but 16 + 32 * node_count %" PRIu32
                     " = %llu",
-                    at, (unsigned long long)s.size, rec->node_count,
-                    (unsigned long long)expected);
+                    at, (unsigned long long)s.size, rec->node_count, (unsigned long long)expected);
     // 64-aligned section + 16-byte record: the doubles are 8-aligned.
     const auto* means = reinterpret_cast<const double*>(s.data + sizeof(MeansRecord));
     for (std::uint32_t i = 0; i < rec->node_count; ++i)
         for (int c = 0; c < 4; ++c) {
             const double m = means[4 * std::size_t(i) + std::size_t(c)];
-            const unsigned long long byte = at + sizeof(MeansRecord) + 32ull * i + 8ull * unsigned(c);
+            const unsigned long long byte =
+                at + sizeof(MeansRecord) + 32ull * i + 8ull * unsigned(c);
             if (!std::isfinite(m))
                 return fail(error,
                             "NMEA section (offset %llu): node %" PRIu32
@@ -563,8 +550,7 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
     if (nmea.present && !check_nmea(nmea, &view, error)) return false;
     const RasterSatRecord* raster = nullptr;
     if (rsat.present && !check_rsat(rsat, error, &raster)) return false;
-    if (meta.present && !check_meta_section(meta.data, meta.offset, meta.size, error))
-        return false;
+    if (meta.present && !check_meta_section(meta.data, meta.offset, meta.size, error)) return false;
     if (!check_vector_payloads(vgeo.data, vgeo.offset, vgeo.size, vgeo.present, &view, error))
         return false;
     if (!check_blocked_payloads(rblk.data, rblk.offset, rblk.size, rblk.present, &view, error))
@@ -601,8 +587,8 @@ bool read_texture(const void* data, std::size_t size, const ReadOptions& options
                         view.info->source_alpha, implied_channels(*view.info), raster->channels);
         if (view.info->tree_depth != raster_depth(raster->width, raster->height))
             return fail(error,
-                        "INFO section (offset %llu): tree_depth %" PRIu32
-                        " but a %" PRIu32 "x%" PRIu32 " raster root has depth %" PRIu32,
+                        "INFO section (offset %llu): tree_depth %" PRIu32 " but a %" PRIu32
+                        "x%" PRIu32 " raster root has depth %" PRIu32,
                         (unsigned long long)info.offset, view.info->tree_depth, raster->width,
                         raster->height, raster_depth(raster->width, raster->height));
         view.raster = raster;

@@ -2,6 +2,7 @@
 // checked; sizes are computed in 64 bits from 32-bit counts, so nothing overflows.
 #include <areal/format/vgeo.hpp>
 #include <areal/format/vgeo_reader.hpp>
+#include "reader_fail.hpp"
 
 #include <cinttypes>
 #include <cmath>
@@ -12,20 +13,7 @@
 namespace areal::format {
 namespace {
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-bool fail(std::string* error, const char* fmt, ...) {
-    if (error) {
-        char buf[512];
-        va_list args;
-        va_start(args, fmt);
-        std::vsnprintf(buf, sizeof buf, fmt, args);
-        va_end(args);
-        error->assign(buf);
-    }
-    return false;
-}
+using detail::fail;  // reader_fail.hpp
 
 }  // namespace
 
