@@ -7,6 +7,7 @@
 // the block holding the rectangle's own corner texel, so a query never needs a block outside
 // the texels it covers (the blocks of a collapsed tree's uniform squares may be absent).
 #include "raster_blocked.hpp"
+#include "rgba_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -67,7 +68,8 @@ RasterBlocked::RasterBlocked(const void* section, std::uint64_t size) {
 
 bool RasterBlocked::load_block(int bx, int by, Block* b) const {
     if (bx < 0 || by < 0 || bx >= m_blocks_x || by >= m_blocks_y) return false;
-    const std::uint64_t offset = m_directory[std::size_t(by) * std::size_t(m_blocks_x) + std::size_t(bx)];
+    const std::uint64_t offset =
+        m_directory[std::size_t(by) * std::size_t(m_blocks_x) + std::size_t(bx)];
     const std::uint64_t header = fmt::rblk_header_bytes(std::uint32_t(m_channels));
     // The reader checked every present block; this guard keeps a logic slip in bounds.
     if (offset == fmt::RBLK_ABSENT || offset > m_data_size || m_data_size - offset < header)
@@ -105,8 +107,8 @@ void RasterBlocked::prefix(const Block& b, int x, int y, std::uint64_t* out) con
     const std::uint64_t edges = std::uint64_t(fmt::RBLK_EDGE_ENTRIES) * b.edge_stride;
     for (int c = 0; c < m_channels; ++c) {
         const std::uint64_t plane = xy * b.bias[c] + tx * b.slope_x[c] + ty * b.slope_y[c];
-        std::uint64_t f = b.corner[c] + ux * b.top_slope[c] + uy * b.left_slope[c] +
-                          (plane << b.shift[c]);
+        std::uint64_t f =
+            b.corner[c] + ux * b.top_slope[c] + uy * b.left_slope[c] + (plane << b.shift[c]);
         if (x > 0)  // top(x), entry x - 1
             f += field(b.bits, std::uint64_t(x - 1) * b.edge_stride + b.edge_offset[c],
                        b.edge_bits[c]);
@@ -115,8 +117,7 @@ void RasterBlocked::prefix(const Block& b, int x, int y, std::uint64_t* out) con
                        b.edge_bits[c]);
         if (xy > 0) {  // local(x, y), entry (y - 1) * 16 + x - 1
             const std::uint64_t entry = std::uint64_t(y - 1) * SIDE + std::uint64_t(x - 1);
-            f += field(b.bits, edges + entry * b.local_stride + b.local_offset[c],
-                       b.local_bits[c])
+            f += field(b.bits, edges + entry * b.local_stride + b.local_offset[c], b.local_bits[c])
                  << b.shift[c];
         }
         out[c] = f;
@@ -221,9 +222,8 @@ Rgba RasterBlocked::combine(const std::uint64_t (&F)[4][4][4], const RasterAxis&
         for (int p = 0; p < u.count; ++p) {
             const double w = u.weight[p] * v.weight[q];
             for (int c = 0; c < m_channels; ++c) {
-                const std::uint64_t s = (F[q + 1][p + 1][c] - F[q + 1][p][c] - F[q][p + 1][c] +
-                                         F[q][p][c])
-                                        << shift[c];
+                const std::uint64_t s =
+                    (F[q + 1][p + 1][c] - F[q + 1][p][c] - F[q][p + 1][c] + F[q][p][c]) << shift[c];
                 sum[c] += w * double(std::int64_t(s));  // two's complement of the wrapped sum
             }
         }
@@ -293,8 +293,8 @@ bool RasterBlocked::integrate_weighted(int i0, int j0, int w, int h, const doubl
     return true;
 }
 
-Rgba RasterBlocked::edge_integral(double x0, double y0, double x1, double y1, int side,
-                                  double t0, double t1) const {
+Rgba RasterBlocked::edge_integral(double x0, double y0, double x1, double y1, int side, double t0,
+                                  double t1) const {
     if (!valid()) return {};
     // The texel column (sides 0, 1) or row (2, 3) just inside the side; the line integral is
     // that band's area integral divided by its width.
@@ -320,15 +320,7 @@ Rgba RasterBlocked::edge_integral(double x0, double y0, double x1, double y1, in
 }
 
 Rgba RasterBlocked::expand(const double* values, double alpha_one) const {
-    Rgba out;
-    switch (m_channels) {
-        case 1: out = {values[0], values[0], values[0], alpha_one}; break;
-        case 2: out = {values[0], values[0], values[0], values[1]}; break;
-        case 3: out = {values[0], values[1], values[2], alpha_one}; break;
-        case 4: out = {values[0], values[1], values[2], values[3]}; break;
-        default: break;
-    }
-    return out;
+    return expand_channels(values, m_channels, alpha_one);
 }
 
 namespace {

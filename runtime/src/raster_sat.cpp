@@ -5,6 +5,7 @@
 // and every index is clamped into the table, so a hostile table gives garbage colours but
 // never undefined behaviour.
 #include "raster_sat.hpp"
+#include "rgba_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -268,15 +269,7 @@ bool RasterSat::integrate_weighted(int i0, int j0, int w, int h, const double* w
 }
 
 Rgba RasterSat::expand(const double* values, double alpha_one) const {
-    Rgba out;
-    switch (m_channels) {
-        case 1: out = {values[0], values[0], values[0], alpha_one}; break;
-        case 2: out = {values[0], values[0], values[0], values[1]}; break;
-        case 3: out = {values[0], values[1], values[2], alpha_one}; break;
-        case 4: out = {values[0], values[1], values[2], values[3]}; break;
-        default: break;
-    }
-    return out;
+    return expand_channels(values, m_channels, alpha_one);
 }
 
 Rgba RasterSat::texel(int i, int j) const {

@@ -32,4 +32,16 @@ inline void add_weighted(Rgba* sum, const Rgba& c, double wx, double wy) {
     sum->a += c.a * wx * wy;
 }
 
+/// A stored texel's channels (1 = Y, 2 = Y+A, 3 = RGB, 4 = RGBA; SPEC.md 3.3) as RGBA, with
+/// `alpha_one` standing for the alpha of a source without one (the covered area, for sums).
+inline Rgba expand_channels(const double* values, int channels, double alpha_one) {
+    switch (channels) {
+        case 1: return {values[0], values[0], values[0], alpha_one};
+        case 2: return {values[0], values[0], values[0], values[1]};
+        case 3: return {values[0], values[1], values[2], alpha_one};
+        case 4: return {values[0], values[1], values[2], values[3]};
+        default: return {};
+    }
+}
+
 }  // namespace areal::detail
