@@ -10,6 +10,7 @@
 // line; a success opens in the runtime and integrates to a finite colour.
 #include <areal/areal.hpp>
 #include <areal/packer/pack.hpp>
+#include "fuzz_check.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -20,17 +21,7 @@
 
 #include <unistd.h>
 
-/// An invariant: on violation, say which and abort (the fuzzer keeps the input).
-#define AREAL_FUZZ_CHECK(condition)                                                       \
-    do {                                                                                  \
-        if (!(condition)) {                                                               \
-            std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #condition); \
-            std::abort();                                                                 \
-        }                                                                                 \
-    } while (0)
-
 namespace {
-
 
 std::string temporary_name(const char* ext) {
     const char* dir = std::getenv("TMPDIR");
@@ -42,8 +33,8 @@ std::string temporary_name(const char* ext) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size < 1) return 0;
-    static const char* EXTENSIONS[] = {".png", ".jpg", ".tif", ".exr", ".tga", ".bmp", ".hdr",
-                                       ".pnm"};
+    static const char* EXTENSIONS[] = {".png", ".jpg", ".tif", ".exr",
+                                       ".tga", ".bmp", ".hdr", ".pnm"};
     const std::string path = temporary_name(EXTENSIONS[data[0] % 8]);
     {
         std::FILE* f = std::fopen(path.c_str(), "wb");

@@ -9,6 +9,7 @@
 // message; a success with finite input has a finite colour and a non-negative area; a cover
 // that claims an area error meets delta unless it says it was level-capped, and its claimed
 // error matches its reported areas (the 28 / 6.125 with area_error 0).
+#include "fuzz_check.hpp"
 #include "fuzz_textures.hpp"
 
 #include <areal/areal.hpp>
@@ -21,17 +22,7 @@
 #include <string>
 #include <vector>
 
-/// An invariant: on violation, say which and abort (the fuzzer keeps the input).
-#define AREAL_FUZZ_CHECK(condition)                                                       \
-    do {                                                                                  \
-        if (!(condition)) {                                                               \
-            std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #condition); \
-            std::abort();                                                                 \
-        }                                                                                 \
-    } while (0)
-
 namespace {
-
 
 struct Textures {
     std::vector<areal::fuzz::AlignedFile> files;
@@ -74,7 +65,8 @@ bool finite(const areal::Rgba& c) {
 }
 
 void check_status(areal::Status s, const areal::Error& e) {
-    if (s != areal::Status::ok) AREAL_FUZZ_CHECK(!e.message.empty() && e.message.find('\n') == std::string::npos);
+    if (s != areal::Status::ok)
+        AREAL_FUZZ_CHECK(!e.message.empty() && e.message.find('\n') == std::string::npos);
 }
 
 }  // namespace
@@ -117,7 +109,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check_status(s, e);
     if (s == areal::Status::ok) {
         AREAL_FUZZ_CHECK(all_finite);  // non-finite corners must be refused
-        AREAL_FUZZ_CHECK(finite(r.color) && finite(r.integral) && r.area >= 0 && std::isfinite(r.area));
+        AREAL_FUZZ_CHECK(finite(r.color) && finite(r.integral) && r.area >= 0 &&
+                         std::isfinite(r.area));
         const bool cover = r.stats.set != areal::FragmentSet::none;
         if (cover && r.area > 0) {
             if (!(r.stats.flags & areal::QUAD_LEVEL_CAPPED))

@@ -11,27 +11,18 @@
 #include <areal/areal.hpp>
 #include <areal/format/reader.hpp>
 #include <areal/format/writer.hpp>
+#include "fuzz_check.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <new>
 #include <string>
 #include <vector>
 
-/// An invariant: on violation, say which and abort (the fuzzer keeps the input).
-#define AREAL_FUZZ_CHECK(condition)                                                       \
-    do {                                                                                  \
-        if (!(condition)) {                                                               \
-            std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #condition); \
-            std::abort();                                                                 \
-        }                                                                                 \
-    } while (0)
-
 namespace {
-
 
 bool inside(const void* p, std::size_t n, const std::uint8_t* base, std::size_t size) {
     const auto* q = static_cast<const std::uint8_t*>(p);
@@ -55,8 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!accepted) {
         AREAL_FUZZ_CHECK(!error.empty() && error.find('\n') == std::string::npos);
     } else {
-        AREAL_FUZZ_CHECK(inside(view.nodes, std::size_t(view.node_count) * sizeof(areal::format::Node), block,
-                     size));
+        AREAL_FUZZ_CHECK(inside(
+            view.nodes, std::size_t(view.node_count) * sizeof(areal::format::Node), block, size));
         if (view.raster) {
             const std::uint64_t count = std::uint64_t(view.raster->width + 1) *
                                         (view.raster->height + 1) * view.raster->channels;
@@ -67,7 +58,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         AREAL_FUZZ_CHECK(tex != nullptr);
         areal::AreaIntegral a;
         if (tex->integrate_rect(0, 0, 1, 1, {}, &a, &e) == areal::Status::ok)
-            AREAL_FUZZ_CHECK(std::isfinite(a.integral.r) && std::isfinite(a.integral.a) && a.area == 1.0);
+            AREAL_FUZZ_CHECK(std::isfinite(a.integral.r) && std::isfinite(a.integral.a) &&
+                             a.area == 1.0);
     }
     ::operator delete(block, std::align_val_t(8));
     return 0;
