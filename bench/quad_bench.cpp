@@ -46,6 +46,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -266,6 +267,23 @@ Scene make_sphere_scene(int width, int height) {
             s.quads.push_back(q);
         }
     return s;
+}
+
+/// FNV-1a over the bit patterns of every corner, in quad order: two runs built the same
+/// footprint set exactly when their checksums (and quad counts) agree.
+std::uint64_t footprint_checksum(const std::vector<Quad>& quads) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (const Quad& q : quads)
+        for (const areal::Vec2& p : q)
+            for (double v : {p.x, p.y}) {
+                std::uint64_t bits = 0;
+                std::memcpy(&bits, &v, sizeof bits);
+                for (int b = 0; b < 8; ++b) {
+                    h ^= (bits >> (8 * b)) & 0xffu;
+                    h *= 1099511628211ull;
+                }
+            }
+    return h;
 }
 
 double quantile(std::vector<double> v, double q) {
@@ -680,6 +698,12 @@ std::string strf(const char* f, double v) {
     return buf;
 }
 
+std::string strf_hex(std::uint64_t v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
 std::string strf_err(double v) { return v == 0 ? "0" : strf("%.2e", v); }
 
 std::string table_header() {
@@ -981,6 +1005,7 @@ struct Options {
     fs::path out_dir = ".";
     fs::path data_dir = "areal_quad_bench_data";
     int width = 256, height = 192;
+    bool footprints_only = false;  ///< print the footprint sets' counts and checksums, stop
 };
 
 bool parse_args(int argc, char** argv, Options* opt) {
@@ -1010,6 +1035,8 @@ bool parse_args(int argc, char** argv, Options* opt) {
                 return false;
             }
             (a == "--width" ? opt->width : opt->height) = n;
+        } else if (a == "--footprints") {
+            opt->footprints_only = true;
         } else if (a == "--quick") {
             opt->width = 64;
             opt->height = 48;
@@ -1051,6 +1078,20 @@ int main(int argc, char** argv) {
     info.height = opt.height;
     info.overhead_ns = timer_overhead_ns();
 
+    std::vector<Scene> scenes;
+    scenes.push_back(make_plane_scene(opt.width, opt.height));
+    scenes.push_back(make_sphere_scene(opt.width, opt.height));
+    for (Scene& s : scenes) {
+        measure_footprints(s);
+        std::cout << s.name << ": " << s.quads.size() << " quads of " << s.pixels << " pixels ("
+                  << s.skipped_miss << " skipped: corner missed, " << s.skipped_pole
+                  << " skipped: pole); footprint width " << strf("%.3g", s.summary.width_min)
+                  << " .. " << strf("%.3g", s.summary.width_max) << " texels, anisotropy up to "
+                  << strf("%.3g", s.summary.aniso_max) << "; corner checksum "
+                  << strf_hex(footprint_checksum(s.quads)) << "\n";
+    }
+    if (opt.footprints_only) return 0;
+
     std::error_code ec;
     fs::create_directories(opt.data_dir, ec);
     if (ec) {
@@ -1078,17 +1119,6 @@ int main(int argc, char** argv) {
         if (!make_oiio_texture(t.image, opt.data_dir, t.name, &t.tx_path)) return 1;
     }
 
-    std::vector<Scene> scenes;
-    scenes.push_back(make_plane_scene(opt.width, opt.height));
-    scenes.push_back(make_sphere_scene(opt.width, opt.height));
-    for (Scene& s : scenes) {
-        measure_footprints(s);
-        std::cout << s.name << ": " << s.quads.size() << " quads of " << s.pixels << " pixels ("
-                  << s.skipped_miss << " skipped: corner missed, " << s.skipped_pole
-                  << " skipped: pole); footprint width " << strf("%.3g", s.summary.width_min)
-                  << " .. " << strf("%.3g", s.summary.width_max) << " texels, anisotropy up to "
-                  << strf("%.3g", s.summary.aniso_max) << "\n";
-    }
     std::cout << "timer overhead " << strf("%.0f", info.overhead_ns) << " ns (subtracted)\n\n";
 
     OIIO::TextureSystem* ts = OIIO::TextureSystem::create(false);
