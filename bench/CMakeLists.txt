@@ -7,12 +7,13 @@
 # The bench may link OpenImageIO (for the TextureSystem it compares against); the runtime
 # library it measures does not.
 
+# Its cameras, corner grids and footprint quads are the viewer's (areal_view_camera).
 add_executable(areal_quad_bench quad_bench.cpp)
 # The test fixture packs an in-memory image straight through the format writer, so the
 # texture the bench measures is exact and independent of the packer and of image I/O.
 target_include_directories(areal_quad_bench SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(areal_quad_bench PRIVATE
-  areal::areal areal::format_writer OpenImageIO::OpenImageIO areal_warnings)
+  areal::areal areal::format_writer areal::view_camera OpenImageIO::OpenImageIO areal_warnings)
 
 # integrate_rect of the blocked raster payload beside the 64-bit table (issue 11; H6).
 add_executable(areal_raster_bench raster_bench.cpp)

@@ -30,6 +30,8 @@
 #include <algorithm>
 
 #include <areal/areal.hpp>
+#include <areal/view/camera.hpp>
+#include <areal/view/footprint.hpp>
 
 #include "packed_texture_fixture.hpp"
 
@@ -60,6 +62,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+namespace view = areal::view;
 using Clock = std::chrono::steady_clock;
 using Quad = std::array<areal::Vec2, 4>;
 
@@ -73,50 +76,16 @@ struct Rgb {
     double r = 0, g = 0, b = 0;
 };
 
-// ------------------------------------------------------------------------------------------
-// Small vector algebra for the cameras.
-
-struct Vec3 {
-    double x = 0, y = 0, z = 0;
-};
-Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec3 operator*(Vec3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 cross(Vec3 a, Vec3 b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-Vec3 normalize(Vec3 a) { return a * (1.0 / std::sqrt(dot(a, a))); }
-
-/// A pinhole camera; corner_ray(i, j) is the ray through pixel corner (i, j), i in [0, W],
-/// j in [0, H], j = 0 at the top of the image.
-struct Camera {
-    Vec3 pos, right, up, forward;
-    double tan_half_v = 0, aspect = 1;
-    int width = 0, height = 0;
-
-    Vec3 corner_ray(int i, int j) const {
-        const double x = (2.0 * i / width - 1.0) * tan_half_v * aspect;
-        const double y = (1.0 - 2.0 * j / height) * tan_half_v;
-        return normalize(forward + right * x + up * y);
-    }
-};
-
-Camera look_along(Vec3 pos, Vec3 forward, double vfov_deg, int width, int height) {
-    Camera cam;
-    cam.pos = pos;
-    cam.forward = normalize(forward);
-    cam.right = normalize(cross(Vec3{0, 1, 0}, cam.forward));
-    cam.up = cross(cam.forward, cam.right);
-    cam.tan_half_v = std::tan(vfov_deg * PI / 360.0);
-    cam.aspect = double(width) / double(height);
-    cam.width = width;
-    cam.height = height;
-    return cam;
+std::string strf(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
 }
 
 // ------------------------------------------------------------------------------------------
-// Scenes: the footprint sets.
+// Scenes: the footprint sets. The camera, the corner-ray grid and the quads' seam, pole and
+// shape measures are the viewer's (areal_view_camera, viewer/include/areal/view/), so the
+// bench measures footprints built exactly as areal-view builds them.
 
 struct FootprintSummary {
     double width_min = 0, width_median = 0, width_max = 0;  ///< sqrt(area), texels
@@ -137,41 +106,67 @@ struct Scene {
     std::vector<double> anisotropy;  ///< per quad: singular-value ratio of the Jacobian
 };
 
-/// Corner hits of one camera over one surface, then the quads of the pixels whose four
-/// corners all hit.
+/// Corner hits of one camera over one surface.
+///
+/// The bench's images are the viewer's screen mirrored left to right: its pixel (i, j) has
+/// the corners of screen columns W - i and W - i - 1. Its first camera had right = up x
+/// forward, the viewer's has forward x up; reading the viewer's grid from the right keeps the
+/// footprint sets of every earlier run bit for bit (when W is a power of two, as in every
+/// preset, screen x at column W - i is exactly minus that at column i; `--footprints` prints
+/// the checksum that shows it).
 struct CornerGrid {
-    int width = 0, height = 0;
+    view::CornerIndex index;
     std::vector<char> hit;
-    std::vector<areal::Vec2> uv;
+    std::vector<view::Point2> uv;
     std::vector<double> phi;  ///< longitude of the hit (sphere only), for the pole test
-    std::size_t index(int i, int j) const {
-        return std::size_t(j) * std::size_t(width + 1) + std::size_t(i);
+
+    CornerGrid(int width, int height) : index{width, height} {
+        hit.assign(index.count(), 0);
+        uv.resize(index.count());
+    }
+    /// Grid indices of the bench pixel (i, j)'s corners a, b, c, d (b right of a, d below a).
+    std::array<std::size_t, 4> pixel_corners(int i, int j) const {
+        const int left = index.width - i, right = left - 1;
+        return {index(left, j), index(right, j), index(right, j + 1), index(left, j + 1)};
+    }
+    bool all_hit(const std::array<std::size_t, 4>& c) const {
+        return hit[c[0]] && hit[c[1]] && hit[c[2]] && hit[c[3]];
+    }
+    view::Quad2 quad(const std::array<std::size_t, 4>& c) const {
+        return {uv[c[0]], uv[c[1]], uv[c[2]], uv[c[3]]};
     }
 };
 
-/// Plane y = 0 under a camera 1 unit above it, pitched 20 degrees down and turned 30 degrees
-/// so texture axes and screen axes differ; the texture repeats every 16 world units, which
-/// makes the nearest footprints about half a texel wide (magnification) while those in the rows
-/// just below the horizon span many tiles.
-Scene make_plane_scene(int width, int height) {
-    const double yaw = 30.0 * PI / 180.0, pitch = -20.0 * PI / 180.0;
-    const Vec3 forward{std::cos(pitch) * std::sin(yaw), std::sin(pitch),
-                       std::cos(pitch) * std::cos(yaw)};
-    const Camera cam = look_along({0.3, 1.0, 0.7}, forward, 60.0, width, height);
+Quad runtime_quad(const view::Quad2& q) {
+    return {areal::Vec2{q[0].x, q[0].y}, areal::Vec2{q[1].x, q[1].y},
+            areal::Vec2{q[2].x, q[2].y}, areal::Vec2{q[3].x, q[3].y}};
+}
+
+/// The plane scene's camera: 1 unit above the plane at (0.3, 1, 0.7), turned by `yaw_deg`
+/// (so texture and screen axes differ) and pitched down by `pitch_deg`.
+struct PlaneView {
+    double yaw_deg = 30, pitch_deg = 20, vfov_deg = 60;
+};
+
+/// Plane y = 0 under a pinhole camera; the texture repeats every 16 world units, which makes
+/// the nearest footprints about half a texel wide at 256 x 192 (magnification) while those
+/// in the rows just below the horizon span many tiles.
+Scene make_plane_scene(int width, int height, const PlaneView& pv = {}) {
+    const double yaw = pv.yaw_deg * PI / 180.0, pitch = -pv.pitch_deg * PI / 180.0;
+    const view::Vec3 forward{std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                             std::cos(pitch) * std::cos(yaw)};
+    const view::Camera cam =
+        view::Camera::look_along({0.3, 1.0, 0.7}, forward, {0, 1, 0}, pv.vfov_deg, width, height);
     const double tiles_per_unit = 1.0 / 16.0;
 
-    CornerGrid g;
-    g.width = width;
-    g.height = height;
-    const std::size_t n = std::size_t(width + 1) * std::size_t(height + 1);
-    g.hit.assign(n, 0);
-    g.uv.resize(n);
+    CornerGrid g(width, height);
     for (int j = 0; j <= height; ++j)
         for (int i = 0; i <= width; ++i) {
-            const Vec3 d = cam.corner_ray(i, j);
+            const view::Ray ray = cam.corner_ray(i, j);
+            const view::Vec3 d = ray.direction;
             if (!(d.y < 0)) continue;  // parallel to or away from the plane: a miss
-            const double t = -cam.pos.y / d.y;
-            const Vec3 p = cam.pos + d * t;
+            const double t = -ray.origin.y / d.y;
+            const view::Vec3 p = ray.origin + d * t;
             g.hit[g.index(i, j)] = 1;
             g.uv[g.index(i, j)] = {p.x * tiles_per_unit, p.z * tiles_per_unit};
         }
@@ -179,53 +174,50 @@ Scene make_plane_scene(int width, int height) {
     Scene s;
     s.name = "plane";
     s.description = "pinhole camera " + std::to_string(width) + "x" + std::to_string(height) +
-                    ", vertical fov 60 deg, 1 unit above an infinite plane, pitch -20 deg, yaw "
-                    "30 deg; texture repeats every 16 units";
+                    ", vertical fov " + strf("%g", pv.vfov_deg) +
+                    " deg, 1 unit above an infinite plane, pitch -" + strf("%g", pv.pitch_deg) +
+                    " deg, yaw " + strf("%g", pv.yaw_deg) + " deg; texture repeats every 16 units";
     for (int j = 0; j < height; ++j)
         for (int i = 0; i < width; ++i) {
             ++s.pixels;
-            const std::size_t c[4] = {g.index(i, j), g.index(i + 1, j), g.index(i + 1, j + 1),
-                                      g.index(i, j + 1)};
-            if (!(g.hit[c[0]] && g.hit[c[1]] && g.hit[c[2]] && g.hit[c[3]])) {
+            const std::array<std::size_t, 4> c = g.pixel_corners(i, j);
+            if (!g.all_hit(c)) {
                 ++s.skipped_miss;
                 continue;
             }
-            s.quads.push_back({g.uv[c[0]], g.uv[c[1]], g.uv[c[2]], g.uv[c[3]]});
+            s.quads.push_back(runtime_quad(g.quad(c)));
         }
     return s;
 }
 
 /// Unit sphere seen from distance 3 at 35 degrees elevation (so the north pole is on the
 /// visible disc), spherical mapping u = 2 * longitude / 2pi, v = latitude-from-north / pi: the
-/// texture wraps twice around and once from pole to pole. Seam: each corner's u is taken as
-/// the representative (modulo the period 2) nearest the first corner's. Poles: a pixel whose
-/// corners wind around a pole has no quad (its true footprint is not a quadrilateral in
-/// (u, v)); it is skipped and counted. Pixels next to the pole are kept: they are the most
-/// anisotropic footprints of the set.
-Scene make_sphere_scene(int width, int height) {
+/// texture wraps twice around and once from pole to pole. Seam: view::unwrap_u (each
+/// corner's u the representative nearest the first corner's). Poles: a pixel whose corners
+/// wind around a pole (view::axis_winding) has no quad (its true footprint is not a
+/// quadrilateral in (u, v)); it is skipped and counted. Pixels next to the pole are kept:
+/// they are the most anisotropic footprints of the set.
+Scene make_sphere_scene(int width, int height, double vfov_deg = 45) {
     const double el = 35.0 * PI / 180.0, az = 20.0 * PI / 180.0;
-    const Vec3 pos =
-        Vec3{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)} * 3.0;
-    const Camera cam = look_along(pos, Vec3{} - pos, 45.0, width, height);
+    const view::Vec3 pos =
+        view::Vec3{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)} * 3.0;
+    const view::Camera cam =
+        view::Camera::look_along(pos, view::Vec3{} - pos, {0, 1, 0}, vfov_deg, width, height);
     const double u_repeats = 2.0, v_repeats = 1.0;
 
-    CornerGrid g;
-    g.width = width;
-    g.height = height;
-    const std::size_t n = std::size_t(width + 1) * std::size_t(height + 1);
-    g.hit.assign(n, 0);
-    g.uv.resize(n);
-    g.phi.resize(n);
+    CornerGrid g(width, height);
+    g.phi.resize(g.index.count());
     for (int j = 0; j <= height; ++j)
         for (int i = 0; i <= width; ++i) {
-            const Vec3 d = cam.corner_ray(i, j);
-            // |pos + t d|^2 = 1 with |d| = 1: t^2 + 2 (pos.d) t + |pos|^2 - 1 = 0.
-            const double b = dot(cam.pos, d);
-            const double disc = b * b - (dot(cam.pos, cam.pos) - 1.0);
+            const view::Ray ray = cam.corner_ray(i, j);
+            const view::Vec3 o = ray.origin, d = ray.direction;
+            // |o + t d|^2 = 1 with |d| = 1: t^2 + 2 (o.d) t + |o|^2 - 1 = 0.
+            const double b = view::dot(o, d);
+            const double disc = b * b - (view::dot(o, o) - 1.0);
             if (!(disc > 0)) continue;
             const double t = -b - std::sqrt(disc);
             if (!(t > 0)) continue;
-            const Vec3 p = cam.pos + d * t;
+            const view::Vec3 p = o + d * t;
             const double phi = std::atan2(p.z, p.x);
             const double theta = std::acos(std::clamp(p.y, -1.0, 1.0));
             g.hit[g.index(i, j)] = 1;
@@ -233,38 +225,29 @@ Scene make_sphere_scene(int width, int height) {
             g.uv[g.index(i, j)] = {phi / (2 * PI) * u_repeats, theta / PI * v_repeats};
         }
 
-    auto wrapped = [](double x, double period) { return x - period * std::round(x / period); };
     Scene s;
     s.name = "sphere";
     s.description = "pinhole camera " + std::to_string(width) + "x" + std::to_string(height) +
-                    ", vertical fov 45 deg, unit sphere at distance 3, elevation 35 deg; "
-                    "spherical mapping, texture twice around, once pole to pole";
+                    ", vertical fov " + strf("%g", vfov_deg) +
+                    " deg, unit sphere at distance 3, elevation 35 deg; spherical mapping, "
+                    "texture twice around, once pole to pole";
     for (int j = 0; j < height; ++j)
         for (int i = 0; i < width; ++i) {
-            const std::size_t c[4] = {g.index(i, j), g.index(i + 1, j), g.index(i + 1, j + 1),
-                                      g.index(i, j + 1)};
+            const std::array<std::size_t, 4> c = g.pixel_corners(i, j);
             const bool any = g.hit[c[0]] || g.hit[c[1]] || g.hit[c[2]] || g.hit[c[3]];
             if (!any) continue;  // background: not a pixel of the sphere
             ++s.pixels;
-            if (!(g.hit[c[0]] && g.hit[c[1]] && g.hit[c[2]] && g.hit[c[3]])) {
+            if (!g.all_hit(c)) {
                 ++s.skipped_miss;
                 continue;
             }
-            // Winding of the corners' longitudes around the loop: +-2pi iff a pole is inside.
-            double winding = 0;
-            for (int k = 0; k < 4; ++k)
-                winding += wrapped(g.phi[c[(k + 1) % 4]] - g.phi[c[k]], 2 * PI);
-            if (std::fabs(winding) > PI) {
+            if (view::axis_winding({g.phi[c[0]], g.phi[c[1]], g.phi[c[2]], g.phi[c[3]]}) != 0) {
                 ++s.skipped_pole;
                 continue;
             }
-            Quad q;
-            for (int k = 0; k < 4; ++k) {
-                q[std::size_t(k)] = g.uv[c[k]];
-                q[std::size_t(k)].x =
-                    g.uv[c[0]].x + wrapped(g.uv[c[k]].x - g.uv[c[0]].x, u_repeats);
-            }
-            s.quads.push_back(q);
+            view::Quad2 q = g.quad(c);
+            view::unwrap_u(q, u_repeats);
+            s.quads.push_back(runtime_quad(q));
         }
     return s;
 }
@@ -293,7 +276,8 @@ double quantile(std::vector<double> v, double q) {
     return v[at];
 }
 
-/// Measures every quad of the scene (size and anisotropy) and summarises them.
+/// Measures every quad of the scene (view::measure: size, and anisotropy as the ratio of the
+/// pixel Jacobian's singular values) and summarises them.
 void measure_footprints(Scene& scene) {
     const std::vector<Quad>& quads = scene.quads;
     std::vector<double>& widths = scene.width;
@@ -304,31 +288,19 @@ void measure_footprints(Scene& scene) {
     std::size_t magnified = 0;
     const double T = TEXTURE_SIDE;
     for (const Quad& q : quads) {
-        double area2 = 0;
+        view::Quad2 q2;
         double x0 = q[0].x, x1 = q[0].x, y0 = q[0].y, y1 = q[0].y;
         for (std::size_t k = 0; k < 4; ++k) {
-            const areal::Vec2& p = q[k];
-            const areal::Vec2& r = q[(k + 1) % 4];
-            area2 += p.x * r.y - r.x * p.y;
-            x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
-            y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+            q2[k] = {q[k].x, q[k].y};
+            x0 = std::min(x0, q[k].x), x1 = std::max(x1, q[k].x);
+            y0 = std::min(y0, q[k].y), y1 = std::max(y1, q[k].y);
         }
-        const double w = std::sqrt(std::fabs(area2) / 2) * T;
+        const view::QuadMeasure m = view::measure(q2);
+        const double w = m.width * T;
         widths.push_back(w);
         if (w < 1) ++magnified;
         s.extent_max_tiles = std::max({s.extent_max_tiles, x1 - x0, y1 - y0});
-        // Anisotropy: the ratio of the singular values of the Jacobian [dP/dx dP/dy], from
-        // averaged opposite edges; s1^2 + s2^2 = |J|_F^2 and s1 s2 = |det J|.
-        const double ax = ((q[1].x - q[0].x) + (q[2].x - q[3].x)) / 2;
-        const double ay = ((q[1].y - q[0].y) + (q[2].y - q[3].y)) / 2;
-        const double bx = ((q[3].x - q[0].x) + (q[2].x - q[1].x)) / 2;
-        const double by = ((q[3].y - q[0].y) + (q[2].y - q[1].y)) / 2;
-        const double f2 = ax * ax + ay * ay + bx * bx + by * by;
-        const double det = std::fabs(ax * by - ay * bx);
-        const double disc = std::sqrt(std::max(0.0, f2 * f2 - 4 * det * det));
-        const double s1 = std::sqrt((f2 + disc) / 2),
-                     s2 = std::sqrt(std::max(0.0, (f2 - disc) / 2));
-        anisos.push_back(s2 > 0 ? s1 / s2 : INFINITY);
+        anisos.push_back(m.anisotropy);
     }
     s.width_min = quantile(widths, 0);
     s.width_median = quantile(widths, 0.5);
@@ -690,12 +662,6 @@ std::string cpu_model() {
             if (colon != std::string::npos) return line.substr(colon + 2);
         }
     return "unknown CPU";
-}
-
-std::string strf(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
 }
 
 std::string strf_hex(std::uint64_t v) {
