@@ -19,13 +19,18 @@
 //     the centres of an N x N grid in the quad's bilinear parameterisation (Jacobian-weighted);
 //   - OpenImageIO TextureSystem: trilinear, anisotropic 4, 16, 32, fed the quad's centre and
 //     derivatives.
-// Each quad is timed on its own with steady_clock (one thread, scanline order): ROUNDS rounds
-// of every method, each an untimed warm-up pass then a timed pass; a quad keeps its fastest
-// round; the harness's own cost, measured at start-up, is subtracted (see run_methods).
-// Output: a table on stdout, and quad_table.md and quad_results.csv in --out-dir; then
-// bench/plot_quad.py draws the error-against-time plot from the CSV.
+// Each quad is timed on its own with steady_clock (one thread, scanline order): `--rounds`
+// rounds (3) of every method, each a pass over all quads timed as a whole (the frame's mean
+// per lookup, and the warm-up) then a pass timing each quad; a quad keeps its fastest round;
+// the harness's own cost, measured at start-up, is subtracted (see run_methods). Per method:
+// median, p99, mean and max ns per quad and the pass mean, beside RMSE and max abs error.
+// Output: a table on stdout, and quad_table.md (with the cost breakdown by footprint width
+// and anisotropy of issue 10), quad_results.csv and quad_bins.csv in --out-dir; then
+// bench/plot_quad.py draws the error-against-time plot from the CSV. `--issue10` runs issue
+// 10's harness instead (512 x 512, the plane's horizon in view, the methods of its table).
 //
 // Usage: areal_quad_bench [--out-dir DIR] [--data-dir DIR] [--width W --height H] [--quick]
+//                         [--issue10] [--rounds N] [--note TEXT] [--footprints]
 
 #include <algorithm>
 
@@ -70,7 +75,7 @@ constexpr int TEXTURE_SIDE = 1024;
 constexpr double PI = 3.14159265358979323846;
 const std::vector<double> DELTAS = {0.5, 0.2, 0.1, 0.05, 0.02, 0.01};
 const std::vector<int> SUPERSAMPLE_N = {1, 2, 4, 8, 16};
-const std::vector<int> OIIO_ANISO = {4, 16, 32};
+const std::vector<int> OIIO_ANISO = {0, 4, 16, 32};  ///< 0: trilinear
 
 struct Rgb {
     double r = 0, g = 0, b = 0;
@@ -138,8 +143,8 @@ struct CornerGrid {
 };
 
 Quad runtime_quad(const view::Quad2& q) {
-    return {areal::Vec2{q[0].x, q[0].y}, areal::Vec2{q[1].x, q[1].y},
-            areal::Vec2{q[2].x, q[2].y}, areal::Vec2{q[3].x, q[3].y}};
+    return {areal::Vec2{q[0].x, q[0].y}, areal::Vec2{q[1].x, q[1].y}, areal::Vec2{q[2].x, q[2].y},
+            areal::Vec2{q[3].x, q[3].y}};
 }
 
 /// The plane scene's camera: 1 unit above the plane at (0.3, 1, 0.7), turned by `yaw_deg`
@@ -447,15 +452,19 @@ struct MethodResult {
     std::string label;
     double param = 0;  ///< delta, N, or anisotropy (0: trilinear)
     std::size_t count = 0, failures = 0;
-    double median_ns = 0, p99_ns = 0, mean_ns = 0;
+    double median_ns = 0, p99_ns = 0, mean_ns = 0, max_ns = 0;  ///< over quads, each timed alone
+    /// Whole untimed passes timed as one (a frame's view: mean ns per lookup over all quads,
+    /// caches as a batch leaves them): the fastest and the slowest round.
+    double pass_mean_ns = 0, pass_mean_slowest_ns = 0;
     double rmse = 0, max_abs = 0;
     bool has_stats = false;  ///< areal rows: the QuadStats aggregates below are set
     double mean_fragments = 0, mean_child_fragments = 0, mean_nodes = 0;
     double mean_area_error = 0, max_area_error = 0;
     std::uint64_t refinements = 0, refined_quads = 0, fallbacks = 0, capped = 0, exact_cheaper = 0;
     std::uint64_t degenerate = 0, self_intersecting = 0;
-    std::vector<float> quad_ns;         ///< per quad, the timed call
-    std::vector<float> quad_fragments;  ///< per quad, QuadStats::fragments (areal rows)
+    std::vector<float> quad_ns;             ///< per quad, the timed call
+    std::vector<float> quad_fragments;      ///< per quad, QuadStats::fragments (areal rows)
+    std::vector<std::uint32_t> quad_flags;  ///< per quad, QuadStats::flags (areal rows)
 };
 
 /// One way of computing a quad's colour: writes it to `out`, returns false on failure.
@@ -490,21 +499,31 @@ struct Method {
     std::vector<areal::QuadStats> stats;  ///< areal rows: per quad, from the last call
 };
 
-/// The timing protocol. A round runs every method in turn; for each method, one untimed pass
-/// over all quads (warm-up: its own data in the CPU caches, OIIO's tiles loaded) and then one
-/// pass timing each quad on its own. Each quad keeps its fastest of ROUNDS rounds, so a burst
-/// of other work on this shared machine during one method's pass does not stick to it.
-constexpr int ROUNDS = 3;
-
-void run_methods(std::vector<Method>& methods, std::size_t n, double overhead_ns) {
+/// The timing protocol. A round runs every method in turn; for each method, one pass over
+/// all quads timed as a whole (also the warm-up: its own data in the CPU caches, OIIO's tiles
+/// loaded) and then one pass timing each quad on its own. Each quad keeps its fastest of
+/// `rounds` rounds, so a burst of other work on this shared machine during one method's pass
+/// does not stick to it.
+void run_methods(std::vector<Method>& methods, std::size_t n, double overhead_ns, int rounds) {
     for (Method& m : methods) {
         m.out.assign(n, Rgb{});
         m.best_ns.assign(n, INFINITY);
+        m.row.pass_mean_ns = INFINITY;
+        m.row.pass_mean_slowest_ns = 0;
     }
-    for (int round = 0; round < ROUNDS; ++round)
+    for (int round = 0; round < rounds; ++round)
         for (Method& m : methods) {
-            for (std::size_t i = 0; i < n; ++i)
-                if (!m.eval(i, m.out[i]) && round == 0) ++m.row.failures;
+            std::size_t failures = 0;
+            const auto t0 = Clock::now();
+            for (std::size_t i = 0; i < n; ++i) failures += !m.eval(i, m.out[i]);
+            const double pass_ns =
+                std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+            if (round == 0) m.row.failures = failures;
+            if (n) {
+                m.row.pass_mean_ns = std::min(m.row.pass_mean_ns, pass_ns / double(n));
+                m.row.pass_mean_slowest_ns =
+                    std::max(m.row.pass_mean_slowest_ns, pass_ns / double(n));
+            }
             for (std::size_t i = 0; i < n; ++i)
                 m.best_ns[i] = std::min(m.best_ns[i], time_one(m.eval, i, m.out[i]));
         }
@@ -521,7 +540,9 @@ void run_methods(std::vector<Method>& methods, std::size_t n, double overhead_ns
         r.count = n;
         r.median_ns = quantile(ns, 0.5);
         r.p99_ns = quantile(ns, 0.99);
+        r.max_ns = quantile(ns, 1);
         r.mean_ns = n ? total / double(n) : 0;
+        if (!n) r.pass_mean_ns = 0;
     }
 }
 
@@ -635,6 +656,7 @@ OiioQuery oiio_query(const Quad& q) {
 struct Combo {
     std::string scene, texture;
     double range = 0;
+    std::size_t ref_capped = 0;  ///< reference quads over the exact mode's work bound
     std::vector<MethodResult> rows;
 };
 
@@ -644,6 +666,9 @@ struct RunInfo {
     double overhead_ns = 0;
     double total_seconds = 0;
     int width = 0, height = 0;
+    int rounds = 3;
+    std::string preset;  ///< which footprint sets and methods
+    std::string note;    ///< --note: e.g. the commit measured
 };
 
 std::string read_first_line(const char* path) {
@@ -673,17 +698,19 @@ std::string strf_hex(std::uint64_t v) {
 std::string strf_err(double v) { return v == 0 ? "0" : strf("%.2e", v); }
 
 std::string table_header() {
-    return "| method | median ns | p99 ns | mean ns | RMSE | max abs | max abs / range | "
-           "frags/quad | child frags/quad | nodes/quad | refined quads (refinements) | fallbacks | "
-           "capped | exact (cheaper) |\n"
-           "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    return "| method | median ns | p99 ns | mean ns | max ns | pass mean ns | RMSE | max abs | "
+           "max abs / range | frags/quad | child frags/quad | nodes/quad | refined quads "
+           "(refinements) | fallbacks | capped | exact (cheaper) |\n"
+           "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
 }
 
 std::string table_row(const MethodResult& r, double range) {
     std::ostringstream o;
     o << "| " << r.label << " | " << strf("%.0f", r.median_ns) << " | " << strf("%.0f", r.p99_ns)
-      << " | " << strf("%.0f", r.mean_ns) << " | " << strf_err(r.rmse) << " | "
-      << strf_err(r.max_abs) << " | " << strf("%.3f", r.max_abs / range) << " | ";
+      << " | " << strf("%.0f", r.mean_ns) << " | " << strf("%.0f", r.max_ns) << " | "
+      << strf("%.0f", r.pass_mean_ns) << " - " << strf("%.0f", r.pass_mean_slowest_ns) << " | "
+      << strf_err(r.rmse) << " | " << strf_err(r.max_abs) << " | "
+      << strf("%.3f", r.max_abs / range) << " | ";
     if (r.has_stats)
         o << strf("%.1f", r.mean_fragments) << " | " << strf("%.1f", r.mean_child_fragments)
           << " | " << strf("%.1f", r.mean_nodes) << " | " << r.refined_quads << " ("
@@ -700,65 +727,185 @@ const MethodResult* find(const Combo& c, const std::string& family, double param
     return nullptr;
 }
 
-/// Median of the per-quad times of `r` over the quads `idx`.
-double median_over(const MethodResult& r, const std::vector<std::size_t>& idx) {
-    std::vector<double> v;
-    v.reserve(idx.size());
-    for (std::size_t i : idx) v.push_back(r.quad_ns[i]);
-    return quantile(v, 0.5);
+/// One axis of the cost breakdown: bins [edges[b], edges[b+1]) of a per-quad measure, the
+/// last bin closed (it takes inf: a degenerate quad's anisotropy).
+struct BinAxis {
+    const char* name;  ///< "width" or "anisotropy"
+    const char* title;
+    std::vector<double> edges;
+    bool anisotropy;
+};
+
+const std::vector<BinAxis>& bin_axes() {
+    static const std::vector<BinAxis> axes = {
+        {"width", "footprint width sqrt(area), texels", {0, 1, 4, 16, 64, 256, INFINITY}, false},
+        {"anisotropy", "anisotropy", {1, 2, 8, 32, 128, INFINITY}, true}};
+    return axes;
 }
 
-/// Where the time goes: per-quad cost binned by footprint anisotropy and by footprint size,
-/// for one texture per scene (the walk's cost does not depend on the texels' values).
-std::string shape_section(const std::vector<Scene>& scenes, const std::vector<Combo>& combos,
-                          const std::string& texture) {
+/// Quads of `scene` in each bin of `axis` (index lists, one per bin).
+std::vector<std::vector<std::size_t>> bin_quads(const Scene& scene, const BinAxis& axis) {
+    std::vector<std::vector<std::size_t>> bins(axis.edges.size() - 1);
+    for (std::size_t i = 0; i < scene.quads.size(); ++i) {
+        const double v = axis.anisotropy ? scene.anisotropy[i] : scene.width[i];
+        std::size_t b = 0;
+        while (b + 1 < bins.size() && !(v < axis.edges[b + 1])) ++b;
+        bins[b].push_back(i);
+    }
+    return bins;
+}
+
+std::string bin_label(const BinAxis& axis, std::size_t b) {
+    const double lo = axis.edges[b], hi = axis.edges[b + 1];
+    if (b == 0) return "< " + strf("%g", hi);
+    if (std::isinf(hi)) return "> " + strf("%g", lo);
+    return strf("%g", lo) + " - " + strf("%g", hi);
+}
+
+/// Per-bin timing of one method over the quads `idx`.
+struct BinCost {
+    std::size_t quads = 0;
+    double median_ns = 0, mean_ns = 0, p99_ns = 0, max_ns = 0;
+    double share = 0;  ///< the bin's part of the method's summed time over all quads
+};
+
+BinCost bin_cost(const MethodResult& r, const std::vector<std::size_t>& idx) {
+    BinCost c;
+    c.quads = idx.size();
+    if (idx.empty()) return c;
+    std::vector<double> v;
+    v.reserve(idx.size());
+    double sum = 0, total = 0;
+    for (std::size_t i : idx) v.push_back(r.quad_ns[i]), sum += r.quad_ns[i];
+    for (float t : r.quad_ns) total += t;
+    c.median_ns = quantile(v, 0.5);
+    c.p99_ns = quantile(v, 0.99);
+    c.max_ns = quantile(v, 1);
+    c.mean_ns = sum / double(idx.size());
+    c.share = total > 0 ? sum / total : 0;
+    return c;
+}
+
+/// The methods the breakdown follows (issue 10's evidence), those of the run that exist.
+std::vector<const MethodResult*> breakdown_methods(const Combo& c) {
+    std::vector<const MethodResult*> out;
+    for (const MethodResult* r :
+         {find(c, "areal", 0.05), find(c, "areal-cover", 0.05), find(c, "areal", 0.01),
+          find(c, "exact", 0), find(c, "supersample", 16)})
+        if (r) out.push_back(r);
+    return out;
+}
+
+/// Path counts of an areal row over the quads `idx`: exact where cheaper, the exact fallback,
+/// capped at the work bound, and the cover (everything else but degenerate quads).
+struct PathCounts {
+    std::size_t exact_cheaper = 0, fallback = 0, capped = 0, cover = 0, degenerate = 0;
+};
+
+PathCounts path_counts(const MethodResult& r, const std::vector<std::size_t>& idx) {
+    PathCounts p;
+    for (std::size_t i : idx) {
+        const std::uint32_t f = r.quad_flags[i];
+        if (f & areal::QUAD_DEGENERATE) ++p.degenerate;
+        else if (f & areal::QUAD_EXACT_CHEAPER) ++p.exact_cheaper;
+        else if (f & areal::QUAD_FALLBACK_EXACT) ++p.fallback;
+        else ++p.cover;
+        if (f & areal::QUAD_LEVEL_CAPPED) ++p.capped;
+    }
+    return p;
+}
+
+std::string percent(std::size_t part, std::size_t whole) {
+    return whole ? strf("%.1f%%", 100.0 * double(part) / double(whole)) : "-";
+}
+
+/// Where the time goes (issue 10): for each scene, per footprint-width bin and per
+/// anisotropy bin, each method's per-quad times (median / mean / p99 / max) and the bin's
+/// share of that method's total time, then the paths areal's default took in the bin. One
+/// texture per scene in the Markdown (the walk's cost barely depends on the texel values;
+/// every texture is in the CSV).
+std::string breakdown_section(const std::vector<Scene>& scenes, const std::vector<Combo>& combos,
+                              const std::string& texture) {
     std::ostringstream o;
-    o << "## Cost against footprint shape (" << texture << " texture)\n\n"
-      << "Median ns per quad within each bin; \"frags\" is the mean `QuadStats::fragments` "
-         "at delta = 0.05.\n";
-    struct Axis {
-        const char* name;
-        std::vector<double> edges;
-        bool anisotropy;
-    };
-    const Axis axes[] = {{"anisotropy", {1, 2, 4, 8, 16, 64, INFINITY}, true},
-                         {"footprint width, texels", {0, 1, 4, 16, 64, 256, INFINITY}, false}};
+    o << "## Cost breakdown by footprint width and anisotropy (" << texture << " texture)\n\n"
+      << "Per bin: the quads in it, each method's ns per quad over them (each quad timed alone, "
+         "as in the tables above) and the bin's share of the method's total time over all "
+         "quads (a frame's cost is that total). Width is sqrt(area) in texels; anisotropy the "
+         "ratio of the pixel Jacobian's singular values (`areal::view::measure`). The path "
+         "table counts how `integrate_quad` at delta 0.05 (default) got each quad: exact "
+         "where cheaper (`QUAD_EXACT_CHEAPER`), the exact fallback (`QUAD_FALLBACK_EXACT`), "
+         "the cover, and of those capped at the work bound (`QUAD_LEVEL_CAPPED`). Every "
+         "texture's numbers are in `quad_bins.csv`.\n";
     for (const Scene& scene : scenes) {
         const Combo* c = nullptr;
         for (const Combo& x : combos)
             if (x.scene == scene.name && x.texture == texture) c = &x;
         if (!c) continue;
+        const std::vector<const MethodResult*> methods = breakdown_methods(*c);
         const MethodResult* a05 = find(*c, "areal", 0.05);
-        const MethodResult* a5 = find(*c, "areal", 0.5);
-        const MethodResult* ex = find(*c, "exact", 0);
-        const MethodResult* ss16 = find(*c, "supersample", 16);
-        const MethodResult* oi16 = find(*c, "oiio", 16);
-        if (!a05 || !a5 || !ex || !ss16 || !oi16) continue;
-        for (const Axis& axis : axes) {
-            o << "\n**" << scene.name << ", by " << axis.name << "**\n\n| " << axis.name
-              << " | quads | areal 0.5 | areal 0.05 | frags at 0.05 | areal exact | SS 16x16 "
-                 "| OIIO aniso 16 |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
-            for (std::size_t b = 0; b + 1 < axis.edges.size(); ++b) {
-                const double lo = axis.edges[b], hi = axis.edges[b + 1];
-                std::vector<std::size_t> idx;
-                for (std::size_t i = 0; i < scene.quads.size(); ++i) {
-                    const double v = axis.anisotropy ? scene.anisotropy[i] : scene.width[i];
-                    if (v >= lo && v < hi) idx.push_back(i);
+        for (const BinAxis& axis : bin_axes()) {
+            const auto bins = bin_quads(scene, axis);
+            o << "\n**" << scene.name << ", by " << axis.title << "**\n\n| " << axis.name
+              << " | quads | method | median ns | mean ns | p99 ns | max ns | share of time |\n"
+              << "|---|---:|---|---:|---:|---:|---:|---:|\n";
+            for (std::size_t b = 0; b < bins.size(); ++b) {
+                if (bins[b].empty()) continue;
+                for (std::size_t k = 0; k < methods.size(); ++k) {
+                    const BinCost bc = bin_cost(*methods[k], bins[b]);
+                    o << "| " << (k == 0 ? bin_label(axis, b) : "") << " | "
+                      << (k == 0 ? std::to_string(bc.quads) : "") << " | " << methods[k]->label
+                      << " | " << strf("%.0f", bc.median_ns) << " | " << strf("%.0f", bc.mean_ns)
+                      << " | " << strf("%.0f", bc.p99_ns) << " | " << strf("%.0f", bc.max_ns)
+                      << " | " << strf("%.1f%%", 100 * bc.share) << " |\n";
                 }
-                if (idx.empty()) continue;
-                double frags = 0;
-                for (std::size_t i : idx) frags += a05->quad_fragments[i];
-                o << "| " << strf("%g", lo) << " - " << (std::isinf(hi) ? "inf" : strf("%g", hi))
-                  << " | " << idx.size() << " | " << strf("%.0f", median_over(*a5, idx)) << " | "
-                  << strf("%.0f", median_over(*a05, idx)) << " | "
-                  << strf("%.1f", frags / double(idx.size())) << " | "
-                  << strf("%.0f", median_over(*ex, idx)) << " | "
-                  << strf("%.0f", median_over(*ss16, idx)) << " | "
-                  << strf("%.0f", median_over(*oi16, idx)) << " |\n";
+            }
+            if (!a05 || a05->quad_flags.empty()) continue;
+            o << "\n*" << scene.name << ", paths of " << a05->label << " by " << axis.name
+              << "*\n\n| " << axis.name
+              << " | quads | exact (cheaper) | exact fallback | cover | of which capped | "
+                 "degenerate |\n|---|---:|---:|---:|---:|---:|---:|\n";
+            for (std::size_t b = 0; b < bins.size(); ++b) {
+                if (bins[b].empty()) continue;
+                const PathCounts p = path_counts(*a05, bins[b]);
+                const std::size_t n = bins[b].size();
+                o << "| " << bin_label(axis, b) << " | " << n << " | " << p.exact_cheaper << " ("
+                  << percent(p.exact_cheaper, n) << ") | " << p.fallback << " ("
+                  << percent(p.fallback, n) << ") | " << p.cover << " (" << percent(p.cover, n)
+                  << ") | " << p.capped << " (" << percent(p.capped, n) << ") | " << p.degenerate
+                  << " |\n";
             }
         }
     }
     return o.str();
+}
+
+/// The breakdown of every scene x texture as CSV rows (quad_bins.csv).
+void write_breakdown_csv(std::ostream& csv, const std::vector<Scene>& scenes,
+                         const std::vector<Combo>& combos) {
+    csv << "scene,texture,axis,bin_lo,bin_hi,label,quads,median_ns,mean_ns,p99_ns,max_ns,"
+           "time_share,exact_cheaper,fallback_exact,cover,capped,degenerate\n";
+    for (const Combo& c : combos) {
+        const Scene* scene = nullptr;
+        for (const Scene& s : scenes)
+            if (s.name == c.scene) scene = &s;
+        if (!scene) continue;
+        for (const BinAxis& axis : bin_axes()) {
+            const auto bins = bin_quads(*scene, axis);
+            for (std::size_t b = 0; b < bins.size(); ++b)
+                for (const MethodResult* r : breakdown_methods(c)) {
+                    const BinCost bc = bin_cost(*r, bins[b]);
+                    csv << c.scene << ',' << c.texture << ',' << axis.name << ',' << axis.edges[b]
+                        << ',' << axis.edges[b + 1] << ",\"" << r->label << "\"," << bc.quads << ','
+                        << bc.median_ns << ',' << bc.mean_ns << ',' << bc.p99_ns << ',' << bc.max_ns
+                        << ',' << bc.share;
+                    if (!r->quad_flags.empty()) {
+                        const PathCounts p = path_counts(*r, bins[b]);
+                        csv << ',' << p.exact_cheaper << ',' << p.fallback << ',' << p.cover << ','
+                            << p.capped << ',' << p.degenerate << '\n';
+                    } else csv << ",,,,,\n";
+                }
+        }
+    }
 }
 
 /// The cost of one quad with everything hot in cache, separated into a fixed part and a part
@@ -840,7 +987,8 @@ std::string targets_section(const std::vector<Combo>& combos, bool* all_met) {
         std::string bad;
         for (double d : DELTAS) {
             const MethodResult* a = find(c, "areal", d);
-            if (!a || a->max_abs > d * c.range)
+            if (!a) continue;  // not in this preset
+            if (a->max_abs > d * c.range)
                 bad += (bad.empty() ? "" : ", ") + strf("%g", d) + ": " +
                        strf("%.3g", a ? a->max_abs / c.range : -1);
         }
@@ -861,17 +1009,127 @@ std::string targets_section(const std::vector<Combo>& combos, bool* all_met) {
     return o.str();
 }
 
+/// min - max of f over the combos of `scene` (the textures), formatted with `fmt`.
+template <class F>
+std::string span_over_textures(const std::vector<Combo>& combos, const std::string& scene,
+                               const char* fmt, F f) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Combo& c : combos)
+        if (c.scene == scene) {
+            const double v = f(c);
+            if (std::isnan(v)) continue;
+            lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+    if (lo > hi) return "-";
+    return lo == hi || strf(fmt, lo) == strf(fmt, hi) ? strf(fmt, lo)
+                                                      : strf(fmt, lo) + " - " + strf(fmt, hi);
+}
+
+/// Issue 10's table, per scene: one row per method, its frame cost (mean ns per lookup over
+/// all quads, the pass timed as a whole) and the per-quad percentiles, each the range over
+/// the three textures, and the RMSE per texture.
+std::string issue10_section(const std::vector<Scene>& scenes, const std::vector<Combo>& combos) {
+    std::ostringstream o;
+    o << "## Frame cost (issue 10's table)\n\n"
+         "\"pass mean\" is the mean ns per lookup over all quads with the pass over them timed "
+         "as a whole (what a frame costs per pixel; the fastest round); median / mean / p99 / "
+         "max are over quads, each timed alone. Each cell is the range over the three "
+         "textures; RMSE is per texture (checker / zoneplate / noise), max abs the largest "
+         "over them.\n";
+    const std::pair<const char*, double> rows[] = {
+        {"areal", 0.05},       {"areal-cover", 0.05}, {"areal", 0.01},
+        {"areal-cover", 0.01}, {"exact", 0},          {"supersample", 4},
+        {"supersample", 8},    {"supersample", 16},   {"oiio", 16}};
+    for (const Scene& scene : scenes) {
+        o << "\n**" << scene.name << "** (" << scene.quads.size() << " quads)\n\n"
+          << "| method | pass mean ns | median ns | mean ns | p99 ns | max ns | RMSE (checker / "
+             "zoneplate / noise) | max abs |\n|---|---:|---:|---:|---:|---:|---|---:|\n";
+        for (const auto& [family, param] : rows) {
+            const MethodResult* any = nullptr;
+            std::string rmse;
+            double max_abs = 0;
+            for (const Combo& c : combos) {
+                if (c.scene != scene.name) continue;
+                const MethodResult* r = find(c, family, param);
+                if (!r) continue;
+                any = r;
+                rmse += (rmse.empty() ? "" : " / ") + strf_err(r->rmse);
+                max_abs = std::max(max_abs, r->max_abs);
+            }
+            if (!any) continue;
+            auto col = [&](double MethodResult::*field) {
+                return span_over_textures(combos, scene.name, "%.0f", [&](const Combo& c) {
+                    const MethodResult* r = find(c, family, param);
+                    return r ? r->*field : NAN;
+                });
+            };
+            o << "| " << any->label << " | " << col(&MethodResult::pass_mean_ns) << " | "
+              << col(&MethodResult::median_ns) << " | " << col(&MethodResult::mean_ns) << " | "
+              << col(&MethodResult::p99_ns) << " | " << col(&MethodResult::max_ns) << " | " << rmse
+              << " | " << strf_err(max_abs) << " |\n";
+        }
+    }
+    return o.str();
+}
+
+/// Issue 10's targets, per scene x texture where the rows exist.
+std::string issue10_targets_section(const std::vector<Combo>& combos) {
+    std::ostringstream o;
+    o << "## Targets (issue 10)\n\n"
+         "| scene x texture | plane: mean at 0.05 <= SS 16x16's, RMSE >= 5x lower | plane: p99 at "
+         "0.05 <= 20 us | no quad over 1 ms (areal rows, every delta; exact) | sphere: mean "
+         "at 0.05 <= SS 8x8's, lower RMSE |\n|---|---|---|---|---|\n";
+    auto verdict = [](bool met, const std::string& why) {
+        return (met ? std::string("met") : std::string("**not met**")) + " (" + why + ")";
+    };
+    for (const Combo& c : combos) {
+        const MethodResult* a05 = find(c, "areal", 0.05);
+        const MethodResult* ss16 = find(c, "supersample", 16);
+        const MethodResult* ss8 = find(c, "supersample", 8);
+        o << "| " << c.scene << " x " << c.texture << " | ";
+        if (c.scene == "plane" && a05 && ss16)
+            o << verdict(a05->pass_mean_ns <= ss16->pass_mean_ns && a05->rmse * 5 <= ss16->rmse,
+                         strf("%.0f", a05->pass_mean_ns) + " vs " +
+                             strf("%.0f", ss16->pass_mean_ns) + " ns pass mean; RMSE " +
+                             strf("%.1fx", a05->rmse > 0 ? ss16->rmse / a05->rmse : INFINITY) +
+                             " lower");
+        else o << "-";
+        o << " | ";
+        if (c.scene == "plane" && a05)
+            o << verdict(a05->p99_ns <= 20000, strf("%.0f ns", a05->p99_ns));
+        else o << "-";
+        o << " | ";
+        double worst = 0;
+        std::string worst_label;
+        for (const MethodResult& r : c.rows)
+            if ((r.family == "areal" || r.family == "areal-cover" || r.family == "exact") &&
+                r.max_ns > worst)
+                worst = r.max_ns, worst_label = r.label;
+        o << verdict(worst <= 1e6, strf("%.2f ms", worst / 1e6) + ", " + worst_label) << " | ";
+        if (c.scene == "sphere" && a05 && ss8)
+            o << verdict(a05->pass_mean_ns <= ss8->pass_mean_ns && a05->rmse < ss8->rmse,
+                         strf("%.0f", a05->pass_mean_ns) + " vs " +
+                             strf("%.0f", ss8->pass_mean_ns) + " ns pass mean; RMSE " +
+                             strf_err(a05->rmse) + " vs " + strf_err(ss8->rmse));
+        else o << "-";
+        o << " |\n";
+    }
+    return o.str();
+}
+
 std::string method_notes(const RunInfo& info) {
     std::ostringstream o;
-    o << "Method. One thread, quads in scanline order, " << ROUNDS
-      << " rounds; a round runs every method in turn, each as one untimed pass over all quads "
-         "(warm-up: its own data in the CPU caches, OpenImageIO's tiles loaded) then one pass "
-         "timing each quad on its own with `std::chrono::steady_clock` around one call. A "
+    o << "Method. One thread, quads in scanline order, " << info.rounds
+      << " rounds; a round runs every method in turn, each as one pass over all quads timed as "
+         "a whole (\"pass mean\": its time / quads, the fastest and slowest round, the "
+         "harness's call through std::function included; it is also the warm-up: the method's data "
+         "in the CPU caches, OpenImageIO's tiles loaded) then "
+         "one pass timing each quad on its own with `std::chrono::steady_clock` around one call. A "
          "quad's time is its fastest round (so a burst of other work on this shared machine "
          "does not stick to one method), less the harness's own cost (an empty call timed "
          "the same way, median "
       << strf("%.0f", info.overhead_ns)
-      << " ns). Medians and p99 are over quads. Errors are "
+      << " ns). Medians, means, p99 and max are over quads (each quad's fastest round). Errors are "
          "over all quads and the R, G, B channels, against `Texture::integrate_quad_exact` "
          "(the reference). \"areal delta\" is `Texture::integrate_quad` with that delta (the "
          "stats columns are means over quads of its `QuadStats`; \"refined quads\" counts "
@@ -904,14 +1162,16 @@ bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vect
         return false;
     }
     csv << "scene,texture,value_range,family,label,param,quads,failures,median_ns,p99_ns,"
-           "mean_ns,rmse,max_abs,mean_fragments,mean_child_fragments,mean_nodes,"
+           "mean_ns,max_ns,pass_mean_ns,pass_mean_slowest_ns,rmse,max_abs,mean_fragments,mean_"
+           "child_fragments,mean_nodes,"
            "refined_quads,refinements,fallbacks,capped,degenerate,self_intersecting,"
            "mean_area_error,max_area_error\n";
     for (const Combo& c : combos)
         for (const MethodResult& r : c.rows) {
             csv << c.scene << ',' << c.texture << ',' << c.range << ',' << r.family << ",\""
                 << r.label << "\"," << r.param << ',' << r.count << ',' << r.failures << ','
-                << r.median_ns << ',' << r.p99_ns << ',' << r.mean_ns << ',' << r.rmse << ','
+                << r.median_ns << ',' << r.p99_ns << ',' << r.mean_ns << ',' << r.max_ns << ','
+                << r.pass_mean_ns << ',' << r.pass_mean_slowest_ns << ',' << r.rmse << ','
                 << r.max_abs << ',';
             if (r.has_stats)
                 csv << r.mean_fragments << ',' << r.mean_child_fragments << ',' << r.mean_nodes
@@ -920,6 +1180,14 @@ bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vect
                     << r.mean_area_error << ',' << r.max_area_error << '\n';
             else csv << ",,,,,,,,,,\n";
         }
+
+    const fs::path bins_path = out_dir / "quad_bins.csv";
+    std::ofstream bins(bins_path);
+    if (!bins) {
+        std::cerr << "areal_quad_bench: cannot write " << bins_path << "\n";
+        return false;
+    }
+    write_breakdown_csv(bins, scenes, combos);
 
     const fs::path md_path = out_dir / "quad_table.md";
     std::ofstream md(md_path);
@@ -931,7 +1199,8 @@ bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vect
        << "Generated by `areal_quad_bench` (`bench/quad_bench.cpp`, Release build) on " << info.date
        << ". Machine: " << info.cpu << ", 2 cores (shared with other work; load average at start `"
        << info.load_start << "`, at end `" << info.load_end
-       << "`). Whole run: " << strf("%.0f", info.total_seconds) << " s.\n\n"
+       << "`). Whole run: " << strf("%.0f", info.total_seconds) << " s. Preset: " << info.preset
+       << "." << (info.note.empty() ? "" : " " + info.note) << "\n\n"
        << method_notes(info) << "\n## Footprints\n\n"
        << "| scene | set-up | pixels | quads | skipped: a corner missed | skipped: pole inside | "
           "footprint width, texels (min / median / max) | magnified (< 1 texel) | anisotropy "
@@ -952,8 +1221,12 @@ bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vect
           "1001-1003, each channel normalised to [0, 1].\n\n## Results\n\n";
     for (const Combo& c : combos) {
         md << "### " << c.scene << " x " << c.texture << " (" << c.rows.front().count
-           << " quads, value range " << strf("%.3g", c.range) << ")\n\n"
-           << table_header();
+           << " quads, value range " << strf("%.3g", c.range) << ")\n\n";
+        if (c.ref_capped)
+            md << c.ref_capped << " quads' reference (`integrate_quad_exact`) was over the exact "
+               << "mode's work bound and is the finest cover within it (`QUAD_LEVEL_CAPPED`), "
+               << "not exact: errors on them are against that.\n\n";
+        md << table_header();
         for (const MethodResult& r : c.rows) md << table_row(r, c.range) << "\n";
         md << "\n";
     }
@@ -962,8 +1235,10 @@ bool write_outputs(const fs::path& out_dir, const RunInfo& info, const std::vect
     md << "\nThe max-abs target is delta x range; the cover's mean can differ from the quad's by "
           "at most delta / (1 + delta) x range, since the fragments' extra area is at most "
           "delta x the quad's area (eq. 5).\n";
-    md << "\n" << shape_section(scenes, combos, "noise");
-    md << "\n" << info.hot_section;
+    md << "\n" << issue10_section(scenes, combos);
+    md << "\n" << issue10_targets_section(combos);
+    md << "\n" << breakdown_section(scenes, combos, "noise");
+    if (!info.hot_section.empty()) md << "\n" << info.hot_section;
     return true;
 }
 
@@ -972,7 +1247,38 @@ struct Options {
     fs::path data_dir = "areal_quad_bench_data";
     int width = 256, height = 192;
     bool footprints_only = false;  ///< print the footprint sets' counts and checksums, stop
+    bool issue10 = false;          ///< issue 10's harness (see Preset)
+    int rounds = 3;
+    std::string note;
 };
+
+/// What a run measures: its footprint sets and methods.
+struct Preset {
+    std::string name;
+    PlaneView plane;
+    double sphere_vfov_deg = 45;
+    std::vector<double> deltas = DELTAS, cover_deltas = DELTAS;
+    std::vector<int> supersample_n = SUPERSAMPLE_N;
+    std::vector<int> oiio_aniso = OIIO_ANISO;
+    bool hot_quad = true;
+};
+
+/// Issue 10's harness: 512 x 512 cameras; the plane pitched down 15.8 degrees so its horizon
+/// crosses the image (195 072 quads; the issue does not give its camera, whose plane had
+/// 195 408) and the sphere at a 52.2 degree field of view (106 495 quads, the issue's count);
+/// the methods of the issue's table, interleaved in one run.
+Preset issue10_preset() {
+    Preset p;
+    p.name = "--issue10 (issue 10's harness, 512x512)";
+    p.plane.pitch_deg = 15.8;
+    p.sphere_vfov_deg = 52.2;
+    p.deltas = {0.05, 0.01};
+    p.cover_deltas = {0.05};
+    p.supersample_n = {4, 8, 16};
+    p.oiio_aniso = {16};
+    p.hot_quad = false;
+    return p;
+}
 
 bool parse_args(int argc, char** argv, Options* opt) {
     for (int i = 1; i < argc; ++i) {
@@ -1003,17 +1309,39 @@ bool parse_args(int argc, char** argv, Options* opt) {
             (a == "--width" ? opt->width : opt->height) = n;
         } else if (a == "--footprints") {
             opt->footprints_only = true;
+        } else if (a == "--issue10") {
+            opt->issue10 = true;
+            opt->width = opt->height = 512;
+        } else if (a == "--rounds") {
+            const char* v = value("a count");
+            if (!v) return false;
+            opt->rounds = std::atoi(v);
+            if (opt->rounds < 1 || opt->rounds > 100) {
+                std::cerr << "areal_quad_bench: --rounds " << v << ": want 1..100\n";
+                return false;
+            }
+        } else if (a == "--note") {
+            const char* v = value("a text");
+            if (!v) return false;
+            opt->note = v;
         } else if (a == "--quick") {
             opt->width = 64;
             opt->height = 48;
         } else if (a == "--help" || a == "-h") {
             std::cout << "usage: areal_quad_bench [--out-dir DIR] [--data-dir DIR] [--width W] "
-                         "[--height H] [--quick]\n"
+                         "[--height H] [--quick] [--issue10] [--rounds N] [--note TEXT] "
+                         "[--footprints]\n"
                          "  --out-dir   where quad_table.md and quad_results.csv go (default .)\n"
                          "  --data-dir  where the EXR and .tx textures go (default "
                          "areal_quad_bench_data)\n"
                          "  --width/--height  camera image size in pixels (default 256x192)\n"
-                         "  --quick     64x48 cameras (a smoke run; numbers not for reports)\n";
+                         "  --quick     64x48 cameras (a smoke run; numbers not for reports)\n"
+                         "  --issue10   issue 10's harness: 512x512, the plane's horizon in view, "
+                         "the methods of its table (a --width/--height after it overrides)\n"
+                         "  --rounds N  timing rounds per quad (default 3)\n"
+                         "  --note TEXT written into quad_table.md (e.g. the commit measured)\n"
+                         "  --footprints  print each footprint set's quad count and corner "
+                         "checksum, then stop\n";
             std::exit(0);
         } else {
             std::cerr << "areal_quad_bench: unknown argument '" << a << "' (try --help)\n";
@@ -1043,10 +1371,16 @@ int main(int argc, char** argv) {
     info.width = opt.width;
     info.height = opt.height;
     info.overhead_ns = timer_overhead_ns();
+    info.rounds = opt.rounds;
+    info.note = opt.note;
+    Preset preset;
+    preset.name = "default";
+    if (opt.issue10) preset = issue10_preset();
+    info.preset = preset.name;
 
     std::vector<Scene> scenes;
-    scenes.push_back(make_plane_scene(opt.width, opt.height));
-    scenes.push_back(make_sphere_scene(opt.width, opt.height));
+    scenes.push_back(make_plane_scene(opt.width, opt.height, preset.plane));
+    scenes.push_back(make_sphere_scene(opt.width, opt.height, preset.sphere_vfov_deg));
     for (Scene& s : scenes) {
         measure_footprints(s);
         std::cout << s.name << ": " << s.quads.size() << " quads of " << s.pixels << " pixels ("
@@ -1105,6 +1439,7 @@ int main(int argc, char** argv) {
             // Reference: the exact integral over each quad.
             std::vector<Rgb> ref(n);
             std::size_t ref_failures = 0;
+            const auto ref_start = Clock::now();
             for (std::size_t i = 0; i < n; ++i) {
                 areal::QuadResult res;
                 areal::Error err;
@@ -1114,13 +1449,18 @@ int main(int argc, char** argv) {
                         std::cerr << "reference quad " << i << ": " << err.message << "\n";
                 }
                 ref[i] = {res.color.r, res.color.g, res.color.b};
+                combo.ref_capped += (res.stats.flags & areal::QUAD_LEVEL_CAPPED) != 0;
             }
+            std::cout << scene.name << " x " << tex.name << ": reference in "
+                      << strf("%.1f",
+                              std::chrono::duration<double>(Clock::now() - ref_start).count())
+                      << " s" << std::endl;
 
             std::vector<Method> methods;
             // "areal": integrate_quad as shipped; "areal-cover": the article's cover alone
             // (cover_only), beside it.
             for (const std::string family : {"areal", "areal-cover"})
-                for (double delta : DELTAS) {
+                for (double delta : family == "areal" ? preset.deltas : preset.cover_deltas) {
                     Method m;
                     m.row.family = family;
                     m.row.param = delta;
@@ -1153,7 +1493,7 @@ int main(int argc, char** argv) {
             }
 
             const PointImage points = make_point_image(tex.image);
-            for (int N : SUPERSAMPLE_N) {
+            for (int N : preset.supersample_n) {
                 Method m;
                 m.row.family = "supersample";
                 m.row.param = N;
@@ -1173,7 +1513,7 @@ int main(int argc, char** argv) {
                 std::cerr << "areal_quad_bench: OpenImageIO cannot open " << tex.tx_path << "\n";
                 return 1;
             }
-            for (int aniso : std::vector<int>{0, 4, 16, 32}) {
+            for (int aniso : preset.oiio_aniso) {
                 Method m;
                 m.row.family = "oiio";
                 m.row.param = aniso;
@@ -1195,7 +1535,7 @@ int main(int argc, char** argv) {
                 methods.push_back(std::move(m));
             }
 
-            run_methods(methods, n, info.overhead_ns);
+            run_methods(methods, n, info.overhead_ns, opt.rounds);
 
             for (Method& m : methods) {
                 MethodResult& r = m.row;
@@ -1205,6 +1545,7 @@ int main(int argc, char** argv) {
                 if (r.has_stats && n) {
                     double frags = 0, child = 0, nodes = 0, aerr = 0;
                     r.quad_fragments.resize(n);
+                    r.quad_flags.resize(n);
                     for (std::size_t i = 0; i < n; ++i) {
                         const areal::QuadStats& st = m.stats[i];
                         frags += double(st.fragments);
@@ -1212,6 +1553,7 @@ int main(int argc, char** argv) {
                         nodes += double(st.nodes_visited);
                         aerr += st.area_error;
                         r.quad_fragments[i] = float(st.fragments);
+                        r.quad_flags[i] = st.flags;
                         r.max_area_error = std::max(r.max_area_error, st.area_error);
                         r.refinements += st.refinements;
                         r.refined_quads += st.refinements > 0;
@@ -1238,13 +1580,17 @@ int main(int argc, char** argv) {
             combos.push_back(std::move(combo));
         }
     OIIO::TextureSystem::destroy(ts);
-    info.hot_section = hot_quad_section(*textures[2].packed.texture);
-    std::cout << info.hot_section << "\n";
+    if (preset.hot_quad) {
+        info.hot_section = hot_quad_section(*textures[2].packed.texture);
+        std::cout << info.hot_section << "\n";
+    }
 
     info.load_end = read_first_line("/proc/loadavg");
     info.total_seconds = std::chrono::duration<double>(Clock::now() - run_start).count();
     bool all_met = false;
-    std::cout << targets_section(combos, &all_met) << "\n";
+    std::cout << targets_section(combos, &all_met) << "\n"
+              << issue10_section(scenes, combos) << "\n"
+              << issue10_targets_section(combos) << "\n";
     std::cout << "whole run " << strf("%.0f", info.total_seconds) << " s\n";
     if (!write_outputs(opt.out_dir, info, scenes, combos)) return 1;
     std::cout << "wrote " << (opt.out_dir / "quad_table.md").string() << " and "
