@@ -12,11 +12,11 @@
 //            many tiles, fragments crossing tile borders.
 // Quads come in scanline order over a 64-quad-wide grid of footprint-sized steps (a rendered
 // tile), so the table entries consecutive quads read are near each other, as in a frame.
-// For each class and each delta (and exact mode): median and p99 ns per quad, mean
-// fragments, RMSE and maximum absolute error (over R, G, B) against the exact mode. Each
+// For each class and each delta (and exact mode): median, mean, p99 and max ns per quad,
+// mean fragments, RMSE and maximum absolute error (over R, G, B) against the exact mode. Each
 // quad is timed on its own with steady_clock (timer overhead subtracted), REPS times in
 // rounds; the per-quad minimum over the rounds is kept (it discards preemptions on a shared
-// machine) and the median and p99 are over quads.
+// machine) and the median, mean, p99 and max are over quads.
 //
 // Baselines: built with -DQUAD_MICRO_BASELINES="X(name) ...", the program also times the
 // engines micro_engine_<name>() (defined elsewhere, e.g. an older copy of the runtime compiled
@@ -267,7 +267,7 @@ double timer_overhead_ns() {
 }
 
 struct Row {
-    double median = 0, p99 = 0, fragments = 0, rmse = 0, max_abs = 0;
+    double median = 0, mean = 0, p99 = 0, max = 0, fragments = 0, rmse = 0, max_abs = 0;
     std::size_t failures = 0;
 };
 
@@ -354,8 +354,8 @@ int main(int argc, char** argv) {
         }
         std::printf("\n%s (%zu quads)\n%-6s", cls.c_str(), quads.size(), "delta");
         for (const MicroEngine* e : engines)
-            std::printf(" | %-10s %7s %7s %6s %9s %9s", e->name, "med ns", "p99 ns", "frags",
-                        "rmse", "max err");
+            std::printf(" | %-10s %7s %8s %8s %8s %6s %9s %9s", e->name, "med ns", "mean ns",
+                        "p99 ns", "max ns", "frags", "rmse", "max err");
         std::printf("\n");
         for (double delta : deltas) {
             if (only_delta >= 0 && delta != only_delta) continue;
@@ -388,7 +388,10 @@ int main(int argc, char** argv) {
                 Row& row = rows[e];
                 row.median = quantile(best[e], 0.5);
                 row.p99 = quantile(best[e], 0.99);
-                double sq = 0, mx = 0, fs = 0;
+                row.max = quantile(best[e], 1);
+                double sq = 0, mx = 0, fs = 0, total_ns = 0;
+                for (double t : best[e]) total_ns += t;
+                row.mean = total_ns / double(nq);
                 for (std::size_t q = 0; q < nq; ++q) {
                     for (int c = 0; c < 3; ++c) {
                         const double d = colour[e][4 * q + c] - ref[4 * q + c];
@@ -400,8 +403,8 @@ int main(int argc, char** argv) {
                 row.rmse = std::sqrt(sq / (3.0 * double(nq)));
                 row.max_abs = mx;
                 row.fragments = fs / double(nq);
-                std::printf(" | %-10s %7.0f %7.0f %6.1f %9.2e %9.2e", "", row.median, row.p99,
-                            row.fragments, row.rmse, row.max_abs);
+                std::printf(" | %-10s %7.0f %8.0f %8.0f %8.0f %6.1f %9.2e %9.2e", "", row.median,
+                            row.mean, row.p99, row.max, row.fragments, row.rmse, row.max_abs);
                 if (row.failures > 0) {
                     std::printf(" (%zu failed)", row.failures);
                     status = 1;
