@@ -332,7 +332,15 @@ SceneColor face_color(const Windings& w, const Flattened& f, const VectorScene& 
         scaled(open[0].color, f.layers.empty() ? 1.0 : f.layers[0].opacity));
 }
 
-double to_double(const Kernel::FT& v) { return CGAL::to_double(v.exact()); }
+// The nearest double to a coordinate. A point made from input doubles has a one-point
+// interval that is already the exact value; only constructed points (intersections) need
+// the exact number, whose first evaluation is a std::call_once (a futex syscall per point:
+// half the sweep's time for a 10^6-point ring).
+double to_double(const Kernel::FT& v) {
+    const CGAL::Interval_nt<false>& a = v.approx();
+    if (a.inf() == a.sup()) return a.inf();
+    return CGAL::to_double(v.exact());
+}
 
 }  // namespace
 
