@@ -67,19 +67,40 @@ TEST(SvgHostile, DeepUseChainsHitTheDepthLimit) {
     EXPECT_NE(error_of(HEAD + body + "</svg>").find("max_use_depth"), std::string::npos);
 }
 
-TEST(SvgHostile, TenMillionPointPathHitsThePointLimit) {
+TEST(SvgHostile, TenMillionPointPathHitsTheDefaultPointLimit) {
+    // The default limit (svg.hpp says why 2^21: ~1.2 KB of peak memory per point when
+    // packed), not a lowered one: the path parser stops at the budget, so this takes
+    // ~2^21 segments of memory, not 10^7.
+    EXPECT_EQ(ParseOptions{}.max_points, std::uint64_t(1) << 21);
     std::string d = "M0 0";
     d.reserve(10'000'000 * 4 + 8);
     for (int i = 0; i < 10'000'000; ++i) d += (i & 1) ? "L1 0" : "L0 1";
-    ParseOptions o;
-    o.max_points = 1'000'000;
     const auto t0 = std::chrono::steady_clock::now();
-    const std::string e = error_of(HEAD + "<path d='" + d + "'/></svg>", o);
+    const std::string e = error_of(HEAD + "<path d='" + d + "'/></svg>");
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_NE(e.find("max_points"), std::string::npos) << e;
+    EXPECT_NE(e.find("limit of 2097152 points (ParseOptions::max_points)"), std::string::npos)
+        << e;
     EXPECT_NE(e.find("hostile.svg:1:"), std::string::npos) << e;
     EXPECT_LT(seconds, 20);
+}
+
+TEST(SvgHostile, PointLimitIsExactAcrossShapes) {
+    // The budget counts every shape's points: two polygons of 600 points pass a limit of
+    // 1200 and fail one of 1199, naming the second polygon's line.
+    std::string pts;
+    for (int i = 0; i < 600; ++i)
+        pts += std::to_string(50 + 40 * std::cos(i * 0.0104719755)) + "," +
+               std::to_string(50 + 40 * std::sin(i * 0.0104719755)) + " ";
+    const std::string svg =
+        HEAD + "<polygon points='" + pts + "'/>\n<polygon points='" + pts + "'/></svg>";
+    ParseOptions o;
+    o.max_points = 1200;
+    EXPECT_EQ(parse_string(svg, "two.svg", o).shapes.size(), 2u);
+    o.max_points = 1199;
+    const std::string e = error_of(svg, o);
+    EXPECT_NE(e.find("hostile.svg:2:"), std::string::npos) << e;
+    EXPECT_NE(e.find("max_points"), std::string::npos) << e;
 }
 
 TEST(SvgHostile, HugeCoordinatesOverflowToAWarningNotACrash) {

@@ -1,6 +1,6 @@
 // The SVG front end: SVG bytes -> VectorScene (vector_scene.hpp), the flattened filled
-// outlines of the document in painter's order. The supported subset and every limit are
-// listed in packer/src/svg/README (kept beside the sources) and in the notes of issue 7.
+// outlines of the document in painter's order. The supported subset is in README.md
+// ("Inputs"); every limit on untrusted input is a ParseOptions field below, with its cost.
 #pragma once
 
 #include <areal/packer/vector_scene.hpp>
@@ -16,8 +16,12 @@ struct ParseOptions {
     double flatten_tolerance = 1e-4;
     /// Unsupported content (text, filters, masks, ...) is an error instead of a warning.
     bool strict = false;
-    /// Most flattened points in the whole scene; more is an error (bounds memory).
-    std::uint64_t max_points = std::uint64_t(1) << 26;
+    /// Most flattened points in the whole scene; more is an error (bounds memory and time).
+    /// 2^21: packing costs ~1.2 KB of peak memory and ~10 us of CPU per point (measured on
+    /// a 10^6-point ring: 1.21 GB, 10 s; the exact arrangement dominates, the parser's own
+    /// ~130 B per point is small beside it), so a file at the limit packs in ~2.6 GB and
+    /// ~25 s. A 10^6-point polyline fits; 2^26 (the old default) allowed ~80 GB.
+    std::uint64_t max_points = std::uint64_t(1) << 21;
     /// Most nested <use> references (a deeper chain is an error).
     std::uint32_t max_use_depth = 32;
     /// Most <use> instances expanded in the whole document (billion-laughs guard).
