@@ -19,5 +19,12 @@ target_link_libraries(areal_quad_bench PRIVATE
 add_executable(areal_raster_bench raster_bench.cpp)
 target_link_libraries(areal_raster_bench PRIVATE areal::areal areal_warnings)
 
+# areal_vector_bench: the quad integral on vector art (SVG samples) beside supersampling and
+# OpenImageIO, and the flat-cost check (issue 7).
+add_executable(areal_vector_bench vector_bench.cpp)
+target_compile_definitions(areal_vector_bench PRIVATE AREAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(areal_vector_bench PRIVATE
+  areal::areal areal_packer areal_view_camera OpenImageIO::OpenImageIO areal_warnings)
+
 # areal_quad_micro: the quad integral alone per footprint class (bench/micro.cmake).
 include(micro.cmake)
