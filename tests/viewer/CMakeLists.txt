@@ -4,7 +4,8 @@
 add_executable(viewer_test
   geometry_test.cpp
   scene_file_test.cpp
-  render_test.cpp)
+  render_test.cpp
+  refused_test.cpp)
 target_include_directories(viewer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(viewer_test PRIVATE areal_view_core areal_format_writer GTest::gtest_main
   areal_warnings)

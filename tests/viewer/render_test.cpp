@@ -227,11 +227,11 @@ TEST(Seams, SeamPixelsNeverIntegrateTheLongWayRound) {
     }
 }
 
-TEST(Poles, PixelsAroundThePoleAreSubdividedAndMatchSupersampling) {
+TEST(Poles, PixelsAroundThePoleMatchSupersampling) {
     // A latitude ramp (colour = v, 0 at the north pole) seen from straight above the pole: the
-    // pixel whose corners wind round the pole is split; its cells around the pole are quads,
-    // the one holding the pole a point sample. Against 32x32 supersampling (the ramp is smooth,
-    // so supersampling converges fast): within 0.01 everywhere.
+    // pixel whose corners wind round the pole is one polygon, the band from its boundary to
+    // the pole's line; its neighbours are quads. Against 32x32
+    // supersampling (the ramp is smooth, so supersampling converges fast): within 0.01 everywhere.
     TestScene t;
     const int tex = t.add_texture(
         test::image_of(8, 256, [](double, double v, double* c) { c[0] = c[1] = c[2] = v; }));
@@ -240,12 +240,94 @@ TEST(Poles, PixelsAroundThePoleAreSubdividedAndMatchSupersampling) {
     const Rig rig(t);
     const Camera cam = Camera::look_at({0.001, 3, 0.002}, {0, 0, 0}, {0, 0, -1}, 20, 17, 17);
     const Frame f = rig.render(cam, mode(Mode::exact));
-    EXPECT_GT(f.stats.axis_cells, 0u);
+    EXPECT_EQ(f.stats.axis_cells, 1u);
+    EXPECT_EQ(f.stats.pole_polygons, 1u);
+    EXPECT_EQ(f.stats.point_cells, 0u);  // nothing point sampled: the sphere fills the view
     EXPECT_EQ(f.stats.refused, 0u);
     RenderOptions ss = mode(Mode::supersample);
     ss.supersample = 32;
     const Frame reference = rig.render(cam, ss);
     EXPECT_LT(max_abs_diff(f, reference), 0.01);
+}
+
+/// Even-odd point-in-polygon test.
+bool inside_polygon(const std::vector<Vec2>& poly, double x, double y) {
+    bool in = false;
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+        if ((poly[i].y > y) != (poly[j].y > y) &&
+            x < (poly[j].x - poly[i].x) * (y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+            in = !in;
+    return in;
+}
+
+TEST(Poles, ThePolePixelIsItsBandPolygonIntegratedExactly) {
+    // A longitude wave (0.5 + 0.5 cos(2 pi u), 256 x 8 texels) seen from above the pole,
+    // the pole off the pixel's centre. (1) The band polygon of the pole pixel (its traced
+    // boundary loop) integrated by the runtime equals a brute-force mean of the texels over
+    // the same region: 1000 x 1000 points of its bounding box, point in polygon, texel
+    // lookup (boundary error ~ perimeter / 1000 of the box: bound 2e-3). (2) In the frame
+    // that pixel is within 0.01 of 64x64 supersampling (whose own error is ~1e-4). What
+    // remains is the article's weighting, texture area rather than screen area, which near
+    // a pole weights each longitude by the band's reach rather than its square: 0.0071
+    // measured here (0.0096 from the four corners alone, without the boundary loop).
+    // Subdividing the pixel into quads instead (as before) was 0.068 off: quads of cells
+    // next to the pole cut across longitudes with straight sides.
+    TestScene t;
+    const int tex = t.add_texture(test::image_of(256, 8, [](double u, double, double* c) {
+        c[0] = c[1] = c[2] = 0.5 + 0.5 * std::cos(2 * PI * u);
+    }));
+    SceneObject& o = t.add(PrimitiveKind::sphere, tex);
+    o.wrap_v = Wrap::clamp;
+    const Rig rig(t);
+    const Camera cam = Camera::look_at({0.001, 3, 0.002}, {0, 0, 0}, {0, 0, -1}, 20, 17, 17);
+
+    const CellBuilder builder(t.scene, *rig.tracer, cam, 3);
+    const std::array<SurfaceHit, 4> hits = {
+        rig.tracer->trace(cam.corner_ray(8, 8)), rig.tracer->trace(cam.corner_ray(9, 8)),
+        rig.tracer->trace(cam.corner_ray(9, 9)), rig.tracer->trace(cam.corner_ray(8, 9))};
+    bool winds = false;
+    ASSERT_FALSE(builder.coherent(hits, &winds));
+    ASSERT_TRUE(winds);  // the set-up: pixel (8, 8) holds the pole
+    std::vector<SurfaceHit> loop;
+    RowWork row;
+    ASSERT_TRUE(builder.pole_loop(8, 8, 1, hits, &loop, row));
+    EXPECT_EQ(loop.size(), 4u * POLE_SIDE_POINTS);
+    const std::vector<Vec2> band = builder.pole_band(loop);
+    AreaIntegral a;
+    ASSERT_EQ(rig.textures->get(tex).texture->integrate_polygon(
+                  band.data(), band.size(), SampleOptions{Wrap::periodic, Wrap::clamp}, &a),
+              Status::ok);
+    const std::vector<Vec2>& poly = band;
+    double x0 = poly[0].x, x1 = x0, y0 = poly[0].y, y1 = y0;
+    for (const Vec2& p : poly)
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+        y1 = std::max(y1, p.y);
+    const int n = 1000;
+    double sum = 0;
+    int count = 0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const double x = x0 + (i + 0.5) * (x1 - x0) / n, y = y0 + (j + 0.5) * (y1 - y0) / n;
+            if (!inside_polygon(poly, x, y)) continue;
+            const double u = x - std::floor(x);
+            const int texel = std::min(255, int(u * 256));
+            sum += 0.5 + 0.5 * std::cos(2 * PI * (texel + 0.5) / 256);
+            ++count;
+        }
+    ASSERT_GT(count, n * n / 10);
+    EXPECT_NEAR(a.integral.r / a.area, sum / count, 2e-3);
+    EXPECT_NEAR(a.area, (x1 - x0) * (y1 - y0) * count / (double(n) * n), 2e-3 * a.area);
+
+    RenderOptions ss = mode(Mode::supersample);
+    ss.supersample = 64;
+    const Frame reference = rig.render(cam, ss);
+    for (const RenderOptions& r : {mode(Mode::exact), mode(Mode::areal, 0.05)}) {
+        const Frame f = rig.render(cam, r);
+        EXPECT_EQ(f.stats.pole_polygons, 1u);
+        EXPECT_EQ(f.stats.point_cells, 0u);
+        EXPECT_EQ(f.stats.refused, 0u);
+        EXPECT_NEAR(f.at(8, 8)[0], reference.at(8, 8)[0], 0.01) << mode_name(r.mode);
+    }
 }
 
 TEST(Meshes, AMeshQuadRendersLikeTheAnalyticQuad) {

@@ -57,6 +57,54 @@ std::array<Vec2, 4> CellBuilder::footprint(const std::array<SurfaceHit, 4>& c) c
     return out;
 }
 
+bool CellBuilder::pole_loop(double x0, double y0, double size, const std::array<SurfaceHit, 4>& c,
+                            std::vector<SurfaceHit>* loop, RowWork& row) const {
+    const double corner_x[4] = {x0, x0 + size, x0 + size, x0};
+    const double corner_y[4] = {y0, y0, y0 + size, y0 + size};
+    loop->clear();
+    double turn = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+        loop->push_back(c[k]);
+        const std::size_t next = (k + 1) % 4;
+        for (int s = 1; s < POLE_SIDE_POINTS; ++s) {
+            const double f = double(s) / POLE_SIDE_POINTS;
+            const SurfaceHit h = m_tracer.trace(
+                m_camera.ray_through(corner_x[k] + f * (corner_x[next] - corner_x[k]),
+                                     corner_y[k] + f * (corner_y[next] - corner_y[k])));
+            ++row.rays;
+            if (h.object != c[0].object || h.surface != c[0].surface) return false;
+            loop->push_back(h);
+        }
+    }
+    for (std::size_t k = 0; k < loop->size(); ++k)
+        turn += wrapped((*loop)[(k + 1) % loop->size()].angle - (*loop)[k].angle, 2 * PI);
+    return std::lround(std::fabs(turn) / (2 * PI)) == 1;
+}
+
+std::vector<Vec2> CellBuilder::pole_band(const std::vector<SurfaceHit>& loop) const {
+    std::vector<Point2> f1;
+    f1.reserve(loop.size() + 3);
+    f1.push_back(loop[0].f1);
+    double v_sum = 0;
+    for (std::size_t k = 1; k <= loop.size(); ++k) {
+        const Point2 next = loop[k % loop.size()].f1;
+        f1.push_back({f1.back().x + wrapped(next.x - f1.back().x, 1.0), next.y});
+        v_sum += next.y;
+    }
+    // F1's v is 0 at the north pole and 1 at the south: the band reaches the nearer one.
+    const double pole_v = v_sum / double(loop.size()) < 0.5 ? 0.0 : 1.0;
+    f1.push_back({f1.back().x, pole_v});
+    f1.push_back({f1.front().x, pole_v});
+    const Affine2& f2 = m_scene.objects[std::size_t(loop[0].object)].uv_transform;
+    std::vector<Vec2> out;
+    out.reserve(f1.size());
+    for (const Point2& q : f1) {
+        const Point2 p = f2.apply(q);
+        out.push_back({p.x, p.y});
+    }
+    return out;
+}
+
 bool CellBuilder::point_job(const SurfaceHit& hit, int pixel, double weight, RowWork& row) const {
     if (hit.object < 0) return false;
     const Vec2 p = texture_point(hit);
@@ -91,7 +139,18 @@ void CellBuilder::cell(double x0, double y0, double size, int depth,
         row.jobs.push_back(job);
         return;
     }
-    if (winds) ++row.axis_cells;
+    if (winds) {
+        ++row.axis_cells;
+        // Round a sphere's pole the footprint is the band from the cell's boundary to the
+        // pole's line: one polygon, integrated exactly, where quads of subdivided cells would
+        // cut across the longitudes near the pole with straight sides.
+        std::vector<SurfaceHit> loop;
+        if (m_scene.objects[std::size_t(c[0].object)].mapping == Mapping::spherical &&
+            pole_loop(x0, y0, size, c, &loop, row)) {
+            row.polygons.push_back({pole_band(loop), weight, pixel, c[0].object});
+            return;
+        }
+    }
     bool all_miss = true;
     for (const SurfaceHit& h : c) all_miss = all_miss && h.object < 0;
     if (all_miss && depth > 0) {

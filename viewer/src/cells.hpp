@@ -23,9 +23,25 @@ struct QuadJob {
     std::int32_t object = 0;
 };
 
+/// A pixel cell around a spherical mapping's pole: its footprint is not a quad but the band
+/// between its boundary's loop (unrolled over one period of u) and the pole's line v = 0 or
+/// 1, a polygon the runtime integrates exactly (Texture::integrate_polygon).
+struct PolygonJob {
+    std::vector<Vec2> points;
+    double weight = 0;
+    std::int32_t pixel = 0;
+    std::int32_t object = 0;
+};
+
+/// Points per side of a pole cell's boundary loop (POLE_SIDE_POINTS - 1 new rays a side):
+/// the straight sides of the band polygon in (u, v) follow the cell's curved image to a
+/// small fraction of its extent, where four corners alone would cut across a quarter turn.
+constexpr int POLE_SIDE_POINTS = 8;
+
 /// The jobs of one image row.
 struct RowWork {
     std::vector<QuadJob> jobs;
+    std::vector<PolygonJob> polygons;
     std::vector<double> background;  ///< per pixel: the fraction showing the background
     std::uint64_t rays = 0, mixed_pixels = 0, axis_cells = 0, point_cells = 0;
     std::uint64_t integrated = 0;         ///< jobs already integrated (and cleared) in stage 2
@@ -67,6 +83,19 @@ class CellBuilder {
 
     /// F2 of one hit's F1 point.
     Vec2 texture_point(const SurfaceHit& hit) const;
+
+    /// The hits around the boundary of the cell (x0, y0, size) with corners c, in the
+    /// corners' order, POLE_SIDE_POINTS a side (the rays counted in row.rays). False when a
+    /// point leaves the corners' object and surface or the loop does not wind once round
+    /// the mapping's axis (the cell is then subdivided as any mixed cell).
+    bool pole_loop(double x0, double y0, double size, const std::array<SurfaceHit, 4>& c,
+                   std::vector<SurfaceHit>* loop, RowWork& row) const;
+
+    /// The pole band of a loop of hits on one spherical-mapped surface winding once round
+    /// the pole (see PolygonJob): F1 points with u unrolled step by step the short way (so
+    /// the last step ends one period from the first point), closed along the pole's line,
+    /// then F2.
+    std::vector<Vec2> pole_band(const std::vector<SurfaceHit>& loop) const;
 
   private:
     void cell(double x0, double y0, double size, int depth, const std::array<SurfaceHit, 4>& c,

@@ -122,6 +122,14 @@ struct RowResult {
     double relaxed_delta_max = 0;
 };
 
+/// Adds weight x (premultiplied colour over the background) to an accumulating pixel.
+void composite(const Rgba& c, const double* bg, double weight, double* px) {
+    const double under = 1 - c.a;
+    px[0] += weight * (c.r + under * bg[0]);
+    px[1] += weight * (c.g + under * bg[1]);
+    px[2] += weight * (c.b + under * bg[2]);
+}
+
 RowResult integrate_row(const SceneDescription& scene, TextureSet& textures,
                         const RenderOptions& options, const RowWork& row, float* out, int width) {
     std::vector<double> rgb(3 * std::size_t(width), 0.0);
@@ -153,12 +161,24 @@ RowResult integrate_row(const SceneDescription& scene, TextureSet& textures,
                 for (int k = 0; k < 3; ++k) px[k] += w * REFUSED_RGB[k];
                 continue;
             }
-            const Rgba& c = results[i].color;
-            const double under = 1 - c.a;
-            px[0] += w * (c.r + under * bg[0]);
-            px[1] += w * (c.g + under * bg[1]);
-            px[2] += w * (c.b + under * bg[2]);
+            composite(results[i].color, bg, w, px);
         }
+    }
+    for (const PolygonJob& p : row.polygons) {
+        const SceneObject& o = scene.objects[std::size_t(p.object)];
+        const Texture& tex = *textures.get(o.texture).texture;
+        double* px = &rgb[3 * std::size_t(p.pixel)];
+        AreaIntegral a;
+        if (tex.integrate_polygon(p.points.data(), p.points.size(), options_for(o, options), &a) !=
+                Status::ok ||
+            !(a.area > 0)) {
+            ++rr.refused;
+            for (int k = 0; k < 3; ++k) px[k] += p.weight * REFUSED_RGB[k];
+            continue;
+        }
+        const Rgba mean{a.integral.r / a.area, a.integral.g / a.area, a.integral.b / a.area,
+                        a.integral.a / a.area};
+        composite(mean, bg, p.weight, px);
     }
     for (std::size_t i = 0; i < rgb.size(); ++i) out[i] = float(rgb[i]);
     return rr;
@@ -250,10 +270,11 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
     st.quads_wall = seconds_since(t1);
     for (const RowWork& r : rows) {
         st.rays += r.rays;
-        st.quads += r.jobs.size() + r.integrated;
+        st.quads += r.jobs.size() + r.polygons.size() + r.integrated;
         st.mixed_pixels += r.mixed_pixels;
         st.axis_cells += r.axis_cells;
         st.point_cells += r.point_cells;
+        st.pole_polygons += r.polygons.size();
         for (std::size_t t = 0; t < texture_count; ++t) st.finest[t].merge(r.finest[t]);
     }
     if (fused) {

@@ -59,6 +59,7 @@ struct FrameStats {
     std::uint64_t mixed_pixels = 0;       ///< pixels subdivided (silhouettes, seams, poles)
     std::uint64_t axis_cells = 0;         ///< cells whose corners wind around a mapping axis
     std::uint64_t point_cells = 0;        ///< last-level cells point sampled
+    std::uint64_t pole_polygons = 0;      ///< last-level cells around a pole: band polygons
     std::uint64_t relaxed = 0;            ///< footprints over the work bound (see fragment_budget)
     double relaxed_delta_max = 0;         ///< the largest delta they were integrated at
     std::vector<FinestFootprint> finest;  ///< per texture (areal and exact modes)
