@@ -9,7 +9,8 @@ add_library(areal_packer STATIC
   src/raster_blocked_build_pack.cpp
   src/memory_budget.cpp
   src/stderr_filter.cpp
-  src/inspect.cpp)
+  src/inspect.cpp
+  src/vector_size.cpp)
 target_include_directories(areal_packer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(areal_packer PRIVATE AREAL_PACKER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(areal_packer

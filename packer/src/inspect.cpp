@@ -6,6 +6,7 @@
 #include <areal/format/reader.hpp>
 #include <areal/format/vgeo.hpp>
 #include "raster_blocked_build.hpp"
+#include "vector_size.hpp"
 
 #include <cerrno>
 #include <cinttypes>
@@ -157,13 +158,11 @@ std::string describe_file(const std::string& path) {
                       info.source_bytes ? double(size) / double(info.source_bytes) : 0.0);
         o << "packed size:  " << size << " bytes = " << buf << "x the source's uncompressed size\n";
     } else {
-        // Vector art has no uncompressed size; the fair comparison is the raster that would
-        // resolve the tree's finest squares: 2^depth x 2^depth RGBA8.
-        const double side = std::ldexp(1.0, int(info.tree_depth));
-        std::snprintf(buf, sizeof buf, "%.3g", double(size) / (side * side * 4.0));
-        o << "packed size:  " << size << " bytes = " << buf << "x an RGBA8 raster of "
-          << std::uint64_t(side) << "x" << std::uint64_t(side)
-          << " texels (one per finest square)\n";
+        // Vector art has no uncompressed size. Two rasters to compare with (vector_size.cpp):
+        // the one resolving the tree's finest node squares, and the one at the finest level
+        // the file was built for, to which its geometry is exact (a vector leaf keeps its
+        // boundaries below its own level).
+        o << describe_vector_size(size, info.tree_depth, vector_build_level(path));
     }
     o << "generator:    " << std::string(v.generator) << " (packer version "
       << version_text(info.packer_version) << ")\n";
