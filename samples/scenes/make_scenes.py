@@ -214,6 +214,14 @@ def scenes():
             "uv_transform": {"scale": 2}}],
           comment="A Draco mesh (torus, UVs), a sphere and a finite quad: silhouettes between "
                   "objects and against the background.")
+    scene("quad_vector.json",
+          {"position": [0.4, 1.5, 2.0], "look_at": [0, 0, 0], "fov_y": 45,
+           "resolution": [800, 600]},
+          [{"name": "tiles", "primitive": "quad", "texture": "../adwaita-face-smile-big-symbolic.svg",
+            "transform": {"translate": [-1, 0, -1], "scale": [2, 1, 2]},
+            "uv_transform": {"scale": 3, "rotate": 15}}],
+          comment="An SVG (curves, holes, transparency) tiled on a finite quad seen obliquely, "
+                  "packed on the fly: the vector golden frame, cheap enough for every test run.")
 
 
 def main():

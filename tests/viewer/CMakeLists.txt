@@ -13,7 +13,7 @@ gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer)
 target_compile_definitions(viewer_test PRIVATE AREAL_VIEW_SAMPLES="${PROJECT_SOURCE_DIR}/samples/scenes")
 
 # Golden frames of the sample scenes, and the window under Xvfb (skipped without xvfb-run).
-set(VIEWER_SCENES plane_checker plane_lines cylinder_text sphere_photo torus_mesh)
+set(VIEWER_SCENES plane_checker plane_lines cylinder_text sphere_photo torus_mesh quad_vector)
 foreach(scene ${VIEWER_SCENES})
   add_test(NAME viewer_golden_${scene}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.sh $<TARGET_FILE:areal-view>
@@ -21,6 +21,12 @@ foreach(scene ${VIEWER_SCENES})
       ${CMAKE_CURRENT_SOURCE_DIR}/golden/${scene}.png ${CMAKE_CURRENT_BINARY_DIR}/golden_out)
   set_tests_properties(viewer_golden_${scene} PROPERTIES LABELS viewer TIMEOUT 120)
 endforeach()
+# --pack-full-depth reaches the packer: the on-the-fly texture reports full depth.
+add_test(NAME viewer_pack_full_depth
+  COMMAND $<TARGET_FILE:areal-view> ${PROJECT_SOURCE_DIR}/samples/scenes/quad_vector.json
+    --size 16x12 --pack-full-depth -o ${CMAKE_CURRENT_BINARY_DIR}/full_depth.png)
+set_tests_properties(viewer_pack_full_depth PROPERTIES LABELS viewer TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "on the fly: [0-9]+ bytes, full depth")
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME viewer_window_xvfb

@@ -119,6 +119,7 @@ Args parse_args(int argc, char** argv) {
             a.heat_scale = parse_double(value(i, "--heat-scale"), "--heat-scale");
             if (!(a.heat_scale > 0)) usage_error("--heat-scale: expected a number > 0");
         } else if (arg == "--quiet") a.quiet = true;
+        else if (arg == "--pack-full-depth") a.full_depth = true;
         else if (arg == "--window") a.window = true;
         else if (arg == "--screenshot-after")
             a.screenshot_after =
