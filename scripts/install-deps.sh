@@ -19,7 +19,7 @@ PACKAGES=(
     # viewer: meshes, window, ray tracing
     libdraco-dev draco libglfw3-dev libembree-dev
     # tests and benchmarks
-    libgtest-dev libgmock-dev libbenchmark-dev librsvg2-bin xvfb
+    libgtest-dev libgmock-dev libbenchmark-dev librsvg2-bin xvfb xdotool
     python3-numpy python3-matplotlib python3-openimageio
 )
 

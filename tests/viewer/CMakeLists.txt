@@ -12,7 +12,8 @@ target_link_libraries(viewer_test PRIVATE areal_view_core areal_format_writer GT
 gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer)
 target_compile_definitions(viewer_test PRIVATE AREAL_VIEW_SAMPLES="${PROJECT_SOURCE_DIR}/samples/scenes")
 
-# Golden frames of the sample scenes, and the window under Xvfb (skipped without xvfb-run).
+# Golden frames of the sample scenes, and the window under Xvfb (skipped without xvfb-run;
+# its input test also without xdotool).
 set(VIEWER_SCENES plane_checker plane_lines cylinder_text sphere_photo torus_mesh quad_vector)
 foreach(scene ${VIEWER_SCENES})
   add_test(NAME viewer_golden_${scene}
@@ -33,4 +34,13 @@ if(XVFB_RUN)
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:areal-view>
       ${PROJECT_SOURCE_DIR}/samples/scenes/sphere_photo.json ${CMAKE_CURRENT_BINARY_DIR}/window_out)
   set_tests_properties(viewer_window_xvfb PROPERTIES LABELS viewer TIMEOUT 120)
+  # Keys and mouse as real X events (xdotool): mode keys, orbit drag, reset, quit.
+  find_program(XDOTOOL xdotool)
+  if(XDOTOOL)
+    add_test(NAME viewer_window_input_xvfb
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window_input_test.sh $<TARGET_FILE:areal-view>
+        ${PROJECT_SOURCE_DIR}/samples/scenes/sphere_photo.json
+        ${CMAKE_CURRENT_BINARY_DIR}/window_input_out)
+    set_tests_properties(viewer_window_input_xvfb PROPERTIES LABELS viewer TIMEOUT 120)
+  endif()
 endif()

@@ -1,0 +1,107 @@
+#!/bin/sh
+# The window's keys and mouse, driven under Xvfb with xdotool (real X events through GLFW):
+#   - K hides the key list, 4 switches to the exact mode, S saves a screenshot: it must match
+#     the headless --mode exact frame; 1 (point mode) likewise against --mode point;
+#   - a left-button drag orbits the camera: the screenshot must differ from the exact frame;
+#   - R resets the camera: the screenshot matches the exact frame again;
+#   - Q closes the window and the program exits 0.
+# Every wait polls the window title (mode name; "(coarse)" until the full frame is shown) or
+# the screenshot file, with a deadline, so the test is deterministic and takes seconds.
+# Bounds (linear): after a key the window's camera is the orbit's rebuilt from the scene's,
+# equal to rounding, which can flip a silhouette or pole sample: "same frame" is RMSE <= 0.002
+# and every pixel within 0.05 (measured: RMSE 0.0005, one pixel 0.027). Point sampling is
+# RMSE 0.05 from the areal and exact frames here, so the point check tells the modes apart;
+# a drag of 24 pixels turns the sphere by several pixels: "differs" is RMSE > 0.01.
+# Usage: window_input_test.sh AREAL_VIEW SCENE OUT_DIR
+set -eu
+
+SAME="--max-diff 0.05 --max-rmse 0.002"
+if [ "${1:-}" = --drive ]; then
+    view=$2 scene=$3
+    "$view" "$scene" --size 64x48 --window > window.log 2>&1 &
+    pid=$!
+    win=$(timeout 20 xdotool search --sync --onlyvisible --name '^areal-view')
+    win=$(echo "$win" | head -n 1)
+
+    # wait_title WORD: until the title names WORD and shows a full frame.
+    wait_title() {
+        n=0
+        while :; do
+            t=$(xdotool getwindowname "$win" 2>/dev/null || true)
+            case "$t" in
+                *"(coarse)"*) ;;
+                *" $1"*) return 0 ;;
+            esac
+            n=$((n + 1))
+            [ $n -lt 400 ] || { echo "timed out waiting for '$1' (title '$t')" >&2; return 1; }
+            sleep 0.05
+        done
+    }
+    # shoot N: S, then wait for areal-view-N.png to be written.
+    shoot() {
+        xdotool key --window "$win" s
+        n=0
+        until grep -q "wrote areal-view-$1.png" window.log; do
+            n=$((n + 1))
+            [ $n -lt 400 ] || { echo "timed out waiting for screenshot $1" >&2; return 1; }
+            sleep 0.05
+        done
+    }
+    # until_shot N REF ok|differs BOUNDS...: screenshots from N on until one compares as
+    # asked with REF (the frame after an orbit or reset may not be shown yet); prints the
+    # last N used.
+    until_shot() {
+        k=$1 ref=$2 want=$3
+        shift 3
+        while [ "$k" -lt 30 ]; do
+            shoot "$k"
+            if "$view" --compare "areal-view-$k.png" "$ref" "$@" > /dev/null 2>&1; then
+                [ "$want" = ok ] && { echo "$k"; return 0; }
+            else
+                [ "$want" = differs ] && { echo "$k"; return 0; }
+            fi
+            k=$((k + 1))
+            sleep 0.1
+        done
+        echo "screenshots up to $k never $want against $ref" >&2
+        return 1
+    }
+
+    wait_title areal
+    xdotool key --window "$win" k
+    xdotool key --window "$win" 4
+    wait_title exact
+    shoot 1
+    "$view" --compare areal-view-1.png exact.png $SAME --diff-out key_exact_diff.png
+    xdotool key --window "$win" 1
+    wait_title point
+    shoot 2
+    "$view" --compare areal-view-2.png point.png $SAME --diff-out key_point_diff.png
+    xdotool key --window "$win" 4
+    wait_title exact
+    xdotool mousemove --window "$win" 20 24 mousedown 1 mousemove --window "$win" 44 24 \
+        mouseup 1
+    last=$(until_shot 3 exact.png differs --max-rmse 0.01)
+    echo "orbit: screenshot $last differs from the exact frame"
+    xdotool key --window "$win" r
+    last=$(until_shot $((last + 1)) exact.png ok $SAME)
+    echo "reset: screenshot $last matches the exact frame"
+    xdotool key --window "$win" q 2>/dev/null || true  # the window may be gone before xdotool returns
+    n=0
+    while kill -0 "$pid" 2>/dev/null; do
+        n=$((n + 1))
+        [ $n -lt 200 ] || { echo "the window did not close on Q"; kill "$pid"; exit 1; }
+        sleep 0.05
+    done
+    wait "$pid"
+    exit $?
+fi
+
+view=$1 scene=$2 out=$3
+self=$(cd "$(dirname "$0")" && pwd)/$(basename "$0")
+mkdir -p "$out"
+cd "$out"
+rm -f areal-view-*.png window.log
+"$view" "$scene" --size 64x48 --mode exact -o exact.png --quiet
+"$view" "$scene" --size 64x48 --mode point -o point.png --quiet
+xvfb-run -a -s "-screen 0 320x240x24" sh "$self" --drive "$view" "$scene"
