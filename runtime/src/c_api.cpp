@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <memory>
 #include <new>
@@ -59,13 +60,22 @@ int raw_wrap(const areal_wrap& field) {
 /// A versioned struct's struct_size against this version's (areal.h): smaller is a caller
 /// that did not initialise it (or an older layout this version does not read).
 template <class T>
-bool sized(const T* p, const char* fn, const char* what, const char* init) {
-    if (p->struct_size >= sizeof(T)) return true;
-    fail(AREAL_INVALID_ARGUMENT, (std::string(fn) + ": " + what + "->struct_size is " +
-                                  std::to_string(p->struct_size) + ", expected at least " +
-                                  std::to_string(sizeof(T)) + ": initialise it with " + init)
-                                     .c_str());
+bool sized(const T* p, const char* fn, const char* what, const char* init,
+           std::size_t first_size = sizeof(T)) {
+    if (p->struct_size >= first_size) return true;
+    fail(AREAL_INVALID_ARGUMENT,
+         (std::string(fn) + ": " + what + "->struct_size is " + std::to_string(p->struct_size) +
+          ", expected at least " + std::to_string(first_size) + ": initialise it with " + init)
+             .c_str());
     return false;
+}
+
+/// areal_quad_options as first published (1.0), without fragment_shape.
+constexpr std::size_t QUAD_OPTIONS_FIRST_SIZE = offsetof(areal_quad_options, fragment_shape);
+
+/// Whether a caller's struct of `struct_size` bytes holds the field at [offset, offset + size).
+constexpr bool holds(std::uint32_t struct_size, std::size_t offset, std::size_t size) {
+    return offset + size <= struct_size;
 }
 
 /// Converts C sample options (NULL: defaults). The enums of a C caller may hold any int:
@@ -92,7 +102,8 @@ bool to_cpp(const areal_sample_options* in, areal::SampleOptions* out, const cha
 bool to_cpp(const areal_quad_options* in, areal::QuadOptions* out, const char* fn) {
     *out = areal::QuadOptions{};
     if (in == nullptr) return true;
-    if (!sized(in, fn, "options", "areal_quad_options_default")) return false;
+    if (!sized(in, fn, "options", "areal_quad_options_default", QUAD_OPTIONS_FIRST_SIZE))
+        return false;
     areal_sample_options sample = in->sample;  // its size is the outer struct's version's
     sample.struct_size = sizeof(areal_sample_options);
     areal::SampleOptions s;
@@ -102,6 +113,17 @@ bool to_cpp(const areal_quad_options* in, areal::QuadOptions* out, const char* f
     out->max_level = in->max_level;
     out->max_fragments = in->max_fragments;
     out->cover_only = in->cover_only != 0;
+    if (holds(in->struct_size, offsetof(areal_quad_options, fragment_shape),
+              sizeof in->fragment_shape)) {
+        const int shape = in->fragment_shape;
+        if (shape < 0 || shape > 2) {
+            fail(AREAL_INVALID_ARGUMENT, (std::string(fn) + ": fragment_shape " +
+                                          std::to_string(shape) + " is not 0, 1 or 2")
+                                             .c_str());
+            return false;
+        }
+        out->fragment_shape = static_cast<areal::FragmentShape>(shape);
+    }
     return true;
 }
 
@@ -177,6 +199,7 @@ void areal_quad_options_default(areal_quad_options* options) {
     options->max_level = d.max_level;
     options->max_fragments = d.max_fragments;
     options->cover_only = d.cover_only ? 1 : 0;
+    options->fragment_shape = static_cast<int>(d.fragment_shape);
 }
 
 void areal_texture_info_init(areal_texture_info* info) {
@@ -294,7 +317,8 @@ areal_status areal_integrate_quad(const areal_texture* texture, const areal_vec2
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad: corners is NULL");
         if (out == nullptr)
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad: out is NULL");
-        if (!sized(out, "areal_integrate_quad", "out", "areal_quad_result_init")) return AREAL_INVALID_ARGUMENT;
+        if (!sized(out, "areal_integrate_quad", "out", "areal_quad_result_init"))
+            return AREAL_INVALID_ARGUMENT;
         areal::QuadOptions o;
         if (!to_cpp(options, &o, "areal_integrate_quad")) return AREAL_INVALID_ARGUMENT;
         areal::Vec2 c[4];
@@ -318,7 +342,8 @@ areal_status areal_integrate_quad_exact(const areal_texture* texture, const area
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad_exact: corners is NULL");
         if (out == nullptr)
             return fail(AREAL_INVALID_ARGUMENT, "areal_integrate_quad_exact: out is NULL");
-        if (!sized(out, "areal_integrate_quad_exact", "out", "areal_quad_result_init")) return AREAL_INVALID_ARGUMENT;
+        if (!sized(out, "areal_integrate_quad_exact", "out", "areal_quad_result_init"))
+            return AREAL_INVALID_ARGUMENT;
         areal::SampleOptions o;
         if (!to_cpp(options, &o, "areal_integrate_quad_exact")) return AREAL_INVALID_ARGUMENT;
         areal::Vec2 c[4];
@@ -407,10 +432,10 @@ areal_status areal_integrate_quads(const areal_texture* texture, const areal_vec
             }
         }
         if (failures > 0)
-            return fail(to_c(first), ("areal_integrate_quads: " + std::to_string(failures) +
-                                      " of " + std::to_string(count) + " quads failed; first, " +
-                                      first_message)
-                                         .c_str());
+            return fail(to_c(first),
+                        ("areal_integrate_quads: " + std::to_string(failures) + " of " +
+                         std::to_string(count) + " quads failed; first, " + first_message)
+                            .c_str());
         return AREAL_OK;
     }
     AREAL_C_BOUNDARY("areal_integrate_quads")

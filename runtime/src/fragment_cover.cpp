@@ -63,7 +63,6 @@ double length(double dx, double dy) {
     return std::hypot(dx, dy);
 }
 
-
 }  // namespace
 
 QuadGeometry make_quad_geometry(const Vec2 corners[4], Wrap wrap_u, Wrap wrap_v) {
@@ -286,9 +285,8 @@ CoverAxis make_cover_axis(const QuadGeometry& g, StripAxis axis) {
         // both its bounding sides. The cap changes the line only across an s-extent below
         // |dt| / MAX_SLOPE (under 2^-500 of the quad), where no strip of a level the cap
         // allows has room: no cover area moves.
-        m[e] = s1[e] > s0[e]
-                   ? std::clamp((ct[q] - ct[p]) / (s1[e] - s0[e]), -MAX_SLOPE, MAX_SLOPE)
-                   : 0.0;
+        m[e] = s1[e] > s0[e] ? std::clamp((ct[q] - ct[p]) / (s1[e] - s0[e]), -MAX_SLOPE, MAX_SLOPE)
+                             : 0.0;
     }
     auto line = [&](int e, double s) {  // side_t inside the side's s-range
         return std::clamp(t0[e] + (s - s0[e]) * m[e], tlo[e], thi[e]);
@@ -428,7 +426,9 @@ struct LevelSets {
     double strips[2] = {0, 0};
     bool fits[2] = {false, false};
     bool measured[2] = {false, false};
-    double area[2] = {HUGE_VAL, HUGE_VAL};  ///< S_fr where measured
+    double area[2] = {HUGE_VAL, HUGE_VAL};           ///< S_fr where measured
+    double err[2] = {HUGE_VAL, HUGE_VAL};            ///< the shape's error bound where measured
+    double balanced_area[2] = {HUGE_VAL, HUGE_VAL};  ///< the balanced cover's area
     bool gridded[2] = {false, false};
     cover_internal::AxisGrid grid[2];  ///< the level's strips on each axis, where made
 };
@@ -438,8 +438,13 @@ struct LevelSets {
 /// never measured to find that it fails.
 class SetSearch {
   public:
-    SetSearch(const QuadGeometry& g, const CoverAxis axes[2], double delta, double max_fragments)
-        : m_g(g), m_delta(delta), m_max(max_fragments), m_axes(axes) {}
+    SetSearch(const QuadGeometry& g, const CoverAxis axes[2], double delta, double max_fragments,
+              CoverShape shape)
+        : m_g(g),
+          m_delta(delta),
+          m_max(max_fragments),
+          m_axes(axes),
+          m_balanced(shape == CoverShape::balanced) {}
 
     LevelSets level(int k) const {
         LevelSets s;
@@ -463,6 +468,13 @@ class SetSearch {
     /// Eq. (5) for an area.
     double error(double area) const { return std::max(0.0, (area - m_g.area) / m_g.area); }
 
+    /// The error of a lower bound L on S_fr as a lower bound on the shape's error: eq. (5)
+    /// of L, or, balanced, the clean strips' remaining excess (L - S_PP) / 4 over S_PP.
+    double error_lower_bound(double lower) const {
+        const double e = error(lower);
+        return m_balanced ? 0.25 * e : e;
+    }
+
     /// Whether a set of level s within the budget meets delta; set `first` is tried first.
     /// A set is measured unless its lower bound already fails delta; `likely` (the caller
     /// expects the first set to meet it) skips that bound for the first set, where it would
@@ -472,19 +484,20 @@ class SetSearch {
             const int i = pass == 0 ? first : 1 - first;
             if (!s->fits[i]) continue;
             if (!s->measured[i]) {
-                if (!(likely && pass == 0) && !(error(cover_internal::lower_bound(
+                if (!(likely && pass == 0) && !(error_lower_bound(cover_internal::lower_bound(
                                                     m_axes[i], grid(s, i), m_g.area)) <= m_delta))
                     continue;
                 measure(s, i);
             }
-            if (error(s->area[i]) <= m_delta) return true;
+            if (s->err[i] <= m_delta) return true;
         }
         return false;
     }
 
     /// Step 8 at level s: the set with the smaller total area among those within the budget
-    /// (ties: columns). A set not yet measured is measured unless it is known to lose: its
-    /// lower bound exceeds the other's area. Returns false when no set fits.
+    /// (ties: columns); balanced, the smaller error bound (for bounding fragments the two
+    /// orders are the same). A set not yet measured is measured unless it is known to lose:
+    /// its lower bound exceeds the other's. Returns false when no set fits.
     bool choose(LevelSets* s, CoverPlan* plan) const {
         if (!s->fits[0] && !s->fits[1]) return false;
         const int first = s->fits[0] && s->fits[1] ? fewer_strips(*s) : (s->fits[0] ? 0 : 1);
@@ -495,20 +508,25 @@ class SetSearch {
                 // No cover is smaller than the quad: when the other set's area equals S_PP
                 // to the rounding (an axis-aligned rectangle, say), it cannot be beaten.
                 if (s->area[o] <= m_g.area * (1.0 + 1e-12)) continue;
-                if (cover_internal::lower_bound(m_axes[i], grid(s, i), m_g.area) > s->area[o])
+                if (error_lower_bound(
+                        cover_internal::lower_bound(m_axes[i], grid(s, i), m_g.area)) > s->err[o])
                     continue;
             }
             measure(s, i);
         }
         int win = s->measured[0] ? 0 : 1;
-        if (s->measured[0] && s->measured[1] && s->area[1] < s->area[0]) win = 1;
+        if (s->measured[0] && s->measured[1] && s->err[1] < s->err[0]) win = 1;
         plan->level = s->level;
         plan->axis = win == 0 ? StripAxis::columns : StripAxis::rows;
-        plan->cover_area = s->area[win];
+        plan->shape = m_balanced ? CoverShape::balanced : CoverShape::bounding;
+        plan->cover_area = m_balanced ? s->balanced_area[win] : s->area[win];
         plan->strips = s->strips[win];
-        plan->area_error = error(s->area[win]);  // eq. (5); >= 0 up to rounding
+        plan->area_error = s->err[win];  // >= 0 up to rounding
         return true;
     }
+
+    /// The index of the measured set that meets delta (the first when both do).
+    int meeting(const LevelSets& s) const { return s.measured[0] && s.err[0] <= m_delta ? 0 : 1; }
 
     const CoverAxis& axis(int i) const { return m_axes[i]; }
 
@@ -523,27 +541,37 @@ class SetSearch {
 
     void measure(LevelSets* s, int i) const {
         s->area[i] = cover_internal::closed_area(m_axes[i], grid(s, i));
+        if (m_balanced) {
+            const double lower = cover_internal::lower_bound(m_axes[i], grid(s, i), m_g.area);
+            s->err[i] = balanced_excess(s->area[i], lower, m_g.area) / m_g.area;
+            s->balanced_area[i] = s->area[i] - (lower - m_g.area);
+        } else {
+            s->err[i] = error(s->area[i]);
+        }
         s->measured[i] = true;
     }
 
     const QuadGeometry& m_g;
     double m_delta, m_max;
     const CoverAxis* m_axes;
+    bool m_balanced;
 };
 
 }  // namespace
 
-CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fragments) {
+CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fragments,
+                     CoverShape shape) {
     const CoverAxis axes[2] = {make_cover_axis(g, StripAxis::columns),
                                make_cover_axis(g, StripAxis::rows)};
-    return plan_cover(g, axes, delta, cap, max_fragments);
+    return plan_cover(g, axes, delta, cap, max_fragments, shape);
 }
 
 CoverPlan plan_cover(const QuadGeometry& g, const CoverAxis axes[2], double delta, int cap,
-                     double max_fragments) {
+                     double max_fragments, CoverShape shape) {
     CoverPlan plan;
+    plan.shape = shape;
     plan.level_eq9 = level_eq9(g.perimeter, g.area, delta);
-    const SetSearch search(g, axes, delta, max_fragments);
+    const SetSearch search(g, axes, delta, max_fragments, shape);
     const int floor_level = level_floor(g);
     const int k0 = std::min(std::max(plan.level_eq9, floor_level), cap);
 
@@ -565,7 +593,9 @@ CoverPlan plan_cover(const QuadGeometry& g, const CoverAxis axes[2], double delt
     // its extent is taken over the same sides on a wider strip), so when k0 - 1 meets
     // delta, so does k0, and the search is the one that starts at k0 (no refinement),
     // without measuring k0.
-    const int coarsest = std::max(floor_level, k0 - MAX_COARSENINGS);  // the searched range
+    const int coarsenings =
+        shape == CoverShape::balanced ? MAX_COARSENINGS_BALANCED : MAX_COARSENINGS;
+    const int coarsest = std::max(floor_level, k0 - coarsenings);  // the searched range
     if (k0 - 1 >= coarsest) {
         LevelSets best = search.level(k0 - 1);
         if (search.meets(&best, SetSearch::fewer_strips(best), true)) {
@@ -577,8 +607,8 @@ CoverPlan plan_cover(const QuadGeometry& g, const CoverAxis axes[2], double delt
             // any probe order finds the same level).
             int fail = coarsest - 1;
             while (best.level - 1 > fail) {
-                int i = best.measured[0] && search.error(best.area[0]) <= delta ? 0 : 1;
-                const double e = search.error(best.area[i]);
+                const int i = search.meeting(best);
+                const double e = best.err[i];
                 int step = 1;
                 for (double r = delta / 2; step < best.level - 1 - fail && e <= r; r *= 0.5) ++step;
                 LevelSets probe =
@@ -646,12 +676,14 @@ CoverPlan plan_cover(const QuadGeometry& g, const CoverAxis axes[2], double delt
     }
 }
 
-CoverPlan plan_affordable_cover(const QuadGeometry& g, int from, double max_fragments) {
+CoverPlan plan_affordable_cover(const QuadGeometry& g, int from, double max_fragments,
+                                CoverShape shape) {
     CoverPlan plan;
+    plan.shape = shape;
     plan.level_eq9 = from;
     const CoverAxis axes[2] = {make_cover_axis(g, StripAxis::columns),
                                make_cover_axis(g, StripAxis::rows)};
-    const SetSearch search(g, axes, HUGE_VAL, max_fragments);
+    const SetSearch search(g, axes, HUGE_VAL, max_fragments, shape);
     const int floor_level = level_floor(g);
     for (int k = from; k >= std::min(floor_level, from); --k) {
         LevelSets sets = search.level(k);

@@ -163,6 +163,33 @@ double closed_area(const CoverAxis& a, const AxisGrid& grid);
 double lower_bound(const CoverAxis& a, const AxisGrid& grid, double quad_area);
 }  // namespace cover_internal
 
+/// The balanced cover's excess |E| (CoverShape) at level k, from the bounding cover's area
+/// S_fr and lower bound L (cover_area_lower_bound): the clean strips' bounding excess is
+/// L - S_PP (c h^2 (|m_hi| + |m_lo|) / 2 per run), of which a quarter stays excess when the
+/// strips are balanced; the rest of S_fr - S_PP (corner strips, a concave quad's gap) is
+/// kept. So |E| = (S_fr - S_PP) - 3/4 (L - S_PP), and the balanced cover's own area is
+/// S_fr - (L - S_PP).
+inline double balanced_excess(double cover_area, double lower_bound, double quad_area) {
+    return std::max(0.0, (cover_area - quad_area) - 0.75 * (lower_bound - quad_area));
+}
+
+/// Which rectangle a strip's fragment is.
+///  - bounding: the article's (steps 6-7): the bounding rectangle of the quad inside the
+///    strip, so the cover holds the quad and eq. (5) bounds the colour error.
+///  - balanced: ours (issue 10's "fragments whose excess and deficit cancel"). A clean strip
+///    (no corner in it: the cross-section's ends are two lines, see for_each_strip) gets the
+///    rectangle of the cross-section at the strip's middle, whose area is the strip's exact
+///    area (a trapezoid's). Each side then cuts two triangles of h^2 |m| / 8, one the
+///    rectangle holds outside the quad (excess E), one of the quad outside it (deficit D),
+///    against h^2 |m| / 2 of excess for the bounding rectangle: at the same strip width the
+///    error bound is a quarter, so delta is met about two levels coarser, with a quarter of
+///    the fragments. Strips at a corner keep the bounding rectangle. The colour error: with
+///    the cover C = Q + E - D, c_C - c_Q = (|E| (m_E - c_Q) - |D| (m_D - c_Q)) / |C|, at
+///    most max(|E|, |D|) x range / |C| <= |E| x range / S_PP (|E| >= |D|: E also holds the
+///    corner strips' excess and a concave quad's gap; |C| >= S_PP). plan_cover bounds
+///    |E| / S_PP by delta, so the guarantee is eq. (5)'s: each channel within delta x range.
+enum class CoverShape { bounding, balanced };
+
 /// What plan_cover decided.
 struct CoverPlan {
     bool build = false;        ///< a cover is to be built (false: use the exact integral)
@@ -172,15 +199,20 @@ struct CoverPlan {
     int level_eq9 = 0;
     int level = 0;
     StripAxis axis = StripAxis::columns;
+    CoverShape shape = CoverShape::bounding;
     double strips = 0;      ///< fragments in the chosen set
-    double cover_area = 0;  ///< S_fr
-    double area_error = 0;  ///< eq. (5)
+    double cover_area = 0;  ///< S_fr (of the fragments `shape` builds)
+    /// The colour error bound relative to the value range: eq. (5), (S_fr - S_PP) / S_PP,
+    /// for bounding fragments; |E| / S_PP for balanced ones (CoverShape).
+    double area_error = 0;
     std::uint32_t refinements = 0;
     std::uint32_t coarsenings = 0;  ///< levels coarser than the clamped eq. (9) level (plan_cover)
 };
 
-/// At most this many levels coarser than eq. (9)'s (clamped) level are tried (plan_cover).
+/// At most this many levels coarser than eq. (9)'s (clamped) level are tried (plan_cover):
+/// bounding fragments usually meet delta one level coarser, balanced ones three.
 inline constexpr int MAX_COARSENINGS = 4;
+inline constexpr int MAX_COARSENINGS_BALANCED = 6;
 
 /// Refinements after which a cover whose error has not fallen below STALL_RATIO of what it
 /// was is taken as stalled (plan_cover).
@@ -198,16 +230,20 @@ inline constexpr double STALL_MIN_STRIPS = 8;
 /// is within max_fragments, build = false and over_budget = true; when the error stops
 /// shrinking with k, build = false and stalled = true (the caller takes the exact integral
 /// either way). `g` must not be degenerate.
-CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fragments);
+/// With CoverShape::balanced the error is |E| / S_PP (CoverShape) and the set with the
+/// smaller error wins step 8.
+CoverPlan plan_cover(const QuadGeometry& g, double delta, int cap, double max_fragments,
+                     CoverShape shape = CoverShape::bounding);
 
 /// plan_cover with the two CoverAxis (columns, rows) built by the caller, who keeps them to
 /// build the chosen set (for_each_fragment's CoverAxis overload).
 CoverPlan plan_cover(const QuadGeometry& g, const CoverAxis axes[2], double delta, int cap,
-                     double max_fragments);
+                     double max_fragments, CoverShape shape = CoverShape::bounding);
 
 /// The finest level <= `from` whose smaller set has at most max_fragments strips, with that
 /// set measured (used when the exact fallback is beyond its own work bound). capped = true.
-CoverPlan plan_affordable_cover(const QuadGeometry& g, int from, double max_fragments);
+CoverPlan plan_affordable_cover(const QuadGeometry& g, int from, double max_fragments,
+                                CoverShape shape = CoverShape::bounding);
 
 namespace cover_internal {
 
@@ -363,7 +399,7 @@ inline void special_extent(const CoverAxis& a, double sa, double sb, int* q0, do
 /// strip's comes from special_extent. Cost: O(1) per strip and O(breakpoints) per level,
 /// where the sweep clips four sides per strip.
 template <class F>
-void for_each_strip(const CoverAxis& a, int k, F&& f) {
+void for_each_strip(const CoverAxis& a, int k, F&& f, bool balanced = false) {
     if (!(a.smax > a.smin) || a.breaks < 2) return;
     cover_internal::AxisGrid grid;
     cover_internal::make_grid(a, k, &grid);
@@ -382,8 +418,14 @@ void for_each_strip(const CoverAxis& a, int k, F&& f) {
             while (j + 2 < a.breaks && a.bp[j + 1] <= sa) ++j;  // bp[j] < sa < sb < bp[j+1]
             if (a.empty[j]) continue;
             const double da = sa - a.bp[j], db = sb - a.bp[j];
-            lo = std::min(a.lo_t[j] + da * a.lo_m[j], a.lo_t[j] + db * a.lo_m[j]);
-            hi = std::max(a.hi_t[j] + da * a.hi_m[j], a.hi_t[j] + db * a.hi_m[j]);
+            if (balanced) {  // the cross-section at the middle (CoverShape::balanced)
+                const double dm = da + 0.5 * h;
+                lo = a.lo_t[j] + dm * a.lo_m[j];
+                hi = a.hi_t[j] + dm * a.hi_m[j];
+            } else {
+                lo = std::min(a.lo_t[j] + da * a.lo_m[j], a.lo_t[j] + db * a.lo_m[j]);
+                hi = std::max(a.hi_t[j] + da * a.hi_m[j], a.hi_t[j] + db * a.hi_m[j]);
+            }
         }
         if (!(hi > lo)) continue;
         if (!f(sa, sb, lo, hi)) return;
@@ -394,18 +436,23 @@ void for_each_strip(const CoverAxis& a, int k, F&& f) {
 /// positive area: the bounding rectangle of (quad n strip). Coordinates are reduced (add
 /// g.shift for the plane). No allocation. The CoverAxis overload saves building it again.
 template <class F>
-void for_each_fragment(const CoverAxis& a, int k, StripAxis axis, F&& f) {
+void for_each_fragment(const CoverAxis& a, int k, StripAxis axis, F&& f,
+                       CoverShape shape = CoverShape::bounding) {
     const bool cols = axis == StripAxis::columns;
-    for_each_strip(a, k, [&](double s0, double s1, double lo, double hi) {
-        if (cols) f(s0, lo, s1, hi);
-        else f(lo, s0, hi, s1);
-        return true;
-    });
+    for_each_strip(
+        a, k,
+        [&](double s0, double s1, double lo, double hi) {
+            if (cols) f(s0, lo, s1, hi);
+            else f(lo, s0, hi, s1);
+            return true;
+        },
+        shape == CoverShape::balanced);
 }
 
 template <class F>
-void for_each_fragment(const QuadGeometry& g, int k, StripAxis axis, F&& f) {
-    for_each_fragment(make_cover_axis(g, axis), k, axis, f);
+void for_each_fragment(const QuadGeometry& g, int k, StripAxis axis, F&& f,
+                       CoverShape shape = CoverShape::bounding) {
+    for_each_fragment(make_cover_axis(g, axis), k, axis, f, shape);
 }
 
 }  // namespace areal::detail

@@ -361,7 +361,7 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
     const bool raster_root = content.raster_root();
     const detail::CoverAxis& axis = axes[plan.axis == detail::StripAxis::columns ? 0 : 1];
     auto each_fragment = [&](auto&& f) {
-        detail::for_each_fragment(axis, plan.level, plan.axis, f);
+        detail::for_each_fragment(axis, plan.level, plan.axis, f, plan.shape);
     };
     // Inside tile 0 (reduced coordinates), which every wrap mode maps to itself, every
     // fragment is its own single child fragment at its own coordinates (Fig. 2d).
@@ -448,7 +448,15 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
         const double budget = double(options.max_fragments);
         const detail::CoverAxis axes[2] = {detail::make_cover_axis(g, detail::StripAxis::columns),
                                            detail::make_cover_axis(g, detail::StripAxis::rows)};
-        detail::CoverPlan plan = detail::plan_cover(g, axes, options.delta, cap, budget);
+        // The article's bounding fragments for cover_only; by default balanced ones, whose
+        // excess and deficit cancel, meeting delta with about a quarter of the fragments
+        // (fragment_cover.hpp, CoverShape).
+        const bool bounding =
+            options.fragment_shape == FragmentShape::bounding ||
+            (options.fragment_shape == FragmentShape::automatic && options.cover_only);
+        const detail::CoverShape shape =
+            bounding ? detail::CoverShape::bounding : detail::CoverShape::balanced;
+        detail::CoverPlan plan = detail::plan_cover(g, axes, options.delta, cap, budget, shape);
         r.stats.level_eq9 = plan.level_eq9;
         if (!plan.build) {
             // Work bound: the cover eq. (5) needs is over max_fragments (or, for a concave
@@ -462,7 +470,7 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
             // Both over their bounds (a huge, thin quad): the finest cover within budget,
             // flagged as capped (its error is reported in stats.area_error).
             const int eq9 = plan.level_eq9;
-            plan = detail::plan_affordable_cover(g, plan.level, budget);
+            plan = detail::plan_affordable_cover(g, plan.level, budget, shape);
             plan.level_eq9 = eq9;
             if (!plan.build) return too_much_work(error, where, g);
         }
@@ -510,6 +518,11 @@ Status Texture::integrate_quad(const Vec2 corners[4], const QuadOptions& options
         if (!(options.delta >= 0.0) || !std::isfinite(options.delta))
             return fail(error, Status::invalid_argument, WHERE,
                         "delta must be finite and >= 0 (got " + number(options.delta) + ")");
+        const int shape = int(options.fragment_shape);
+        if (shape < int(FragmentShape::automatic) || shape > int(FragmentShape::balanced))
+            return fail(
+                error, Status::invalid_argument, WHERE,
+                "fragment_shape is not a FragmentShape value (0..2): " + std::to_string(shape));
         if (options.max_level < -1)
             return fail(error, Status::invalid_argument, WHERE,
                         "max_level must be >= 0, or -1 for automatic (got " +

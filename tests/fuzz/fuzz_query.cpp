@@ -85,6 +85,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::uint8_t limits = in.byte();
     if (limits & 1) o.max_fragments = std::uint64_t(1) << (limits >> 3);
     if (limits & 2) o.max_level = int(limits >> 3);
+    if (limits & 4) o.fragment_shape = areal::FragmentShape::balanced;
+    const bool balanced = o.fragment_shape == areal::FragmentShape::balanced || !o.cover_only;
     o.border = {0.25, 0.5, 0.75, 1.0};
 
     // Corners: raw doubles, or integers / 2^s (s from the input) around the unit square.
@@ -115,9 +117,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (cover && r.area > 0) {
             if (!(r.stats.flags & areal::QUAD_LEVEL_CAPPED))
                 AREAL_FUZZ_CHECK(r.stats.area_error <= o.delta * (1 + 1e-9) + 1e-12);
-            // The claimed error is the reported areas' (eq. 5), to rounding.
+            // Bounding fragments: the claimed error is the reported areas' (eq. 5), to
+            // rounding. Balanced ones: the cover's area exceeds the quad's by E - D, with
+            // 0 <= E - D <= E, and the claim is E / S_PP (fragment_cover.hpp, CoverShape).
             const double err = std::fabs(r.cover_area - r.area) / r.area;
-            AREAL_FUZZ_CHECK(std::fabs(err - r.stats.area_error) <= 1e-6 * (1 + err));
+            if (balanced) AREAL_FUZZ_CHECK(err <= r.stats.area_error * (1 + 1e-6) + 1e-12);
+            else AREAL_FUZZ_CHECK(std::fabs(err - r.stats.area_error) <= 1e-6 * (1 + err));
         }
     }
     s = tex.integrate_quad_exact(q, o, &r, &e);

@@ -11,6 +11,7 @@ add_executable(quad_test
   quad_hostile_test.cpp
   content_kinds_test.cpp
   walk_approx_test.cpp
+  balanced_cover_test.cpp
   ${PROJECT_SOURCE_DIR}/runtime/src/fragment_cover.cpp
   # The walk and its payloads, for walk_approx_test (libareal hides them).
   ${PROJECT_SOURCE_DIR}/runtime/src/content.cpp

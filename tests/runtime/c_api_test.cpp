@@ -5,6 +5,7 @@
 #include <areal/areal.h>
 
 #include <unistd.h>
+#include <cstddef>
 #include <cstring>
 #include <fstream>
 
@@ -401,6 +402,56 @@ TEST(CApi, UninitialisedStructsAreRefused) {
     areal_area_integral_init(&a);
     EXPECT_EQ(areal_integrate_polygon(c.h, tri, 3, nullptr, &a), AREAL_OK);
     EXPECT_NEAR(a.area, 0.5, 1e-15);
+}
+
+// A struct grown in a later version: areal_quad_options of 1.0 ended before fragment_shape.
+// A caller compiled against 1.0 (struct_size without it) is read with the default, whatever
+// the bytes after its struct hold; a 1.1 caller's value is honoured and checked.
+TEST(CApi, OlderQuadOptionsReadTheNewFieldAsItsDefault) {
+    CHandle c(random_image(64, 64, 9));
+    ASSERT_NE(c.h, nullptr);
+    const areal_vec2 corners[4] = {{0.1, 0.1}, {0.9, 0.5}, {0.88, 0.54}, {0.08, 0.14}};
+    const Vec2 cpp[4] = {{0.1, 0.1}, {0.9, 0.5}, {0.88, 0.54}, {0.08, 0.14}};
+    // Always a cover (cover_only), so the fragment shape shows.
+    auto run_c = [&](areal_quad_options o, areal_quad_result* r) {
+        o.cover_only = 1;
+        areal_quad_result_init(r);
+        return areal_integrate_quad(c.h, corners, &o, r);
+    };
+    auto run_cpp = [&](FragmentShape shape) {
+        QuadOptions o;
+        o.cover_only = true;
+        o.fragment_shape = shape;
+        QuadResult r;
+        EXPECT_EQ(c.p.texture->integrate_quad(cpp, o, &r), Status::ok);
+        return r;
+    };
+    const QuadResult automatic = run_cpp(FragmentShape::automatic);  // bounding
+    const QuadResult balanced = run_cpp(FragmentShape::balanced);
+    ASSERT_NE(balanced.stats.fragments, automatic.stats.fragments);  // the shape is visible
+
+    areal_quad_options old;
+    areal_quad_options_default(&old);
+    old.struct_size = std::uint32_t(offsetof(areal_quad_options, fragment_shape));
+    old.fragment_shape = 2;  // beyond the old struct: must not be read
+    areal_quad_result r;
+    ASSERT_EQ(run_c(old, &r), AREAL_OK) << areal_last_error();
+    EXPECT_EQ(r.color.r, automatic.color.r);
+    EXPECT_EQ(r.stats.fragments, automatic.stats.fragments);
+
+    areal_quad_options now;
+    areal_quad_options_default(&now);
+    EXPECT_EQ(now.fragment_shape, 0);
+    now.fragment_shape = 2;
+    ASSERT_EQ(run_c(now, &r), AREAL_OK) << areal_last_error();
+    EXPECT_EQ(r.color.r, balanced.color.r);
+    EXPECT_EQ(r.stats.fragments, balanced.stats.fragments);
+    now.fragment_shape = 7;
+    EXPECT_EQ(run_c(now, &r), AREAL_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(areal_last_error()).find("fragment_shape 7"), std::string::npos);
+    // Smaller than the first published struct: an uninitialised struct, refused.
+    old.struct_size = std::uint32_t(offsetof(areal_quad_options, fragment_shape)) - 4;
+    EXPECT_EQ(run_c(old, &r), AREAL_INVALID_ARGUMENT);
 }
 
 }  // namespace

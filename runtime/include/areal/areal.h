@@ -10,8 +10,9 @@
  * caller sets to sizeof the struct it was compiled with, through its init function
  * (areal_*_init, or areal_*_options_default for options), as Embree's rtcInit* functions
  * do. The library reads and writes only the fields that size holds, so structs can grow in
- * later versions without breaking a caller's binary. A struct_size below this version's
- * struct is AREAL_INVALID_ARGUMENT.
+ * later versions without breaking a caller's binary: an input struct of an older, smaller
+ * size has the fields it lacks read as their defaults. A struct_size below the struct's
+ * first published size is AREAL_INVALID_ARGUMENT (an uninitialised struct).
  */
 #ifndef AREAL_AREAL_H
 #define AREAL_AREAL_H
@@ -68,7 +69,7 @@ typedef struct areal_vec2 {
 
 typedef struct areal_texture_info {
     uint32_t struct_size; /* sizeof(this struct): set by its init function */
-    int kind; /* 1 raster, 2 vector */
+    int kind;             /* 1 raster, 2 vector */
     int tree_depth;
     uint32_t node_count;
     uint32_t leaf_count;
@@ -98,7 +99,9 @@ typedef struct areal_quad_options {
     double delta;           /* eq. (5) bound; 0 = exact */
     int max_level;          /* -1 = automatic */
     uint64_t max_fragments; /* work bound, see areal.hpp */
-    int cover_only;         /* != 0: always the article's cover, see areal.hpp */
+    int cover_only;         /* != 0: always a cover, see areal.hpp */
+    /* Added in 1.1 (a struct_size without it reads as 0, automatic): */
+    int fragment_shape; /* 0 automatic, 1 bounding (the article's), 2 balanced */
 } areal_quad_options;
 
 typedef struct areal_area_integral {

@@ -136,8 +136,28 @@ struct QuadStats {
         0;  ///< fragment pieces inside one unit tile (whole tiles counted once)
     std::uint64_t nodes_visited = 0;  ///< tree nodes the walk touched
     std::uint32_t refinements = 0;    ///< times k was increased because eq. (5) exceeded delta
-    double area_error = 0;            ///< achieved relative area error, eq. (5)
-    std::uint32_t flags = 0;          ///< QuadFlags
+    /// Achieved relative error bound: eq. (5) for bounding fragments, the area added outside
+    /// the quad over its area for balanced ones (FragmentShape); either way each channel's
+    /// error is at most area_error x the texture's value range. 0 for the exact integral.
+    double area_error = 0;
+    std::uint32_t flags = 0;  ///< QuadFlags
+};
+
+/// Which rectangles a cover is made of.
+enum class FragmentShape : int {
+    /// Bounding for cover_only (the article's method as published), balanced otherwise.
+    automatic = 0,
+    /// The article's (steps 6-7): each strip's bounding rectangle of the quad; the cover
+    /// holds the quad and stats.area_error is eq. (5), (cover area - area) / area.
+    bounding = 1,
+    /// Ours: a strip without a corner of the quad gets the rectangle of the quad's
+    /// cross-section at the strip's middle, of the strip's exact area, so what it adds
+    /// outside the quad and what it leaves out of it cancel in area; corner strips keep the
+    /// bounding rectangle. Per fragment the error bound is a quarter of the bounding
+    /// rectangle's, so delta is met about two levels coarser, with about a quarter of the
+    /// fragments. stats.area_error is the area the cover adds outside the quad over the
+    /// quad's area, which bounds the colour error the same way (delta x value range).
+    balanced = 2,
 };
 
 /// Options of a quad query.
@@ -156,10 +176,14 @@ struct QuadOptions : SampleOptions {
     /// QUAD_LEVEL_CAPPED set, its achieved error in stats.area_error. So one call costs at
     /// most about max_fragments fragments (~9 ns each) or the fallback's bound.
     std::uint64_t max_fragments = std::uint64_t(1) << 22;
-    /// Always integrate the article's cover, even where the exact integral costs less (small
-    /// footprints on raster: a few texel-line crossings against the dozens of fragments eq.
-    /// (9) asks for). For studying the method; the default picks the cheaper of the two.
+    /// Always integrate a cover, even where the exact integral costs less (small footprints
+    /// on raster: a few texel-line crossings against the fragments delta asks for). With the
+    /// automatic fragment_shape this is the article's method as published (bounding
+    /// fragments). For studying the method; the default picks the cheaper of the two.
     bool cover_only = false;
+    /// The cover's fragments (FragmentShape); automatic: bounding with cover_only, else
+    /// balanced.
+    FragmentShape fragment_shape = FragmentShape::automatic;
 };
 
 /// The integral colour of a quad (article eq. 4).
