@@ -23,13 +23,15 @@ import matplotlib.pyplot as plt  # noqa: E402
 STYLE = {
     "areal": dict(color="tab:blue", marker="o", label="areal (delta)"),
     "areal-cover": dict(color="tab:purple", marker="x", label="areal, cover only (delta)"),
+    "areal-balanced": dict(color="tab:cyan", marker="+",
+                           label="areal, cover only, balanced fragments (delta)"),
     "supersample": dict(color="tab:orange", marker="s", label="NxN supersampling (N)"),
     "oiio": dict(color="tab:green", marker="^", label="OIIO TextureSystem"),
 }
 
 
 def annotation(family, param):
-    if family in ("areal", "areal-cover"):
+    if family in ("areal", "areal-cover", "areal-balanced"):
         return f"{param:g}"
     if family == "supersample":
         return f"{int(param)}"

@@ -790,8 +790,8 @@ BinCost bin_cost(const MethodResult& r, const std::vector<std::size_t>& idx) {
 std::vector<const MethodResult*> breakdown_methods(const Combo& c) {
     std::vector<const MethodResult*> out;
     for (const MethodResult* r :
-         {find(c, "areal", 0.05), find(c, "areal-cover", 0.05), find(c, "areal", 0.01),
-          find(c, "exact", 0), find(c, "supersample", 16)})
+         {find(c, "areal", 0.05), find(c, "areal-cover", 0.05), find(c, "areal-balanced", 0.05),
+          find(c, "areal", 0.01), find(c, "exact", 0), find(c, "supersample", 16)})
         if (r) out.push_back(r);
     return out;
 }
@@ -1037,9 +1037,9 @@ std::string issue10_section(const std::vector<Scene>& scenes, const std::vector<
          "textures; RMSE is per texture (checker / zoneplate / noise), max abs the largest "
          "over them.\n";
     const std::pair<const char*, double> rows[] = {
-        {"areal", 0.05},       {"areal-cover", 0.05}, {"areal", 0.01},
-        {"areal-cover", 0.01}, {"exact", 0},          {"supersample", 4},
-        {"supersample", 8},    {"supersample", 16},   {"oiio", 16}};
+        {"areal", 0.05},       {"areal-cover", 0.05}, {"areal-balanced", 0.05}, {"areal", 0.01},
+        {"areal-cover", 0.01}, {"exact", 0},          {"supersample", 4},       {"supersample", 8},
+        {"supersample", 16},   {"oiio", 16}};
     for (const Scene& scene : scenes) {
         o << "\n**" << scene.name << "** (" << scene.quads.size() << " quads)\n\n"
           << "| method | pass mean ns | median ns | mean ns | p99 ns | max ns | RMSE (checker / "
@@ -1102,7 +1102,8 @@ std::string issue10_targets_section(const std::vector<Combo>& combos) {
         double worst = 0;
         std::string worst_label;
         for (const MethodResult& r : c.rows)
-            if ((r.family == "areal" || r.family == "areal-cover" || r.family == "exact") &&
+            if ((r.family == "areal" || r.family == "areal-cover" || r.family == "areal-balanced" ||
+                 r.family == "exact") &&
                 r.max_ns > worst)
                 worst = r.max_ns, worst_label = r.label;
         o << verdict(worst <= 1e6, strf("%.2f ms", worst / 1e6) + ", " + worst_label) << " | ";
@@ -1134,7 +1135,10 @@ std::string method_notes(const RunInfo& info) {
          "(the reference). \"areal delta\" is `Texture::integrate_quad` with that delta (the "
          "stats columns are means over quads of its `QuadStats`; \"refined quads\" counts "
          "quads with `refinements > 0`, \"fallbacks\" those with `QUAD_FALLBACK_EXACT`, "
-         "\"capped\" those with `QUAD_LEVEL_CAPPED`). \"SS NxN\" is N^2 point samples of the "
+         "\"capped\" those with `QUAD_LEVEL_CAPPED`; \"cover-only\" is `cover_only` with the "
+         "automatic fragment shape, the article's bounding fragments; \"cover-only balanced\" "
+         "adds `fragment_shape = balanced`, the shape the default uses where it builds a "
+         "cover). \"SS NxN\" is N^2 point samples of the "
          "in-memory image (a float RGB copy of the doubles the packed texture holds) at the "
          "centres of an N x N grid in the quad's bilinear parameterisation, each weighted by "
          "the parameterisation's Jacobian so the estimate converges to the reference's area "
@@ -1258,6 +1262,7 @@ struct Preset {
     PlaneView plane;
     double sphere_vfov_deg = 45;
     std::vector<double> deltas = DELTAS, cover_deltas = DELTAS;
+    std::vector<double> balanced_deltas = {0.5, 0.05, 0.01};
     std::vector<int> supersample_n = SUPERSAMPLE_N;
     std::vector<int> oiio_aniso = OIIO_ANISO;
     bool hot_quad = true;
@@ -1274,6 +1279,7 @@ Preset issue10_preset() {
     p.sphere_vfov_deg = 52.2;
     p.deltas = {0.05, 0.01};
     p.cover_deltas = {0.05};
+    p.balanced_deltas = {0.05};
     p.supersample_n = {4, 8, 16};
     p.oiio_aniso = {16};
     p.hot_quad = false;
@@ -1458,13 +1464,19 @@ int main(int argc, char** argv) {
 
             std::vector<Method> methods;
             // "areal": integrate_quad as shipped; "areal-cover": the article's cover alone
-            // (cover_only), beside it.
-            for (const std::string family : {"areal", "areal-cover"})
-                for (double delta : family == "areal" ? preset.deltas : preset.cover_deltas) {
+            // (cover_only: bounding fragments), beside it; "areal-balanced": a cover on every
+            // quad too, but of balanced fragments (FragmentShape::balanced), which separates
+            // what the fragment shape buys from what the exact-where-cheaper choice buys.
+            for (const std::string family : {"areal", "areal-cover", "areal-balanced"})
+                for (double delta : family == "areal"         ? preset.deltas
+                                    : family == "areal-cover" ? preset.cover_deltas
+                                                              : preset.balanced_deltas) {
                     Method m;
                     m.row.family = family;
                     m.row.param = delta;
-                    m.row.label = (family == "areal" ? "areal delta=" : "areal cover-only delta=") +
+                    m.row.label = (family == "areal"         ? "areal delta="
+                                   : family == "areal-cover" ? "areal cover-only delta="
+                                                             : "areal cover-only balanced delta=") +
                                   strf("%g", delta);
                     m.row.has_stats = true;
                     m.stats.resize(n);
@@ -1479,7 +1491,9 @@ int main(int argc, char** argv) {
             for (Method& m : methods) {
                 areal::QuadOptions qopt;
                 qopt.delta = m.row.param;
-                qopt.cover_only = m.row.family == "areal-cover";
+                qopt.cover_only = m.row.family != "areal";
+                if (m.row.family == "areal-balanced")
+                    qopt.fragment_shape = areal::FragmentShape::balanced;
                 areal::QuadStats* stats = m.row.has_stats ? m.stats.data() : nullptr;
                 m.eval = [&texture, &quads, qopt, stats](std::size_t i, Rgb& o) {
                     areal::QuadResult res;
