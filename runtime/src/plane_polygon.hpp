@@ -31,10 +31,10 @@ namespace areal::detail {
 inline constexpr double EXACT_WORK_LIMIT = double(1 << 25);
 
 /// The same bound for integrate_quad's fallback from a cover over max_fragments: a frame's
-/// pixel must not stall (2^25 units took ~270 ms for a long bow-tie; 2^20 is ~8 ms). Beyond
-/// it integrate_quad builds the finest cover within max_fragments and flags
-/// QUAD_LEVEL_CAPPED (areal.hpp).
-inline constexpr double FALLBACK_WORK_LIMIT = double(1 << 20);
+/// pixel must not stall (2^25 units took ~270 ms for a long bow-tie, 2^20 ~8 ms; 2^17 is
+/// ~1 ms, the default max_fragments' cost). Beyond it integrate_quad builds the finest
+/// cover within max_fragments and flags QUAD_LEVEL_CAPPED (areal.hpp).
+inline constexpr double FALLBACK_WORK_LIMIT = double(1 << 17);
 
 /// An estimate of the work integrate_plane_polygon would do for this polygon (no texture
 /// access): the payloads' work along its sides, and along the tile borders it cuts, plus

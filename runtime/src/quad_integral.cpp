@@ -142,8 +142,14 @@ void point_sample(const detail::Content& content, const QuadGeometry& g,
 }
 
 /// exact_is_cheaper's allowance: crossings <= BASE + PER_FRAGMENT * fragments(eq. 9).
+/// PER_FRAGMENT was 1 for the article's bounding fragments; balanced ones meet delta with
+/// about a quarter of eq. (9)'s count, so the cover got cheaper against the exact path.
+/// Replayed over the quad bench's plane footprints (256 x 192, uniform noise, both paths
+/// timed per quad, the rule applied afterwards): total time with PER_FRAGMENT 1 / 0.5 /
+/// 0.25 was 48.3 / 46.7 / 46.5 ms at delta 0.05 and 127.5 / 119.0 / 121.0 ms at 0.01, the
+/// per-quad cheaper path 46.3 and 118.0 ms; 0.5 is within 1% of that at both.
 constexpr double EXACT_SWITCH_BASE = 32.0;
-constexpr double EXACT_SWITCH_PER_FRAGMENT = 1.0;
+constexpr double EXACT_SWITCH_PER_FRAGMENT = 0.5;
 
 /// The region's exact integral (exact mode and the cover's fallback). Returns false when
 /// the work estimate is beyond EXACT_WORK_LIMIT.

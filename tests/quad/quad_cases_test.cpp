@@ -463,8 +463,9 @@ TEST(Anisotropy, AxisAligned) {
 TEST(Anisotropy, Rotated) {
     // Length 0.5, width 5e-6, rotated by 0.5 rad: 1:10^5 and not axis-aligned, so every
     // strip's fragment is much taller than the quad is wide. Expected:
-    //  - delta 0.2: eq. (9) gives k = 20; the cover (~2.5e5 rows) is built within the
-    //    default max_fragments, area error <= 0.2, colour within 0.2 * range of exact;
+    //  - delta 0.2: eq. (9) gives k = 20; the cover (~2.5e5 rows) is built within a
+    //    max_fragments of 2^22 (over the default's 2^15, which would take the exact
+    //    fallback, tested below), area error <= 0.2, colour within 0.2 * range of exact;
     //  - delta 0.01: the cover would need > 4M fragments in either set: the exact integral is
     //    used (QUAD_FALLBACK_EXACT), bit-identical to the exact mode, no level reported;
     //  - max_fragments = 1000 at delta 0.2: the same fallback.
@@ -478,7 +479,9 @@ TEST(Anisotropy, Rotated) {
     QuadResult x;
     exact(tex16(), q, {}, &x);
     QuadResult a;
-    cover(tex16(), q, with_delta(0.2), &a);
+    QuadOptions big = with_delta(0.2);
+    big.max_fragments = std::uint64_t(1) << 22;
+    cover(tex16(), q, big, &a);
     EXPECT_EQ(a.stats.flags, 0u);
     EXPECT_EQ(a.stats.level_eq9, 20);
     EXPECT_LE(a.stats.area_error, 0.2);

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include <cstring>
-#include <limits>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <thread>
 
 namespace areal::test {
@@ -129,8 +129,8 @@ void expect_sound_cover(const Texture& t, const Quad& q, double delta) {
 TEST(Hostile, SubnormalAndHugeSlopesGiveASoundCover) {
     const PackedTexture p = make_texture(random_image(8, 8, 3));
     // The quad of the report.
-    expect_sound_cover(*p.texture,
-                       Quad{Vec2{1e-310, 0}, Vec2{3.5, 1e-309}, Vec2{1e-309, 3.5}, Vec2{0, 8}}, 0.5);
+    expect_sound_cover(
+        *p.texture, Quad{Vec2{1e-310, 0}, Vec2{3.5, 1e-309}, Vec2{1e-309, 3.5}, Vec2{0, 8}}, 0.5);
     const double tiny[] = {0.0, 4.9e-324, 1e-310, 1e-300, 1e-200, 1e-30};
     const double big[] = {0.5, 3.5, 1e3, 1e9};
     std::mt19937_64 rng(17);
@@ -153,7 +153,7 @@ namespace {
 
 // The work of one integrate_quad is bounded: a long thin bow-tie over a 512^2 texture,
 // spanning 300 tiles, comes back in well under a second whichever path it takes (a cover
-// that meets delta, the exact fallback within its 2^20 bound, or the finest cover within
+// that meets delta, the exact fallback within its 2^17 bound, or the finest cover within
 // max_fragments flagged QUAD_LEVEL_CAPPED with its achieved error), and the flags say which.
 TEST(Hostile, LongBowTieIsBoundedAndFlagged) {
     const PackedTexture p = make_texture(random_image(512, 512, 9));

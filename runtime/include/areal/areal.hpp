@@ -171,11 +171,14 @@ struct QuadOptions : SampleOptions {
     int max_level = -1;
     /// Work bound: a cover with more fragments than this is not built; the exact integral is
     /// used instead and QUAD_FALLBACK_EXACT set, when its estimated work is within the
-    /// fallback's bound (2^20 texel-line crossings and tiles, ~8 ms). When it is not (a huge,
+    /// fallback's bound (2^17 texel-line crossings and tiles, ~1 ms). When it is not (a huge,
     /// thin quad), the finest cover within max_fragments is built instead and
     /// QUAD_LEVEL_CAPPED set, its achieved error in stats.area_error. So one call costs at
-    /// most about max_fragments fragments (~9 ns each) or the fallback's bound.
-    std::uint64_t max_fragments = std::uint64_t(1) << 22;
+    /// most about max_fragments fragments (~10 ns each inside a tile, up to ~100 ns across
+    /// tile borders) or the fallback's bound: with the default, about 1 ms, whatever the
+    /// quad (a frame's pixel must not stall it). Footprints of real views stay far below it:
+    /// the quad bench's horizon footprints need at most ~6,000 fragments at delta 0.01.
+    std::uint64_t max_fragments = std::uint64_t(1) << 15;
     /// Always integrate a cover, even where the exact integral costs less (small footprints
     /// on raster: a few texel-line crossings against the fragments delta asks for). With the
     /// automatic fragment_shape this is the article's method as published (bounding
