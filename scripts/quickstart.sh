@@ -79,10 +79,11 @@ t0=$(date +%s%N)
 t1=$(date +%s%N)
 printf 'packed in %d ms\n' "$(((t1 - t0) / 1000000))"
 
-# The compact raster payload (SPEC 3.6): texels on a 2^-16 grid, uniform squares collapsed.
-compact="$out/$name.blocked.areal"
-step "pack $sample --payload blocked"
-"$pack" pack "$sample" -o "$compact" --payload blocked
+# The default payload is the compact one (SPEC 3.6: texels on a 2^-16 grid, uniform squares
+# collapsed); the exact 64-bit table (SPEC 3.3) is the option for bit-exact integrals.
+exact="$out/$name.exact64.areal"
+step "pack $sample --payload exact64"
+"$pack" pack "$sample" -o "$exact" --payload exact64
 
 step "info $packed"
 "$pack" info "$packed"
@@ -103,8 +104,8 @@ step "render $size"
 "$pack" render "$packed" -o "$render" --size "$size"
 
 # At the source's own size every pixel is the mean over exactly one texel, so an 8-bit source
-# rendered to PNG, or an EXR rendered to EXR, comes back unchanged: show it (informational;
-# the tests check it strictly).
+# rendered to PNG, or an EXR rendered to EXR, comes back unchanged but for the 2^-16 grid
+# (a few pixels one 8-bit code off): show it (informational; the tests check it strictly).
 if [ -n "$dims" ] && command -v oiiotool >/dev/null 2>&1 &&
     { [ "$source_type" = uint8 ] || [ "${render##*.}" = exr ]; }; then
     step "compare render with source (oiiotool --diff)"
@@ -146,8 +147,8 @@ src_bytes=$(stat -c %s "$sample")
 packed_bytes=$(stat -c %s "$packed")
 step "files"
 printf '  source:  %s (%d bytes on disk)\n' "$sample" "$src_bytes"
-printf '  packed:  %s (%d bytes, exact 64-bit table)\n' "$packed" "$packed_bytes"
-printf '  compact: %s (%d bytes, blocked 2^-16 payload)\n' "$compact" "$(stat -c %s "$compact")"
+printf '  packed:  %s (%d bytes, blocked 2^-16 payload)\n' "$packed" "$packed_bytes"
+printf '  exact:   %s (%d bytes, exact 64-bit table)\n' "$exact" "$(stat -c %s "$exact")"
 printf '  render:  %s (%s, each pixel the exact mean over its square)\n' "$render" "$size"
 [ -z "$half" ] || printf '  resize:  %s (%dx%d)\n' "$half" "$hw" "$hh"
 printf '  svg:     %s -> %s (%d bytes) -> %s\n' "$svg" "$svg_packed" \

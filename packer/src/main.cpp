@@ -80,10 +80,10 @@ int main(int argc, char** argv) {
     pack->add_option("--max-memory", max_memory_gib, memory_help)
         ->check(CLI::Range(1.0 / 1024, 1024.0 * 1024));
 
-    std::string payload = "exact64";
+    std::string payload = "blocked";
     pack->add_option("--payload", payload,
-                     "raster payload: blocked (RBLK, texels on a 2^-16 grid, ~3 bytes per texel "
-                     "and channel) or exact64 (RSAT, the exact 64-bit table, 8 bytes)")
+                     "raster payload: blocked (default; RBLK, texels on a 2^-16 grid, ~3 bytes "
+                     "per texel and channel) or exact64 (RSAT, the exact 64-bit table, 8 bytes)")
         ->check(CLI::IsMember({"blocked", "exact64"}));
     int max_level = -1;
     pack->add_option("--max-level", max_level,

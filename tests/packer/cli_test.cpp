@@ -52,7 +52,16 @@ TEST(Cli, PackInfoRenderSucceed) {
     EXPECT_TRUE(r.err.empty()) << r.err;
     r = run(dir, "info " + q(dir / "t.areal"));
     EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "RBLK")) << r.out;  // the default payload
+    EXPECT_FALSE(contains(r.out, "RSAT")) << r.out;
+    r = run(dir, "pack " + q(dir / "in.png") + " -o " + q(dir / "x.areal") + " --payload exact64");
+    EXPECT_EQ(r.code, 0) << r.err;
+    r = run(dir, "info " + q(dir / "x.areal"));
     EXPECT_TRUE(contains(r.out, "RSAT")) << r.out;
+    EXPECT_FALSE(contains(r.out, "RBLK")) << r.out;
+    r = run(dir, "pack " + q(dir / "in.png") + " -o " + q(dir / "b.areal") + " --payload blocked");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(slurp(dir / "b.areal"), slurp(dir / "t.areal"));
     r = run(dir, "render " + q(dir / "t.areal") + " -o " + q(dir / "r.png") + " --size 7x3");
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(fs::exists(dir / "r.png"));

@@ -17,7 +17,7 @@ bool contains(const std::string& s, const std::string& part) {
 TEST(Inspect, ReportsHeaderSectionsTreeAndSource) {
     TempDir dir;
     write_image(dir / "brick.png", random_raw(30, 20, 3, OIIO::TypeDesc::UINT8, 1));
-    const PackSummary s = pack_file(dir / "brick.png", dir / "b.areal");
+    const PackSummary s = pack_file(dir / "brick.png", dir / "b.areal", exact64());
     const std::string r = describe_file(dir / "b.areal");
     const Packed p(dir / "b.areal");
     const std::string version = "areal packed texture " +
@@ -41,11 +41,28 @@ TEST(Inspect, ReportsHeaderSectionsTreeAndSource) {
     EXPECT_TRUE(contains(r, "brick.png: 30x20, 3 channels, u8, sRGB, no alpha")) << r;
     EXPECT_TRUE(contains(r, "1800 bytes uncompressed")) << r;
     EXPECT_TRUE(contains(r, "fraction bits 40")) << r;
-    char ratio[64];
+    char ratio[128];
     std::snprintf(ratio, sizeof ratio, "%zu bytes = %.2fx", p.size, double(p.size) / 1800.0);
     EXPECT_TRUE(contains(r, ratio)) << ratio << "\n" << r;
     EXPECT_EQ(s.packed_bytes, p.size);
     EXPECT_TRUE(contains(r, std::string("areal-pack ") + version_string())) << r;
+
+    // The default payload: the RBLK section, its grid and its cost per texel.
+    const PackSummary sb = pack_file(dir / "brick.png", dir / "k.areal");
+    const std::string rb = describe_file(dir / "k.areal");
+    const Packed pb(dir / "k.areal");
+    EXPECT_TRUE(contains(rb, "  RBLK  ")) << rb;
+    EXPECT_FALSE(contains(rb, "  RSAT  ")) << rb;
+    EXPECT_TRUE(contains(rb, "blocked (RBLK, SPEC 3.6)")) << rb;
+    EXPECT_TRUE(contains(rb, "2^-16 grid")) << rb;
+    // 30 x 20 texels: 2 x 2 blocks, all stored (random texels: no uniform square).
+    EXPECT_TRUE(contains(rb, "4 of 4 blocks stored")) << rb;
+    std::snprintf(ratio, sizeof ratio, "payload cost: %llu bytes, %.3f bytes per texel",
+                  (unsigned long long)pb.view.raster_blocked_size,
+                  double(pb.view.raster_blocked_size) / 600.0);
+    EXPECT_TRUE(contains(rb, ratio)) << ratio << "\n" << rb;
+    EXPECT_EQ(sb.packed_bytes, pb.size);
+    EXPECT_LT(pb.size, p.size);
 }
 
 TEST(Inspect, UniformFile) {
@@ -62,7 +79,7 @@ TEST(Inspect, UniformFile) {
 TEST(Inspect, CorruptAndMissingFilesAreOneLineErrors) {
     TempDir dir;
     write_image(dir / "x.png", random_raw(5, 5, 3, OIIO::TypeDesc::UINT8, 2));
-    pack_file(dir / "x.png", dir / "x.areal");
+    pack_file(dir / "x.png", dir / "x.areal", exact64());
     auto bytes = slurp(dir / "x.areal");
     bytes[bytes.size() - 3] ^= 0x10;  // inside the RSAT table
     {

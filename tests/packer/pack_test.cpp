@@ -10,16 +10,31 @@ namespace {
 
 namespace fmt = areal::format;
 
-/// Checks every texel and a set of random blocks of the packed table against the reference.
-/// Tolerance: each texel's fixed-point value is within 2^-(s+1) of the exact value (SPEC.md
-/// 3.3, q = round(v 2^s)), so a block of n texels is within n 2^-(s+1); 1e-15 per texel more
-/// covers the double rounding of the reference itself.
+/// Largest |value| over the image's reference texels (for the per-block grid's bound).
+double max_abs_value(const RawImage& img, bool srgb, Alpha alpha) {
+    double m = 0;
+    for (int j = 0; j < img.height; ++j)
+        for (int i = 0; i < img.width; ++i)
+            for (int c = 0; c < img.channels; ++c)
+                m = std::max(m, std::fabs(expected_value(img, i, j, c, srgb, alpha)));
+    return m;
+}
+
+/// Checks every texel and a set of random blocks of the packed table (either payload)
+/// against the reference. Tolerance: each stored texel is within Packed::per_texel_bound of
+/// the exact value (SPEC.md 3.3 for RSAT, 3.6 for RBLK), so a block of n texels is within n
+/// times that.
 void check_table(const Packed& p, const RawImage& img, bool srgb, Alpha alpha, std::uint32_t seed) {
-    ASSERT_NE(p.view.raster, nullptr);
+    ASSERT_TRUE(p.has_table());
     const int W = img.width, H = img.height, C = p.channels();
-    ASSERT_EQ(int(p.view.raster->width), W);
-    ASSERT_EQ(int(p.view.raster->height), H);
-    const double per_texel = std::ldexp(1.0, -(p.fraction_bits() + 1)) + 1e-15;
+    if (p.view.raster) {
+        ASSERT_EQ(int(p.view.raster->width), W);
+        ASSERT_EQ(int(p.view.raster->height), H);
+    } else {
+        ASSERT_EQ(int(p.blocked_record().width), W);
+        ASSERT_EQ(int(p.blocked_record().height), H);
+    }
+    const double per_texel = p.per_texel_bound(max_abs_value(img, srgb, alpha));
     for (int j = 0; j < H; ++j)
         for (int i = 0; i < W; ++i)
             for (int c = 0; c < C; ++c)
@@ -42,6 +57,7 @@ void check_table(const Packed& p, const RawImage& img, bool srgb, Alpha alpha, s
                 << "block [" << x0 << "," << x1 << ")x[" << y0 << "," << y1 << ") channel " << c;
         }
     }
+    if (!p.view.raster) return;
     // Table row 0 and column 0 are zero (SPEC.md 3.3).
     const std::size_t row = std::size_t(W + 1) * std::size_t(C);
     for (std::size_t x = 0; x < row; ++x) ASSERT_EQ(p.view.raster_table[x], 0);
@@ -50,11 +66,11 @@ void check_table(const Packed& p, const RawImage& img, bool srgb, Alpha alpha, s
             ASSERT_EQ(p.view.raster_table[std::size_t(y) * row + std::size_t(c)], 0);
 }
 
-/// Root mean = the exact mean of the reference texels, as RGBA. Tolerance: the table's
-/// 2^-(s+1) per texel, plus float rounding of the stored mean (2^-24 relative).
+/// Root mean = the exact mean of the reference texels, as RGBA. Tolerance: the payload's
+/// per-texel bound, plus float rounding of the stored mean (2^-24 relative).
 void check_root_mean(const Packed& p, const RawImage& img, bool srgb, Alpha alpha) {
     const int C = img.channels;
-    const int stored = p.view.raster ? p.channels() : C;
+    const int stored = p.has_table() ? p.channels() : C;
     double m[4] = {0, 0, 0, 0};
     for (int j = 0; j < img.height; ++j)
         for (int i = 0; i < img.width; ++i)
@@ -66,7 +82,7 @@ void check_root_mean(const Packed& p, const RawImage& img, bool srgb, Alpha alph
     else if (stored == 3) rgba[0] = m[0], rgba[1] = m[1], rgba[2] = m[2], rgba[3] = 1;
     else
         for (int c = 0; c < 4; ++c) rgba[c] = m[c];
-    const double q = p.view.raster ? std::ldexp(1.0, -(p.fraction_bits() + 1)) : 0.0;
+    const double q = p.has_table() ? p.per_texel_bound(max_abs_value(img, srgb, alpha)) : 0.0;
     for (int c = 0; c < 4; ++c)
         EXPECT_NEAR(double(p.view.nodes[0].mean[c]), rgba[c], q + 1e-7 * std::fabs(rgba[c]) + 1e-30)
             << c;
@@ -117,34 +133,53 @@ TEST_P(PackFormats, ValuesInfoAndMean) {
         }
     }
 
-    const PackSummary s = pack_file(src, out);
-    const Packed p(out);
-    const fmt::InfoRecord& info = *p.view.info;
-    EXPECT_EQ(info.kind, 1u);
-    EXPECT_EQ(info.source_width, 13u);
-    EXPECT_EQ(info.source_height, 7u);
-    EXPECT_EQ(info.source_channels, std::uint32_t(fc.channels));
-    EXPECT_EQ(info.source_format, std::uint32_t(fc.format));
-    EXPECT_EQ(info.source_transfer, fc.srgb ? 1u : 2u);
-    const std::uint32_t alpha_code = fc.alpha == Alpha::none       ? 0u
-                                     : fc.alpha == Alpha::straight ? 1u
-                                                                   : 2u;
-    EXPECT_EQ(info.source_alpha, alpha_code);
-    EXPECT_EQ(info.source_bytes, 13u * 7u * std::uint64_t(fc.channels) * type.size());
-    EXPECT_EQ(info.tree_depth, 4u);  // ceil(log2(13))
-    EXPECT_EQ(info.node_count, 1u);
-    EXPECT_EQ(p.view.source_name, std::string("src.") + fc.ext);
-    EXPECT_EQ(p.view.generator, std::string("areal-pack ") + version_string());
-    EXPECT_EQ(info.packer_version, version_code());
-    EXPECT_EQ(p.view.node_count, 1u);
-    EXPECT_EQ(p.view.nodes[0].first_child, 0u);
-    EXPECT_EQ(p.view.nodes[0].payload, fmt::make_payload(fmt::PayloadKind::raster, 0));
-    EXPECT_EQ(p.channels(), fc.channels);
-    EXPECT_EQ(p.fraction_bits(), 40);  // 62 - ceil(log2(91)) = 55, capped at 40
-    EXPECT_EQ(s.packed_bytes, p.size);
-    EXPECT_EQ(s.source_bytes, info.source_bytes);
-    check_table(p, img, fc.srgb, fc.alpha, 99);
-    check_root_mean(p, img, fc.srgb, fc.alpha);
+    // Both payloads: the default (RBLK, SPEC.md 3.6) and the exact 64-bit table (RSAT, 3.3).
+    for (const bool blocked : {true, false}) {
+        SCOPED_TRACE(blocked ? "payload blocked" : "payload exact64");
+        const PackSummary s = blocked ? pack_file(src, out) : pack_file(src, out, exact64());
+        const Packed p(out);
+        const fmt::InfoRecord& info = *p.view.info;
+        EXPECT_EQ(info.kind, 1u);
+        EXPECT_EQ(info.source_width, 13u);
+        EXPECT_EQ(info.source_height, 7u);
+        EXPECT_EQ(info.source_channels, std::uint32_t(fc.channels));
+        EXPECT_EQ(info.source_format, std::uint32_t(fc.format));
+        EXPECT_EQ(info.source_transfer, fc.srgb ? 1u : 2u);
+        const std::uint32_t alpha_code = fc.alpha == Alpha::none       ? 0u
+                                         : fc.alpha == Alpha::straight ? 1u
+                                                                       : 2u;
+        EXPECT_EQ(info.source_alpha, alpha_code);
+        EXPECT_EQ(info.source_bytes, 13u * 7u * std::uint64_t(fc.channels) * type.size());
+        EXPECT_EQ(info.tree_depth, 4u);  // ceil(log2(13))
+        EXPECT_EQ(info.node_count, 1u);
+        EXPECT_EQ(p.view.source_name, std::string("src.") + fc.ext);
+        EXPECT_EQ(p.view.generator, std::string("areal-pack ") + version_string());
+        EXPECT_EQ(info.packer_version, version_code());
+        EXPECT_EQ(p.view.node_count, 1u);
+        EXPECT_EQ(p.view.nodes[0].first_child, 0u);
+        EXPECT_EQ(p.channels(), fc.channels);
+        if (blocked) {
+            // 13 x 7 texels: one block, so the root is the one payload leaf.
+            EXPECT_EQ(p.view.nodes[0].payload,
+                      fmt::make_payload(fmt::PayloadKind::raster_blocked, 0));
+            EXPECT_EQ(p.view.raster, nullptr);
+            const bool fixed =
+                fc.format != fmt::SourceFormat::half && fc.format != fmt::SourceFormat::f32;
+            EXPECT_EQ(p.blocked_record().grid,
+                      std::uint32_t(fixed ? fmt::RblkGrid::fixed16 : fmt::RblkGrid::block_shift));
+            // Fixed grid: S = 16. Per-block grid: the largest S <= 40 with W H max|v| 2^S <
+            // 2^55 (SPEC.md 3.6); 91 texels of |v| <= 1 allow S = 40.
+            EXPECT_EQ(p.fraction_bits(), fixed ? 16 : 40);
+        } else {
+            EXPECT_EQ(p.view.nodes[0].payload, fmt::make_payload(fmt::PayloadKind::raster, 0));
+            EXPECT_EQ(p.view.raster_blocked, nullptr);
+            EXPECT_EQ(p.fraction_bits(), 40);  // 62 - ceil(log2(91)) = 55, capped at 40
+        }
+        EXPECT_EQ(s.packed_bytes, p.size);
+        EXPECT_EQ(s.source_bytes, info.source_bytes);
+        check_table(p, img, fc.srgb, fc.alpha, 99);
+        check_root_mean(p, img, fc.srgb, fc.alpha);
+    }
 }
 
 using SF = fmt::SourceFormat;
@@ -267,7 +302,7 @@ TEST(PackUniform, OneDifferentTexelKeepsTheTable) {
     write_image(dir / "n.png", img);
     EXPECT_FALSE(pack_file(dir / "n.png", dir / "n.areal").uniform);
     const Packed p(dir / "n.areal");
-    ASSERT_NE(p.view.raster, nullptr);
+    ASSERT_TRUE(p.has_table());
     check_table(p, img, true, Alpha::none, 4);
 }
 
@@ -281,7 +316,7 @@ TEST(PackFixedPoint, FractionBitsFollowTheSpecRule) {
         RawImage img = random_raw(16, 16, 1, OIIO::TypeDesc::FLOAT, 7, -3.0, 3.0);
         img.at(5, 9, 0) = peak;
         write_image(dir / "hdr.exr", img, false);
-        pack_file(dir / "hdr.exr", dir / "hdr.areal");
+        pack_file(dir / "hdr.exr", dir / "hdr.areal", exact64());  // the RSAT rule
         const Packed p(dir / "hdr.areal");
         EXPECT_EQ(p.fraction_bits(), expect_s) << peak;
         // Independently: the chosen s satisfies the bound and s + 1 would not (or s = 40).
@@ -310,7 +345,7 @@ TEST(PackFixedPoint, LargeImageBelowTheCap) {
     for (int j = 0; j < 2049; ++j)
         for (int i = 0; i < 2048; ++i) img.at(i, j, 0) = double((i / 8 + j / 8) % 256);
     write_image(dir / "big.png", img);
-    const PackSummary s = pack_file(dir / "big.png", dir / "big.areal");
+    const PackSummary s = pack_file(dir / "big.png", dir / "big.areal", exact64());
     EXPECT_EQ(s.fraction_bits, 39);
     const Packed p(dir / "big.areal");
     EXPECT_EQ(p.fraction_bits(), 39);
@@ -342,11 +377,17 @@ TEST(PackFixedPoint, NegativeAndHdrValues) {
     TempDir dir;
     const RawImage img = random_raw(21, 11, 4, OIIO::TypeDesc::HALF, 9, -4.0, 300.0);
     write_image(dir / "n.exr", img, false);
-    pack_file(dir / "n.exr", dir / "n.areal");
+    pack_file(dir / "n.exr", dir / "n.areal", exact64());
     const Packed p(dir / "n.areal");
     // max |v| < 300 < 2^9, 231 texels < 2^8: 62 - 8 - 9 = 45, capped at 40.
     EXPECT_EQ(p.fraction_bits(), 40);
     check_table(p, img, false, Alpha::premultiplied, 10);
+    // The blocked payload's per-block grid: 231 texels * 300 * 2^S < 2^55 gives S = 38.
+    pack_file(dir / "n.exr", dir / "b.areal");
+    const Packed b(dir / "b.areal");
+    ASSERT_NE(b.view.raster_blocked, nullptr);
+    EXPECT_EQ(b.fraction_bits(), 38);
+    check_table(b, img, false, Alpha::premultiplied, 10);
 }
 
 TEST(PackErrors, ValuesTooLargeOrNotFinite) {
@@ -392,7 +433,7 @@ TEST(PackErrors, SizeLimitsRefusedBeforeWork) {
                   std::string::npos)
             << e.what();
     }
-    o = PackOptions();
+    o = exact64();
     o.max_output_bytes = 10000;  // the table alone is 64 + 8 * 21 * 21 * 3 = 10648 bytes
     try {
         pack_file(dir / "s.png", dir / "s.areal", o);
@@ -406,10 +447,13 @@ TEST(PackErrors, SizeLimitsRefusedBeforeWork) {
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"s.png"});
 }
 
-TEST(PackDeterminism, SameBytesTwiceAndAtAnyThreadCount) {
+class PackDeterminism : public testing::TestWithParam<RasterPayloadChoice> {};
+
+TEST_P(PackDeterminism, SameBytesTwiceAndAtAnyThreadCount) {
     TempDir dir;
     write_image(dir / "d.png", random_raw(300, 200, 4, OIIO::TypeDesc::UINT8, 21));
     PackOptions one, two, all;
+    one.payload = two.payload = all.payload = GetParam();
     one.threads = 1;
     two.threads = 2;
     pack_file(dir / "d.png", dir / "a.areal", one);
@@ -424,9 +468,15 @@ TEST(PackDeterminism, SameBytesTwiceAndAtAnyThreadCount) {
     // The input's directory does not leak into the file: same bytes from another directory.
     fs::create_directory(dir.path / "sub");
     fs::copy_file(dir / "d.png", dir / "sub/d.png");
-    pack_file(dir / "sub/d.png", dir / "e.areal");
+    pack_file(dir / "sub/d.png", dir / "e.areal", all);
     EXPECT_EQ(a, slurp(dir / "e.areal"));
 }
+
+INSTANTIATE_TEST_SUITE_P(Payloads, PackDeterminism,
+                         testing::Values(RasterPayloadChoice::blocked, RasterPayloadChoice::exact64),
+                         [](const testing::TestParamInfo<RasterPayloadChoice>& i) {
+                             return i.param == RasterPayloadChoice::blocked ? "blocked" : "exact64";
+                         });
 
 }  // namespace
 }  // namespace areal::packer::test

@@ -4,8 +4,11 @@
 // rather than taken from the packer.
 #pragma once
 
+#include <areal/areal.hpp>
 #include <areal/format/layout.hpp>
+#include <areal/format/rblk_layout.hpp>
 #include <areal/format/reader.hpp>
+#include <areal/packer/pack.hpp>
 
 #include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
@@ -194,11 +197,21 @@ inline double expected_value(const RawImage& img, int i, int j, int c, bool srgb
     return alpha == Alpha::straight ? lin * a : lin;
 }
 
-/// A packed file read back through the validating reader.
+/// Options asking for the exact 64-bit table (RSAT, SPEC.md 3.3): for tests about that table
+/// itself (its fraction bits, its size) or that need its 2^-41 precision to tell a colour
+/// mistake from quantisation.
+inline PackOptions exact64(PackOptions o = {}) {
+    o.payload = RasterPayloadChoice::exact64;
+    return o;
+}
+
+/// A packed file read back through the validating reader (and, for the blocked payload,
+/// through the runtime's public API: the test does not decode RBLK itself).
 struct Packed {
     std::vector<std::uint64_t> words;
     std::size_t size = 0;
     areal::format::TextureView view;
+    std::shared_ptr<const areal::Texture> texture;  ///< the same bytes through the runtime
 
     explicit Packed(const std::string& path) {
         const std::vector<std::uint8_t> b = slurp(path);
@@ -208,8 +221,37 @@ struct Packed {
         std::string error;
         if (!areal::format::read_texture(words.data(), size, {}, &view, &error))
             throw std::runtime_error("packed file invalid: " + error);
+        areal::Error err;
+        texture = areal::Texture::open_memory(words.data(), size, &err);
+        if (!texture) throw std::runtime_error("runtime refused the file: " + err.message);
     }
-    int channels() const { return int(view.raster->channels); }
+    /// The RBLK record, or a zeroed one when the file has none.
+    areal::format::RasterBlockedRecord blocked_record() const {
+        areal::format::RasterBlockedRecord r{};
+        if (view.raster_blocked) std::memcpy(&r, view.raster_blocked, sizeof r);
+        return r;
+    }
+    /// True when the file has a raster table of either payload.
+    bool has_table() const { return view.raster != nullptr || view.raster_blocked != nullptr; }
+    int channels() const {
+        return view.raster ? int(view.raster->channels) : int(blocked_record().channels);
+    }
+    /// Largest deviation of a stored texel from the exact decoded value, for a source whose
+    /// largest magnitude is max_abs: RSAT 2^-(s+1) (SPEC.md 3.3, q = round(v 2^s)); RBLK's
+    /// fixed grid 2^-17 (q = round(v 2^16)); RBLK's per-block grid max(2^-(S+1), M 2^-14)
+    /// for half and M 2^-22 for float sources (SPEC.md 3.6, M <= max_abs bounds every block's
+    /// largest magnitude). Plus 1e-15 for the double rounding of the reference and of the
+    /// runtime's scaling.
+    double per_texel_bound(double max_abs) const {
+        if (view.raster) return std::ldexp(1.0, -(view.raster->fraction_bits + 1)) + 1e-15;
+        const areal::format::RasterBlockedRecord r = blocked_record();
+        if (r.grid == std::uint32_t(areal::format::RblkGrid::fixed16))
+            return std::ldexp(1.0, -17) + 1e-15;
+        const bool half = view.info->source_format == std::uint32_t(areal::format::SourceFormat::half);
+        return std::max(std::ldexp(1.0, -(r.fraction_bits + 1)),
+                        max_abs * std::ldexp(1.0, half ? -14 : -22)) +
+               1e-15;
+    }
     bool has_section(std::uint32_t tag) const {
         for (std::uint32_t i = 0; i < view.header->section_count; ++i) {
             areal::format::SectionEntry e;
@@ -219,10 +261,26 @@ struct Packed {
         }
         return false;
     }
-    int fraction_bits() const { return view.raster->fraction_bits; }
-    /// Sum over texels [x0, x1) x [y0, y1) of channel c, in value units (exact integer
-    /// table arithmetic, then one scaling).
+    int fraction_bits() const {
+        return view.raster ? view.raster->fraction_bits : blocked_record().fraction_bits;
+    }
+    /// Sum over texels [x0, x1) x [y0, y1) of channel c, in value units: RSAT by exact integer
+    /// table arithmetic, then one scaling; otherwise the runtime's integral of the rectangle
+    /// (stored channel c of its RGBA expansion) times the texel count per unit area.
     double block_sum(int x0, int y0, int x1, int y1, int c) const {
+        if (!view.raster) {
+            const double W = double(view.info->source_width), H = double(view.info->source_height);
+            areal::AreaIntegral a;
+            areal::SampleOptions o;
+            o.wrap_u = o.wrap_v = areal::Wrap::clamp;
+            if (texture->integrate_rect(x0 / W, y0 / H, x1 / W, y1 / H, o, &a) != areal::Status::ok)
+                throw std::runtime_error("integrate_rect failed");
+            const int C = channels();
+            const areal::Rgba& g = a.integral;
+            // Stored channels Y, YA, RGB, RGBA: Y is r, A is a.
+            const double v = c == 0 ? g.r : (C == 2 || c == 3) ? g.a : c == 1 ? g.g : g.b;
+            return v * W * H;
+        }
         const std::int64_t* F = view.raster_table;
         const std::size_t C = view.raster->channels, row = (view.raster->width + 1) * C;
         auto f = [&](int x, int y) {

@@ -53,18 +53,25 @@ TEST(Render, ExrDownscaleIsAnExactBoxFilter) {
     TempDir dir;
     const RawImage img = random_raw(13, 7, 4, OIIO::TypeDesc::UINT8, 31);
     write_image(dir / "s.png", img);
-    pack_file(dir / "s.png", dir / "s.areal");
-    RenderOptions o = size(5, 3);
-    o.exr_float = true;
-    render_file(dir / "s.areal", dir / "r.exr", o);
-    const RawImage r = read_float(dir / "r.exr");
-    ASSERT_EQ(r.width, 5);
-    ASSERT_EQ(r.height, 3);
-    ASSERT_EQ(r.channels, 4);
     const std::vector<double> ref = box_filter(img, 5, 3, true, Alpha::straight);
-    // Tolerance: float output (2^-24 relative, values <= 1 -> 6e-8) plus the runtime's exact
-    // rectangle integral, which issue 2 bounds by 1e-6 absolute; 1.1e-6 in all.
-    for (std::size_t k = 0; k < ref.size(); ++k) EXPECT_NEAR(r.samples[k], ref[k], 1.1e-6) << k;
+    for (const bool blocked : {false, true}) {
+        SCOPED_TRACE(blocked ? "payload blocked" : "payload exact64");
+        if (blocked) pack_file(dir / "s.png", dir / "s.areal");
+        else pack_file(dir / "s.png", dir / "s.areal", exact64());
+        RenderOptions o = size(5, 3);
+        o.exr_float = true;
+        render_file(dir / "s.areal", dir / "r.exr", o);
+        const RawImage r = read_float(dir / "r.exr");
+        ASSERT_EQ(r.width, 5);
+        ASSERT_EQ(r.height, 3);
+        ASSERT_EQ(r.channels, 4);
+        // Tolerance: float output (2^-24 relative, values <= 1 -> 6e-8) plus the runtime's
+        // exact rectangle integral, which issue 2 bounds by 1e-6 absolute; 1.1e-6 in all.
+        // RBLK's texels are within 2^-17 of the decoded values (SPEC.md 3.6), so a pixel's
+        // mean over them is too.
+        const double tol = 1.1e-6 + (blocked ? std::ldexp(1.0, -17) : 0.0);
+        for (std::size_t k = 0; k < ref.size(); ++k) EXPECT_NEAR(r.samples[k], ref[k], tol) << k;
+    }
 }
 
 TEST(Render, ExrUpscaleNonPowerOfTwoHalf) {
@@ -77,21 +84,23 @@ TEST(Render, ExrUpscaleNonPowerOfTwoHalf) {
     ASSERT_EQ(r.channels, 3);
     const std::vector<double> ref = box_filter(img, 7, 5, false, Alpha::none);
     // Half output: 11-bit significand, relative error <= 2^-11 = 4.9e-4 for values <= 1.
+    // The float source's RBLK grid adds at most M 2^-22 = 2.4e-7 (M <= 1, SPEC.md 3.6).
     for (std::size_t k = 0; k < ref.size(); ++k)
-        EXPECT_NEAR(r.samples[k], ref[k], 4.9e-4 * ref[k] + 1e-6) << k;
+        EXPECT_NEAR(r.samples[k], ref[k], 4.9e-4 * ref[k] + 1e-6 + std::ldexp(1.0, -22)) << k;
 }
 
 TEST(Render, PngAtSourceSizeRoundTripsTheSource) {
     // Same size: every pixel is exactly one texel. Un-premultiplying and re-encoding gives the
     // source's straight 8-bit codes back exactly where alpha > 0 (the table's 2^-41 error,
     // divided by alpha >= 1/255, is far below half a code), and the image is the right way
-    // up (row 0 = top).
+    // up (row 0 = top). The exact 64-bit table: RBLK's 2^-17, divided by an alpha of 1/255,
+    // is 0.002, enough to move a code near a rounding boundary.
     TempDir dir;
     RawImage img = random_raw(11, 6, 4, OIIO::TypeDesc::UINT8, 33);
     for (int i = 0; i < 11; ++i) img.at(i, 0, 3) = 255;  // an opaque top row
     img.at(0, 5, 3) = 0;
     write_image(dir / "s.png", img);
-    pack_file(dir / "s.png", dir / "s.areal");
+    pack_file(dir / "s.png", dir / "s.areal", exact64());
     render_file(dir / "s.areal", dir / "r.png", size(11, 6));
     const RawImage r = read_back(dir / "r.png", OIIO::TypeDesc::UINT8);
     ASSERT_EQ(r.channels, 4);

@@ -280,7 +280,7 @@ TEST_F(BatchTest, BuildKeyIgnoresPathsAndTimes) {
     EXPECT_EQ(bytes(dir("one.areal")), bytes(dir("p/two.areal")));
     EXPECT_EQ(lookup(m, META_INPUT_SHA256), sha256_file(a));
     EXPECT_EQ(lookup(m, META_OPTIONS),
-              "colorspace=auto;payload=exact64;max-level=-1;finest-footprint=0");
+              "colorspace=auto;payload=blocked;max-level=-1;finest-footprint=0");
     EXPECT_EQ(lookup(m, META_BUILD_KEY), build_key({sha256_file(a)}, {}));
     EXPECT_TRUE(std::regex_match(lookup(m, META_BUILD_KEY), std::regex("[0-9a-f]{64}")));
 }
@@ -311,7 +311,7 @@ TEST_F(BatchTest, ManifestEntries) {
                                            R"({"defaults": {"colorspace": "linear"},
             "textures": [{"input": "assets/a.png", "output": "out/a.areal"},
                          {"input": "assets/b.png", "colorspace": "srgb",
-                          "payload": "blocked"}]})");
+                          "payload": "exact64"}]})");
     auto entries = entries_from_manifest(manifest, "", {});
     ASSERT_EQ(entries.size(), 2u);
     EXPECT_EQ(entries[0].input, dir("assets/a.png"));
@@ -319,8 +319,8 @@ TEST_F(BatchTest, ManifestEntries) {
     EXPECT_EQ(entries[0].options.color_space, ColorSpace::linear);
     EXPECT_EQ(entries[1].output, dir("b.areal"));
     EXPECT_EQ(entries[1].options.color_space, ColorSpace::srgb);
-    EXPECT_EQ(entries[1].options.payload, RasterPayloadChoice::blocked);
-    EXPECT_EQ(entries[0].options.payload, RasterPayloadChoice::exact64);
+    EXPECT_EQ(entries[1].options.payload, RasterPayloadChoice::exact64);
+    EXPECT_EQ(entries[0].options.payload, RasterPayloadChoice::blocked);  // the default
     entries = entries_from_manifest(manifest, dir("elsewhere"), {});
     EXPECT_EQ(entries[1].output, dir("elsewhere/b.areal"));
 

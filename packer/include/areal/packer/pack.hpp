@@ -43,9 +43,8 @@ enum class RasterPayloadChoice {
 
 struct PackOptions {
     /// Raster payload (--payload blocked|exact64). Both integrate any rectangle exactly (to
-    /// their stored values) in O(1). The default stays exact64 until the packer tests that
-    /// read RSAT directly ask for it explicitly (notes/H6.md); then it becomes blocked.
-    RasterPayloadChoice payload = RasterPayloadChoice::exact64;
+    /// their stored values) in O(1); blocked is about a third of exact64's bytes or less.
+    RasterPayloadChoice payload = RasterPayloadChoice::blocked;
     /// Shared with the vector packer: the finest tree level kept (-1: automatic) and the
     /// narrowest footprint the scene will sample, in unit-texture units (0: automatic). The
     /// raster packer does not use them yet (notes/H6.md: box averaging of whole texel blocks
