@@ -35,7 +35,8 @@ target_link_libraries(areal_packer PRIVATE OpenSSL::Crypto nlohmann_json::nlohma
 target_sources(areal-pack PRIVATE src/pack_command.cpp)
 
 # Vector art (issue 7; H3b): composition with CGAL, the tree, VGEO. CGAL stays in these files.
-target_sources(areal_packer PRIVATE src/vector/compose.cpp src/vector/vector_tree.cpp
+target_sources(areal_packer PRIVATE src/vector/compose.cpp src/vector/gradient_cut.cpp
+  src/vector/vector_tree.cpp
   src/vector/vgeo_write.cpp src/vector/vector_pack.cpp src/vector/vector_pack_svg.cpp
   src/vector/svg_bridge.cpp)
 target_link_libraries(areal_packer PRIVATE CGAL::CGAL)

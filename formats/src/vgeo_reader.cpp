@@ -36,16 +36,17 @@ bool check_vgeo_section(const std::uint8_t* data, std::uint64_t offset, std::uin
                     "VGEO section (offset %llu): coordinate_format %" PRIu32 " (must be %" PRIu32
                     ")",
                     at, rec.coordinate_format, VGEO_COORDINATES_F64);
-    const std::uint64_t expected =
-        vgeo_section_size(rec.leaf_count, rec.weight_count, rec.segment_count);
+    const std::uint64_t expected = vgeo_section_size(rec.leaf_count, rec.weight_count,
+                                                     rec.segment_count, rec.affine_weight_count);
     if (size != expected)
         return fail(error,
                     "VGEO section (offset %llu): size %llu, but %" PRIu32 " leaves, %" PRIu32
-                    " weights and %" PRIu32 " segments need %llu",
+                    " weights, %" PRIu32 " affine weights and %" PRIu32 " segments need %llu",
                     at, (unsigned long long)size, rec.leaf_count, rec.weight_count,
-                    rec.segment_count, (unsigned long long)expected);
+                    rec.affine_weight_count, rec.segment_count, (unsigned long long)expected);
     const std::uint64_t weights_at = sizeof(VgeoRecord);
-    const std::uint64_t leaves_at = weights_at + 32ull * rec.weight_count;
+    const std::uint64_t affine_at = weights_at + 32ull * rec.weight_count;
+    const std::uint64_t leaves_at = affine_at + 96ull * rec.affine_weight_count;
     const std::uint64_t segments_at = leaves_at + sizeof(VgeoLeaf) * std::uint64_t(rec.leaf_count);
     const auto* weights = reinterpret_cast<const double*>(data + weights_at);
     for (std::uint64_t k = 0; k < 4ull * rec.weight_count; ++k)
@@ -55,6 +56,16 @@ bool check_vgeo_section(const std::uint8_t* data, std::uint64_t offset, std::uin
                         "(must be finite, at most %g in magnitude)",
                         at, (unsigned long long)(k / 4), int(k % 4), at + weights_at + 8 * k,
                         weights[k], VGEO_MAX_WEIGHT);
+    const auto* affine = reinterpret_cast<const double*>(data + affine_at);
+    for (std::uint64_t k = 0; k < 12ull * rec.affine_weight_count; ++k)
+        if (!std::isfinite(affine[k]) || std::fabs(affine[k]) > VGEO_MAX_WEIGHT)
+            return fail(error,
+                        "VGEO section (offset %llu): affine weight %llu coefficient %d at byte "
+                        "%llu is %g (must be finite, at most %g in magnitude)",
+                        at, (unsigned long long)(k / 12), int(k % 12), at + affine_at + 8 * k,
+                        affine[k], VGEO_MAX_WEIGHT);
+    // Both counts are u32: their sum fits 64 bits, and every index below it names a weight.
+    const std::uint64_t all_weights = std::uint64_t(rec.weight_count) + rec.affine_weight_count;
     const auto* leaves = reinterpret_cast<const VgeoLeaf*>(data + leaves_at);
     for (std::uint32_t i = 0; i < rec.leaf_count; ++i) {
         const VgeoLeaf& l = leaves[i];
@@ -88,15 +99,18 @@ bool check_vgeo_section(const std::uint8_t* data, std::uint64_t offset, std::uin
                         "VGEO section (offset %llu): segment %" PRIu32
                         " (byte %llu): reserved word is not zero",
                         at, i, seg_at);
-        if (s.weight >= rec.weight_count)
+        if (s.weight >= all_weights)
             return fail(error,
                         "VGEO section (offset %llu): segment %" PRIu32
-                        " (byte %llu): weight %" PRIu32 " is not below weight_count %" PRIu32,
-                        at, i, seg_at, s.weight, rec.weight_count);
+                        " (byte %llu): weight %" PRIu32
+                        " is not below weight_count + affine_weight_count %llu",
+                        at, i, seg_at, s.weight, (unsigned long long)all_weights);
     }
     if (out) {
         out->record = reinterpret_cast<const VgeoRecord*>(data);
         out->weights = weights;
+        out->affine_weights = affine;
+        out->weight_count = rec.weight_count;
         out->leaves = leaves;
         out->segments = segments;
         out->leaf_count = rec.leaf_count;

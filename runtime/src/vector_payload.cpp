@@ -21,6 +21,26 @@ void add_weighted(Rgba* sum, const double* w, double s) {
 
 Rgba scaled(const Rgba& c, double s) { return {c.r * s, c.g * s, c.b * s, c.a * s}; }
 
+/// Adds the integral of an affine weight over a region with moments m (times s).
+void add_affine(Rgba* sum, const format::LocalAffine& w, const format::Moments& m, double s) {
+    double v[4];
+    for (int c = 0; c < 4; ++c) v[c] = (w.a[c] * m.m0 + w.bx[c] * m.mx + w.by[c] * m.my) * s;
+    sum->r += v[0];
+    sum->g += v[1];
+    sum->b += v[2];
+    sum->a += v[3];
+}
+
+/// Adds an affine weight's value at (x, y) times s.
+void add_affine_at(Rgba* sum, const format::LocalAffine& w, double x, double y, double s) {
+    double v[4];
+    for (int c = 0; c < 4; ++c) v[c] = (w.a[c] + w.bx[c] * x + w.by[c] * y) * s;
+    sum->r += v[0];
+    sum->g += v[1];
+    sum->b += v[2];
+    sum->a += v[3];
+}
+
 /// A polygon's points in leaf-local coordinates, on the stack for the usual few points.
 class LocalPolygon {
   public:
@@ -73,8 +93,14 @@ Rgba VectorPayload::integrate_rect(std::uint32_t index, const LeafSquare& sq,
     const double c = (r.v0 - sq.y0) * inv, d = (r.v1 - sq.y0) * inv;
     Rgba sum;
     for (std::uint32_t i = 0; i < n; ++i) {
-        const double area = format::segment_rect(format::local_segment(segs[i]), a, b, c, d);
-        if (area != 0.0) add_weighted(&sum, weight(segs[i]), area);
+        const format::LocalSegment s = format::local_segment(segs[i]);
+        if (const double* w = weight(segs[i])) {
+            const double area = format::segment_rect(s, a, b, c, d);
+            if (area != 0.0) add_weighted(&sum, w, area);
+        } else {
+            add_affine(&sum, affine(segs[i], sq), format::segment_rect_moments(s, a, b, c, d),
+                       1.0);
+        }
     }
     return scaled(sum, sq.size * sq.size);
 }
@@ -89,9 +115,14 @@ Rgba VectorPayload::integrate_polygon(std::uint32_t index, const LeafSquare& sq,
     if (sign == 0.0) return {};
     Rgba sum;
     for (std::uint32_t i = 0; i < count; ++i) {
-        const double v =
-            format::segment_polygon_signed(format::local_segment(segs[i]), poly.data(), n);
-        if (v != 0.0) add_weighted(&sum, weight(segs[i]), v);
+        const format::LocalSegment s = format::local_segment(segs[i]);
+        if (const double* w = weight(segs[i])) {
+            const double v = format::segment_polygon_signed(s, poly.data(), n);
+            if (v != 0.0) add_weighted(&sum, w, v);
+        } else {
+            add_affine(&sum, affine(segs[i], sq),
+                       format::segment_polygon_moments(s, poly.data(), n), 1.0);
+        }
     }
     return scaled(sum, sign * sq.size * sq.size);
 }
@@ -102,9 +133,11 @@ Rgba VectorPayload::point(std::uint32_t index, const LeafSquare& sq, double u, d
     const double inv = 1.0 / sq.size;
     const double x = (u - sq.x0) * inv, y = (v - sq.y0) * inv;
     Rgba sum;
-    for (std::uint32_t i = 0; i < n; ++i)
-        if (format::segment_below(format::local_segment(segs[i]), x, y))
-            add_weighted(&sum, weight(segs[i]), 1.0);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (!format::segment_below(format::local_segment(segs[i]), x, y)) continue;
+        if (const double* w = weight(segs[i])) add_weighted(&sum, w, 1.0);
+        else add_affine_at(&sum, affine(segs[i], sq), x, y, 1.0);
+    }
     return sum;
 }
 
@@ -124,8 +157,17 @@ Rgba VectorPayload::edge_integral(std::uint32_t index, const LeafSquare& sq, int
             const bool on_side = side == 0 ? s.x0 == 0.0 : s.x1 == 1.0;
             if (!on_side) continue;
             const double y = side == 0 ? s.y0 : s.y1;
-            const double len = std::min(std::max(y, c), d) - c;
-            if (len > 0) add_weighted(&sum, weight(segs[i]), len);
+            const double h = std::min(std::max(y, c), d);
+            const double len = h - c;
+            if (!(len > 0)) continue;
+            if (const double* w = weight(segs[i])) {
+                add_weighted(&sum, w, len);
+            } else {
+                // An affine weight along x = 0 or 1: its mean over [c, h] is its value at
+                // the middle (it is linear in y there).
+                add_affine_at(&sum, affine(segs[i], sq), side == 0 ? 0.0 : 1.0, 0.5 * (c + h),
+                              len);
+            }
         }
     } else {
         // Along a horizontal side, limits from inside: y -> 0+ on the top (a segment counts
@@ -136,18 +178,23 @@ Rgba VectorPayload::edge_integral(std::uint32_t index, const LeafSquare& sq, int
             const format::LocalSegment s = format::local_segment(segs[i]);
             const double lo = std::max(a, s.x0), hi = std::min(b, s.x1);
             if (!(hi > lo)) continue;
-            double len = 0;
+            // The part [p, q] of [lo, hi] where the segment counts.
+            double p = lo, q = lo;
             if (side == 3) {
-                if (s.y0 == 1.0 && s.y1 == 1.0) len = hi - lo;
+                if (s.y0 == 1.0 && s.y1 == 1.0) q = hi;
             } else {
-                // Measure of x in [lo, hi] where the segment is below the top (y > 0):
-                // the segment is linear, so it is all, none, or one part cut at its zero.
+                // Where the segment is below the top (y > 0): the segment is linear, so it
+                // is all, none, or one part cut at its zero.
                 const double ylo = s.at(lo), yhi = s.at(hi);
-                if (ylo > 0 && yhi > 0) len = hi - lo;
-                else if (ylo > 0) len = (hi - lo) * ylo / (ylo - yhi);
-                else if (yhi > 0) len = (hi - lo) * yhi / (yhi - ylo);
+                if (ylo > 0 && yhi > 0) q = hi;
+                else if (ylo > 0) q = lo + (hi - lo) * ylo / (ylo - yhi);
+                else if (yhi > 0) p = hi - (hi - lo) * yhi / (yhi - ylo), q = hi;
             }
-            if (len > 0) add_weighted(&sum, weight(segs[i]), len);
+            const double len = q - p;
+            if (!(len > 0)) continue;
+            if (const double* w = weight(segs[i])) add_weighted(&sum, w, len);
+            else add_affine_at(&sum, affine(segs[i], sq), 0.5 * (p + q), side == 3 ? 1.0 : 0.0,
+                               len);
         }
     }
     return scaled(sum, sq.size);

@@ -7,6 +7,7 @@
 
 #include <areal/areal.hpp>
 #include <areal/format/reader.hpp>
+#include <areal/format/vgeo.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -31,8 +32,14 @@ class VectorPayload {
     /// The leaf's segments, or an empty range for an index past the table (the reader
     /// rejects such files; this keeps a logic slip from reading out of bounds).
     const format::VgeoSegment* segments(std::uint32_t index, std::uint32_t* count) const;
+    /// The constant weight of s, or null when s carries an affine one (affine()).
     const double* weight(const format::VgeoSegment& s) const {
-        return m_geo.weights + 4 * s.weight;
+        return s.weight < m_geo.weight_count ? m_geo.weights + 4 * s.weight : nullptr;
+    }
+    /// s's affine weight in the leaf's coordinates (s must carry one).
+    format::LocalAffine affine(const format::VgeoSegment& s, const LeafSquare& sq) const {
+        return format::local_affine(m_geo.affine_weights + 12 * (s.weight - m_geo.weight_count),
+                                    sq.x0, sq.y0, sq.size);
     }
 
     format::VgeoView m_geo;

@@ -6,7 +6,10 @@ add_executable(vector_test
   vgeo_corruption_test.cpp
   vector_rsvg_test.cpp
   vector_large_ring_test.cpp
-  vector_size_test.cpp)
+  vector_size_test.cpp
+  vector_gradient_test.cpp
+  # The leaf's own code, for its edge_integral (no public path reaches it; libareal hides it).
+  ${PROJECT_SOURCE_DIR}/runtime/src/vector_payload.cpp)
 target_include_directories(vector_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(vector_test PRIVATE AREAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(vector_test PRIVATE areal_packer areal::areal areal_format_writer

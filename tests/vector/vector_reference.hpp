@@ -69,6 +69,60 @@ inline bool inside(const packer::SceneShape& s, long double x, long double y) {
     return s.rule == packer::FillRule::nonzero ? wi != 0 : (wi % 2) != 0;
 }
 
+/// A gradient's parameter at a texture point, straight from SVG 1.1 13.2: linear, the
+/// projection onto x1,y1 -> x2,y2 in gradient space; radial, the t whose circle (centre
+/// f + t (c - f), radius t r) passes through the point, found by bisection (t(p) is the
+/// gauge of the circle about the focus: the circle of t contains p iff t >= t(p)).
+inline long double gradient_t(const packer::SceneGradient& g, long double x, long double y) {
+    const double* m = g.to_gradient;
+    const long double gx = m[0] * x + m[2] * y + m[4], gy = m[1] * x + m[3] * y + m[5];
+    if (g.kind == packer::SceneGradient::Kind::linear) {
+        const long double dx = g.x2 - g.x1, dy = g.y2 - g.y1;
+        return ((gx - g.x1) * dx + (gy - g.y1) * dy) / (dx * dx + dy * dy);
+    }
+    auto contains = [&](long double t) {
+        const long double cx = g.fx + t * (g.cx - g.fx), cy = g.fy + t * (g.cy - g.fy);
+        return std::hypot(gx - cx, gy - cy) <= t * g.r;
+    };
+    long double lo = 0, hi = 1;
+    while (!contains(hi)) hi *= 2;
+    for (int i = 0; i < 200 && hi - lo > 1e-19L * hi; ++i) {
+        const long double mid = 0.5L * (lo + hi);
+        (contains(mid) ? hi : lo) = mid;
+    }
+    return 0.5L * (lo + hi);
+}
+
+/// The gradient's colour at a point in SVG's composition space (premultiplied sRGB-encoded,
+/// stops interpolated premultiplied, the paint's opacity applied).
+inline Col gradient_color(const packer::SceneGradient& g, long double x, long double y) {
+    long double t = gradient_t(g, x, y);
+    if (g.spread == packer::SceneSpread::repeat) t -= std::floor(t);
+    if (g.spread == packer::SceneSpread::reflect) {
+        t = std::fmod(std::fabs(t), 2.0L);
+        if (t > 1) t = 2 - t;
+    }
+    t = std::clamp(t, 0.0L, 1.0L);
+    const auto& st = g.stops;
+    auto enc_stop = [&](std::size_t k) {
+        const SceneColor& c = st[k].color;
+        return to_srgb({c.r, c.g, c.b, c.a});
+    };
+    Col c = enc_stop(st.size() - 1);
+    if (t < st[0].offset) c = enc_stop(0);
+    for (std::size_t k = 0; k + 1 < st.size(); ++k) {
+        const long double a = st[k].offset, b = st[k + 1].offset;
+        if (t >= a && t < b) {
+            const long double f = (t - a) / (b - a);
+            const Col p = enc_stop(k), q = enc_stop(k + 1);
+            c = {p.r + (q.r - p.r) * f, p.g + (q.g - p.g) * f, p.b + (q.b - p.b) * f,
+                 p.a + (q.a - p.a) * f};
+        }
+    }
+    const long double o = g.opacity;
+    return {c.r * o, c.g * o, c.b * o, c.a * o};
+}
+
 inline Col layer_color(const VectorScene& sc, std::uint32_t layer, long double x, long double y) {
     Col c;
     for (const packer::SceneItem& it : sc.layers[layer].items) {
@@ -76,7 +130,10 @@ inline Col layer_color(const VectorScene& sc, std::uint32_t layer, long double x
             const packer::SceneShape& s = sc.shapes[it.index];
             if (inside(s, x, y)) {
                 const SceneColor& k = s.paint.color;
-                c = over(to_srgb({k.r, k.g, k.b, k.a}), c);
+                const Col paint = s.paint.kind == packer::ScenePaint::Kind::gradient
+                                      ? gradient_color(sc.gradients[s.paint.gradient], x, y)
+                                      : to_srgb({k.r, k.g, k.b, k.a});
+                c = over(paint, c);
             }
         } else {
             Col l = layer_color(sc, it.index, x, y);
@@ -105,9 +162,14 @@ inline void ring_edges(const packer::SceneRing& r, std::vector<Edge>* out) {
     }
 }
 
-/// Exact integral of the scene's colour over the polygon `query` (a simple polygon).
-inline Col integrate(const VectorScene& sc, const std::vector<ScenePoint>& query) {
-    std::vector<Edge> edges;
+/// Exact integral of the scene's colour over the polygon `query` (a simple polygon). With
+/// gradients the colour inside a slab's trapezoid is affine only when the scene is in the
+/// affine regime (see vector_gradient_test.cpp) and `extra` holds every line across which
+/// it changes formula (the stop lines); then the trapezoid's integral is its area times the
+/// colour at its centroid, which is what is summed.
+inline Col integrate(const VectorScene& sc, const std::vector<ScenePoint>& query,
+                     const std::vector<Edge>& extra = {}) {
+    std::vector<Edge> edges(extra);
     for (const auto& s : sc.shapes)
         for (const auto& r : s.rings) ring_edges(r, &edges);
     ring_edges(query, &edges);
@@ -162,7 +224,19 @@ inline Col integrate(const VectorScene& sc, const std::vector<ScenePoint>& query
             const long double ym =
                 0.25L * (ys[i].first + ys[i].second + ys[i + 1].first + ys[i + 1].second);
             if (std::fabs(winding(query, xm, ym)) < 0.5L) continue;
-            const Col c = point_color(sc, xm, ym);
+            // With gradients, the centroid: int x h dx and int (top^2 - bottom^2) / 2 dx by
+            // Simpson's rule (exact for these quadratics), h = top - bottom linear. Without,
+            // the colour is constant and the midpoint is the more robust point (slivers).
+            const long double lm = 0.5L * (ys[i].first + ys[i].second);
+            const long double um = 0.5L * (ys[i + 1].first + ys[i + 1].second);
+            const long double w6 = (xb - xa) / 6;
+            const long double mx = w6 * (xa * ha + 4 * xm * (um - lm) + xb * hb);
+            auto half_sq = [](long double lo, long double hi) { return 0.5L * (hi - lo) * (hi + lo); };
+            const long double my =
+                w6 * (half_sq(ys[i].first, ys[i + 1].first) + 4 * half_sq(lm, um) +
+                      half_sq(ys[i].second, ys[i + 1].second));
+            const Col c = sc.gradients.empty() ? point_color(sc, xm, ym)
+                                               : point_color(sc, mx / area, my / area);
             total.r += c.r * area;
             total.g += c.g * area;
             total.b += c.b * area;

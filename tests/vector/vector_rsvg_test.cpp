@@ -10,8 +10,9 @@
 // - Everywhere else both are one colour from the same sRGB value: at most 1 level of rounding
 //   apart, plus 1 for librsvg's 8-bit premultiplied intermediates on translucent fills.
 // - The mean absolute difference over all pixels and channels stays <= 1 level.
-// Gradient fills are approximated by their mean colour (the packer warns): gradients.svg is
-// skipped until the packer composes gradients (see /work/notes/H3b.md).
+// Gradients: both interpolate stops in sRGB-encoded values; the packer stores each piece of
+// a gradient affine in linear light within GRADIENT_TOLERANCE (linear) or the radial
+// tolerance of the true colour (packer/src/vector/gradient_cut.hpp), below a level.
 // Art made mostly of edges (vector_fine_lines.svg: 0.6-pixel strokes, 60 % of its pixels are
 // edge pixels) cannot meet the mean bound: there the two anti-aliasing methods differ on
 // most pixels, by design. It keeps the bound off edge pixels; its mean is reported.
@@ -119,7 +120,6 @@ TEST(VectorRsvg, EverySvgMatchesLibrsvgOutsideEdgePixels) {
     int compared = 0;
     for (const std::string& svg : svg_files()) {
         const std::string name = fs::path(svg).filename().string();
-        if (name == "gradients.svg") continue;  // see the header
         SCOPED_TRACE(name);
         packer::VectorPackOptions opt;
         // 2x the render's pixels: deeper levels would change nothing here (leaves are exact at

@@ -123,6 +123,72 @@ TEST(VgeoCorruption, EachFieldRuleIsChecked) {
     }
 }
 
+/// A file with affine (gradient) weights: each rule SPEC.md 3.5 adds for them, broken.
+TEST(VgeoCorruption, AffineWeightRulesAreChecked) {
+    VectorScene sc;
+    add_shape(sc, {rect_ring(0.1, 0.1, 0.9, 0.9)}, premul(1, 0.5, 0, 1));
+    const std::uint32_t s = add_shape(sc, {rect_ring(0.2, 0.2, 0.7, 0.6)}, {});
+    sc.shapes[s].paint.kind = packer::ScenePaint::Kind::gradient;
+    sc.shapes[s].paint.gradient = 0;
+    packer::SceneGradient g;
+    g.x1 = 0.2, g.x2 = 0.7;
+    g.stops = {{0, premul(0, 0, 1, 1)}, {1, premul(1, 1, 0, 0.5)}};
+    sc.gradients.push_back(g);
+    const Bytes good = pack(sc)->bytes;
+    std::string error;
+    ASSERT_TRUE(accepts(good, &error)) << error;
+    const Located v = find_section(good, format::TAG_VGEO);
+    format::VgeoRecord rec;
+    std::memcpy(&rec, good.data() + v.offset, sizeof rec);
+    ASSERT_GT(rec.affine_weight_count, 0u);
+    const std::size_t affine = v.offset + 64 + 32 * std::size_t(rec.weight_count);
+    const std::size_t segs = affine + 96 * std::size_t(rec.affine_weight_count) +
+                             8 * std::size_t(rec.leaf_count);
+    const std::uint32_t all = rec.weight_count + rec.affine_weight_count;
+    struct Case {
+        const char* name;
+        std::function<void(Bytes&)> mutate;
+        const char* expect;
+    };
+    const std::vector<Case> cases = {
+        {"affine count vs size",
+         [&](Bytes& b) { poke(b, v.offset + 16, rec.affine_weight_count + 1); }, "size"},
+        {"NaN affine coefficient",
+         [&](Bytes& b) { poke(b, affine + 8 * 5, std::numeric_limits<double>::quiet_NaN()); },
+         "affine weight"},
+        {"huge affine slope", [&](Bytes& b) { poke(b, affine + 8 * 9, -1e6); }, "affine weight"},
+        {"weight index past the affine weights", [&](Bytes& b) { poke(b, segs + 32, all); },
+         "affine_weight_count"},
+        {"reserved byte after the affine count", [&](Bytes& b) { b[v.offset + 20] = 1; },
+         "reserved"},
+    };
+    for (const Case& c : cases) {
+        Bytes b = good;
+        c.mutate(b);
+        std::string e;
+        EXPECT_FALSE(accepts(b, &e)) << c.name;
+        EXPECT_NE(e.find(c.expect), std::string::npos) << c.name << ": " << e;
+        EXPECT_NE(e.find("VGEO"), std::string::npos) << c.name << ": " << e;
+    }
+    // Random mutations of the gradient file never crash the reader or the queries.
+    std::mt19937 rng(777);
+    for (int trial = 0; trial < 1500; ++trial) {
+        Bytes b = good;
+        for (int k = 0; k < 1 + int(rng() % 4); ++k) b[v.offset + rng() % v.size] = std::uint8_t(rng());
+        format::refresh_checksums(b);
+        std::vector<std::uint64_t> words((b.size() + 7) / 8, 0);
+        std::memcpy(words.data(), b.data(), b.size());
+        Error err;
+        auto tex = Texture::open_memory(words.data(), b.size(), &err);
+        if (!tex) continue;
+        AreaIntegral out;
+        EXPECT_EQ(tex->integrate_rect(0.1, 0.2, 0.7, 0.9, SampleOptions{}, &out), Status::ok);
+        Vec2 q[4] = {{0.1, 0.1}, {0.8, 0.2}, {0.7, 0.9}, {0.2, 0.6}};
+        QuadResult r;
+        EXPECT_EQ(tex->integrate_quad_exact(q, SampleOptions{}, &r), Status::ok);
+    }
+}
+
 TEST(VgeoCorruption, TreeAndSectionMustAgree) {
     const Bytes good = sample_file();
     const Located t = find_section(good, format::TAG_TREE);

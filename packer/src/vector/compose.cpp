@@ -8,6 +8,8 @@
 // self-intersections and zero-area subpaths are just more edges.
 #include "compose.hpp"
 
+#include "gradient_cut.hpp"
+
 #include <areal/packer/pack.hpp>
 
 #include <CGAL/Arr_curve_data_traits_2.h>
@@ -20,6 +22,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <memory>
 #include <unordered_map>
 #include <utility>
 
@@ -50,30 +53,14 @@ constexpr std::size_t UNVISITED = std::size_t(-1);
 // groups are composed on premultiplied sRGB-encoded colours and each region's result is
 // converted back to linear premultiplied (SPEC.md 1.2) for storage; averages over areas stay
 // in linear light. A region of an opaque shape is unaffected (the conversion round-trips).
-double srgb_encode(double c) {
-    if (!(c > 0)) return 0;
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
-}
-double srgb_decode(double c) {
-    if (!(c > 0)) return 0;
-    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-SceneColor premultiplied_srgb(const SceneColor& lin) {
-    if (!(lin.a > 0)) return {};
-    return {srgb_encode(lin.r / lin.a) * lin.a, srgb_encode(lin.g / lin.a) * lin.a,
-            srgb_encode(lin.b / lin.a) * lin.a, lin.a};
-}
-SceneColor premultiplied_linear(const SceneColor& enc) {
-    if (!(enc.a > 0)) return {};
-    return {srgb_decode(enc.r / enc.a) * enc.a, srgb_decode(enc.g / enc.a) * enc.a,
-            srgb_decode(enc.b / enc.a) * enc.a, enc.a};
-}
+// (premultiplied_srgb / premultiplied_linear: gradient_cut.cpp.)
 
 /// One painted occurrence of a shape: its painter's position is its index.
 struct Instance {
     std::uint32_t shape;
     std::vector<std::uint32_t> layers;  ///< layer occurrences from the root down
-    SceneColor color;
+    SceneColor color;   ///< sRGB-encoded; a gradient's mean (the fallback when not cut)
+    int gradient = -1;  ///< index into VectorScene::gradients, or -1 for a solid colour
 };
 
 struct LayerOccurrence {
@@ -112,10 +99,9 @@ SceneColor gradient_mean(const SceneGradient& g) {
     return mean;
 }
 
-Flattened flatten_layers(const VectorScene& scene, std::vector<SceneWarning>* warnings) {
+Flattened flatten_layers(const VectorScene& scene) {
     Flattened f;
     if (scene.layers.empty()) return f;
-    std::vector<bool> warned_gradient(scene.shapes.size(), false);
     struct Frame {
         std::uint32_t layer;
         std::size_t next;
@@ -159,13 +145,7 @@ Flattened flatten_layers(const VectorScene& scene, std::vector<SceneWarning>* wa
             if (shape.paint.gradient >= scene.gradients.size())
                 throw PackError("vector scene: gradient index out of range");
             inst.color = gradient_mean(scene.gradients[shape.paint.gradient]);
-            if (!warned_gradient[item.index]) {
-                warned_gradient[item.index] = true;
-                warnings->push_back(
-                    {shape.source_line,
-                     "gradient fill approximated by its mean colour along the gradient (the "
-                     "vector packer composes solid colours only)"});
-            }
+            inst.gradient = int(shape.paint.gradient);
         }
         inst.color = premultiplied_srgb(inst.color);
         f.instances.push_back(std::move(inst));
@@ -294,10 +274,20 @@ SceneColor over(const SceneColor& src, const SceneColor& dst) {
 
 SceneColor scaled(const SceneColor& c, double s) { return {c.r * s, c.g * s, c.b * s, c.a * s}; }
 
+/// An instance's sRGB-encoded colour at one point of a face (gradient instances).
+using Overrides = std::vector<std::pair<std::uint32_t, SceneColor>>;
+
+bool inside_face(const Instance& inst, std::int32_t winding, const VectorScene& scene) {
+    return scene.shapes[inst.shape].rule == FillRule::nonzero ? winding != 0
+                                                              : (winding % 2) != 0;
+}
+
 /// The colour of a face: the instances inside it, composed in painter's order; a layer's
 /// instances are composed on their own, then blended over what lies below with its opacity
 /// (SVG group opacity). Layers none of whose instances cover the face contribute nothing.
-SceneColor face_color(const Windings& w, const Flattened& f, const VectorScene& scene) {
+/// A gradient instance paints its colour from `ov` (its value at the point in question).
+SceneColor face_color(const Windings& w, const Flattened& f, const VectorScene& scene,
+                      const Overrides& ov) {
     struct Open {
         std::uint32_t layer;
         SceneColor color;
@@ -305,9 +295,10 @@ SceneColor face_color(const Windings& w, const Flattened& f, const VectorScene& 
     std::vector<Open> open{{0, SceneColor{}}};
     for (const auto& [inst_index, winding] : w) {
         const Instance& inst = f.instances[inst_index];
-        const bool inside =
-            scene.shapes[inst.shape].rule == FillRule::nonzero ? winding != 0 : (winding % 2) != 0;
-        if (!inside) continue;
+        if (!inside_face(inst, winding, scene)) continue;
+        SceneColor paint = inst.color;
+        for (const auto& [i, c] : ov)
+            if (i == inst_index) paint = c;
         std::size_t common = 0;
         while (common < open.size() && common < inst.layers.size() &&
                open[common].layer == inst.layers[common])
@@ -320,7 +311,7 @@ SceneColor face_color(const Windings& w, const Flattened& f, const VectorScene& 
         }
         for (std::size_t k = open.size(); k < inst.layers.size(); ++k)
             open.push_back({inst.layers[k], SceneColor{}});
-        open.back().color = over(inst.color, open.back().color);  // sRGB-encoded
+        open.back().color = over(paint, open.back().color);  // sRGB-encoded
     }
     while (open.size() > 1) {
         const Open done = open.back();
@@ -342,30 +333,119 @@ double to_double(const Kernel::FT& v) {
     return CGAL::to_double(v.exact());
 }
 
+std::int64_t fixed(double v, double limit) {
+    if (!std::isfinite(v)) return 0;
+    return std::int64_t(std::llround(std::clamp(v, -limit, limit) * WEIGHT_ONE));
+}
+
+/// c(u, v) = c0 + cu*u + cv*v per channel in fixed point.
+Weight affine_weight(const double c0[4], const double cu[4], const double cv[4]) {
+    Weight w{};
+    for (std::size_t c = 0; c < 4; ++c) {
+        w[c] = fixed(c0[c], 16.0 + 2.0 * MAX_SLOPE);
+        w[4 + c] = fixed(cu[c], MAX_SLOPE);
+        w[8 + c] = fixed(cv[c], MAX_SLOPE);
+    }
+    return w;
+}
+
+double channel(const SceneColor& c, std::size_t k) {
+    return k == 0 ? c.r : k == 1 ? c.g : k == 2 ? c.b : c.a;
+}
+
+/// The stored colour of a face with gradient instances in it (gradient_cut.hpp). Each
+/// gradient's piece around the face gives parameters p_j, affine on the plane, and the
+/// gradient's encoded colour at the piece's corners; the face's linear-light colour is the
+/// affine function through its exact values at the corners:
+///     c = C(base) + sum_j (C(base + d_j) - C(base)) * (p_j - lo_j) / (hi_j - lo_j),
+/// C the composition (face_color). With one gradient in the face the corners are the
+/// piece's own (its two bounding lines, or its triangle's vertices), so neighbouring
+/// pieces agree on their common side. `at` is a point of the face's closure (the mean of its
+/// vertices: every piece is convex, so it lies in the face's piece).
+Weight gradient_face_weight(const Windings& w, const Flattened& f, const VectorScene& scene,
+                            const std::vector<std::unique_ptr<GradientCut>>& cuts,
+                            const ScenePoint& at) {
+    struct Used {
+        std::uint32_t inst;
+        GradientPiece piece;
+    };
+    std::vector<Used> used;
+    for (const auto& [inst, winding] : w)
+        if (cuts[inst] && inside_face(f.instances[inst], winding, scene))
+            used.push_back({inst, cuts[inst]->piece_at(at.x, at.y)});
+    Overrides base;
+    for (const Used& u : used) base.push_back({u.inst, u.piece.base});
+    const SceneColor c_base = face_color(w, f, scene, base);
+    double c0[4], cu[4] = {0, 0, 0, 0}, cv[4] = {0, 0, 0, 0};
+    for (std::size_t k = 0; k < 4; ++k) c0[k] = channel(c_base, k);
+    for (std::size_t i = 0; i < used.size(); ++i) {
+        for (int j = 0; j < used[i].piece.params; ++j) {
+            const AffineParam& p = used[i].piece.p[j];
+            Overrides corner = base;
+            const SceneColor& d = used[i].piece.d[j];
+            SceneColor& e = corner[i].second;
+            e = {e.r + d.r, e.g + d.g, e.b + d.b, e.a + d.a};
+            const SceneColor c_corner = face_color(w, f, scene, corner);
+            for (std::size_t k = 0; k < 4; ++k) {
+                const double slope = (channel(c_corner, k) - channel(c_base, k)) / (p.hi - p.lo);
+                c0[k] += slope * (p.p0 - p.lo);
+                cu[k] += slope * p.pu;
+                cv[k] += slope * p.pv;
+            }
+        }
+    }
+    bool steep = false;
+    for (std::size_t k = 0; k < 4; ++k)
+        steep = steep || !(std::fabs(cu[k]) <= MAX_SLOPE && std::fabs(cv[k]) <= MAX_SLOPE);
+    if (steep) {
+        // A piece steeper than MAX_SLOPE (narrower than 2^-12 of the texture per unit of
+        // colour) is stored constant: the exact colour at the point (see compose.hpp).
+        Overrides exact;
+        for (const Used& u : used)
+            exact.push_back({u.inst, gradient_encoded_at(scene.gradients[std::size_t(
+                                                             f.instances[u.inst].gradient)],
+                                                         gradient_parameter(
+                                                             scene.gradients[std::size_t(
+                                                                 f.instances[u.inst].gradient)],
+                                                             at.x, at.y))});
+        return to_weight(face_color(w, f, scene, exact));
+    }
+    return affine_weight(c0, cu, cv);
+}
+
 }  // namespace
 
 Weight to_weight(const SceneColor& c) {
-    auto q = [](double v) {
-        if (!std::isfinite(v)) return std::int64_t(0);
-        v = std::clamp(v, -16.0, 16.0);
-        return std::int64_t(std::llround(v * WEIGHT_ONE));
-    };
-    return {q(c.r), q(c.g), q(c.b), q(c.a)};
+    Weight w{};
+    for (std::size_t k = 0; k < 4; ++k) w[k] = fixed(channel(c, k), 16.0);
+    return w;
 }
 
 Composition compose(const VectorScene& scene) {
     Composition out;
-    const Flattened flat = flatten_layers(scene, &out.warnings);
+    Flattened flat = flatten_layers(scene);
     if (flat.instances.size() >= std::size_t(INT32_MAX))
         throw PackError("vector scene: too many painted shapes");
 
     std::vector<Traits::Curve_2> curves;
+    std::vector<std::unique_ptr<GradientCut>> cuts(flat.instances.size());
+    std::vector<bool> warned_gradient(scene.shapes.size(), false);
     for (std::size_t i = 0; i < flat.instances.size(); ++i) {
-        const SceneShape& shape = scene.shapes[flat.instances[i].shape];
-        const SceneColor& c = flat.instances[i].color;
+        Instance& inst = flat.instances[i];
+        const SceneShape& shape = scene.shapes[inst.shape];
+        const SceneColor& c = inst.color;
         if (!(c.a > 0) && !(c.r != 0 || c.g != 0 || c.b != 0)) continue;  // paints nothing
+        Box box{1, 1, 0, 0};
+        std::vector<ScenePoint> points;  // a gradient's shape's points (its extent)
         for (const SceneRing& ring : shape.rings) {
             const std::vector<ScenePoint> pts = clip_to_unit_square(ring);
+            for (const ScenePoint& p : pts) {
+                box.x0 = std::min(box.x0, p.x);
+                box.y0 = std::min(box.y0, p.y);
+                box.x1 = std::max(box.x1, p.x);
+                box.y1 = std::max(box.y1, p.y);
+            }
+            if (inst.gradient >= 0) points.insert(points.end(), pts.begin(), pts.end());
             for (std::size_t k = 0; k < pts.size(); ++k) {
                 const ScenePoint& p = pts[k];
                 const ScenePoint& q = pts[(k + 1) % pts.size()];
@@ -376,6 +456,28 @@ Composition compose(const VectorScene& scene) {
                                     EdgeRefs{ltr ? ref : -ref});
             }
         }
+        if (inst.gradient < 0 || !(box.x1 > box.x0) || !(box.y1 > box.y0)) continue;
+        // Cut lines carry no instance: crossing one changes no winding number, it only
+        // splits faces into the gradient's affine pieces.
+        auto cut =
+            std::make_unique<GradientCut>(scene.gradients[std::size_t(inst.gradient)], box, points);
+        if (!cut->ok()) {
+            inst.gradient = -1;  // painted with its mean colour
+            if (!warned_gradient[inst.shape]) {
+                warned_gradient[inst.shape] = true;
+                out.warnings.push_back(
+                    {shape.source_line,
+                     "gradient fill approximated by its mean colour (it would need more than " +
+                         std::to_string(GRADIENT_MAX_CUTS) + " cut lines over the shape)"});
+            }
+            continue;
+        }
+        for (const CutLine& l : cut->lines()) {
+            if (l.x0 == l.x1 && l.y0 == l.y1) continue;
+            curves.emplace_back(
+                SegmentTraits::Curve_2(Point(l.x0, l.y0), Point(l.x1, l.y1)), EdgeRefs{});
+        }
+        cuts[i] = std::move(cut);
     }
     out.input_segments = curves.size();
 
@@ -396,8 +498,23 @@ Composition compose(const VectorScene& scene) {
     const Arrangement::Face_handle unbounded = arr.unbounded_face();
     unbounded->set_data(0);
     windings.emplace_back();
-    colors.push_back(Weight{0, 0, 0, 0});
+    colors.push_back(Weight{});
     queue.push_back(unbounded);
+    auto face_weight = [&](const Windings& w, Arrangement::Face_handle g) {
+        bool gradient = false;
+        for (const auto& [inst, winding] : w)
+            gradient = gradient || (cuts[inst] && inside_face(flat.instances[inst], winding, scene));
+        if (!gradient) return to_weight(face_color(w, flat, scene, {}));
+        // A bounded face (the unbounded one has no instance inside): its vertices' mean.
+        double sx = 0, sy = 0, n = 0;
+        auto first = g->outer_ccb(), h = first;
+        do {
+            sx += to_double(h->source()->point().x());
+            sy += to_double(h->source()->point().y());
+            n += 1;
+        } while (++h != first);
+        return gradient_face_weight(w, flat, scene, cuts, {sx / n, sy / n});
+    };
     auto visit_ccb = [&](Arrangement::Ccb_halfedge_circulator first, std::size_t from) {
         auto h = first;
         do {
@@ -406,7 +523,7 @@ Composition compose(const VectorScene& scene) {
                 const int sign = h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? -1 : 1;
                 Windings w = apply_crossing(windings[from], h->curve().data(), sign);
                 g->set_data(windings.size());
-                colors.push_back(to_weight(face_color(w, flat, scene)));
+                colors.push_back(face_weight(w, g));
                 windings.push_back(std::move(w));
                 queue.push_back(g);
             }
@@ -437,7 +554,7 @@ Composition compose(const VectorScene& scene) {
         const Weight& above = colors[h->twin()->face()->data()];
         if (below == above) continue;
         Weight w;
-        for (std::size_t c = 0; c < 4; ++c) w[c] = above[c] - below[c];
+        for (std::size_t c = 0; c < w.size(); ++c) w[c] = above[c] - below[c];
         bound_of[&*h] = bounds.size();
         bound_of[&*h->twin()] = bounds.size();
         bounds.push_back({h, w});

@@ -17,11 +17,28 @@ namespace areal::packer::vector {
 
 /// Colours and colour differences in fixed point: integers standing for value * 2^-48, so
 /// that sums and differences of region colours are exact and equal colours compare equal.
-using Weight = std::array<std::int64_t, 4>;
+/// A region's colour is affine on the texture plane, c0 + cu*u + cv*v per channel
+/// (components 0-3: c0 RGBA, 4-7: cu, 8-11: cv); without gradients cu = cv = 0.
+using Weight = std::array<std::int64_t, 12>;
 inline constexpr double WEIGHT_ONE = 281474976710656.0;  // 2^48
+/// Largest |cu|, |cv| a region keeps (a full colour change over 2^-12 of the texture): with
+/// |c0| <= 16 + 2 * 2^12 every component stays below 2^62 in fixed point, and sums of a
+/// face's few neighbours cannot overflow. Steeper gradient pieces are stored constant
+/// (compose.cpp says how).
+inline constexpr double MAX_SLOPE = 4096.0;
 
 Weight to_weight(const SceneColor& c);
-inline bool is_zero(const Weight& w) { return (w[0] | w[1] | w[2] | w[3]) == 0; }
+inline bool is_zero(const Weight& w) {
+    std::int64_t any = 0;
+    for (std::int64_t x : w) any |= x;
+    return any == 0;
+}
+/// True when the weight has a non-zero slope (a gradient piece).
+inline bool is_affine(const Weight& w) {
+    std::int64_t any = 0;
+    for (std::size_t c = 4; c < 12; ++c) any |= w[c];
+    return any != 0;
+}
 
 /// A region boundary: x0 < x1, texture-plane coordinates inside [0,1]^2,
 /// w = colour above (smaller v) minus colour below.
@@ -39,8 +56,10 @@ struct Composition {
 };
 
 /// Composes the scene (clipped to the unit square; outside it the colour is 0). Gradient
-/// paints are approximated by their mean colour along the gradient, with a warning naming
-/// the shape's line. Throws PackError on a scene that breaks the contract (a bad index).
+/// paints are cut into pieces on which the composed colour is stored affine
+/// (gradient_cut.hpp); a gradient that would need more than GRADIENT_MAX_CUTS pieces is
+/// approximated by its mean colour, with a warning naming the shape's line. Throws
+/// PackError on a scene that breaks the contract (a bad index).
 Composition compose(const VectorScene& scene);
 
 }  // namespace areal::packer::vector

@@ -49,10 +49,14 @@ struct Square {
 };
 
 Weight plus(const Weight& a, const Weight& b) {
-    return {a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]};
+    Weight s;
+    for (std::size_t c = 0; c < s.size(); ++c) s[c] = a[c] + b[c];
+    return s;
 }
 Weight minus(const Weight& a, const Weight& b) {
-    return {a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]};
+    Weight s;
+    for (std::size_t c = 0; c < s.size(); ++c) s[c] = a[c] - b[c];
+    return s;
 }
 
 /// Sums overlapping pieces into a sorted, disjoint profile. Breakpoints closer than eps are
@@ -145,7 +149,8 @@ bool uniform_profile(const Cell& cell, const Square& sq, Weight* color) {
         *color = Weight{};
         return true;
     }
-    if (cell.profile.size() == 1 && cell.profile[0].x0 <= sq.x0 + eps &&
+    if (cell.profile.size() == 1 && !is_affine(cell.profile[0].w) &&
+        cell.profile[0].x0 <= sq.x0 + eps &&
         cell.profile[0].x1 >= sq.x0 + sq.side - eps) {
         *color = cell.profile[0].w;
         return true;
@@ -184,13 +189,24 @@ void make_leaf(VectorNode& node, const Cell& cell, const Square& sq) {
         return;
     }
     if (segs.size() == 1 && segs[0].x0 == 0 && segs[0].x1 == 1 && segs[0].y0 == 1 &&
-        segs[0].y1 == 1) {
+        segs[0].y1 == 1 && !is_affine(segs[0].w)) {
         set_uniform(node, segs[0].w);
         return;
     }
     node.uniform = false;
     double mean[4] = {0, 0, 0, 0};
     for (const LeafSegment& s : segs) {
+        if (is_affine(s.w)) {
+            // Gradient piece: the weight's leaf-local form integrated over the slab above
+            // the segment (vgeo.hpp, as the runtime does from the same stored doubles).
+            double w12[12];
+            for (std::size_t c = 0; c < 12; ++c) w12[c] = double(s.w[c]) / WEIGHT_ONE;
+            const format::LocalAffine l = format::local_affine(w12, sq.x0, sq.y0, sq.side);
+            const format::Moments m =
+                format::segment_rect_moments({s.x0, s.y0, s.x1, s.y1}, 0.0, 1.0, 0.0, 1.0);
+            for (int c = 0; c < 4; ++c) mean[c] += l.a[c] * m.m0 + l.bx[c] * m.mx + l.by[c] * m.my;
+            continue;
+        }
         const double area = format::segment_leaf_area({s.x0, s.y0, s.x1, s.y1});
         for (int c = 0; c < 4; ++c) mean[c] += double(s.w[std::size_t(c)]) / WEIGHT_ONE * area;
     }

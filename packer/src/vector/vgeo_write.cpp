@@ -43,33 +43,48 @@ SerialisedTree serialise_tree(const VectorNode& root) {
     }
     if (leaves.empty()) return out;
 
-    std::map<Weight, std::uint32_t> palette;
-    std::vector<Weight> weights;
+    // Two palettes, each in order of first use: constant weights, then affine ones (whose
+    // indices follow the constant ones'); without gradients the second is empty and the
+    // bytes are the first 1.1 layout's.
+    std::map<Weight, std::uint32_t> palette, affine_palette;
+    std::vector<Weight> weights, affine;
     std::uint64_t segments = 0;
     for (const VectorNode* v : leaves) {
         segments += v->segments.size();
-        for (const LeafSegment& s : v->segments)
-            if (palette.emplace(s.w, std::uint32_t(weights.size())).second) weights.push_back(s.w);
+        for (const LeafSegment& s : v->segments) {
+            if (is_affine(s.w)) {
+                if (affine_palette.emplace(s.w, std::uint32_t(affine.size())).second)
+                    affine.push_back(s.w);
+            } else if (palette.emplace(s.w, std::uint32_t(weights.size())).second) {
+                weights.push_back(s.w);
+            }
+        }
     }
-    if (segments > 0xFFFFFFFFull || weights.size() > 0xFFFFFFFFull)
+    if (segments > 0xFFFFFFFFull || weights.size() + affine.size() > 0xFFFFFFFFull)
         throw PackError("vector art needs more than 2^32 segments");
     format::VgeoRecord rec{};
     rec.leaf_count = std::uint32_t(leaves.size());
     rec.weight_count = std::uint32_t(weights.size());
+    rec.affine_weight_count = std::uint32_t(affine.size());
     rec.segment_count = std::uint32_t(segments);
     rec.coordinate_format = format::VGEO_COORDINATES_F64;
-    out.vgeo.assign(format::vgeo_section_size(rec.leaf_count, rec.weight_count, rec.segment_count),
+    out.vgeo.assign(format::vgeo_section_size(rec.leaf_count, rec.weight_count, rec.segment_count,
+                                              rec.affine_weight_count),
                     0);
     std::uint8_t* p = out.vgeo.data();
     std::memcpy(p, &rec, sizeof rec);
     p += sizeof rec;
-    for (const Weight& w : weights) {
-        for (std::size_t c = 0; c < 4; ++c) {
-            const double d = double(w[c]) / WEIGHT_ONE;  // exact: |w| < 2^53
+    auto put = [&](const Weight& w, std::size_t components) {
+        for (std::size_t c = 0; c < components; ++c) {
+            // Exact for |w| < 2^53 (every constant weight); affine coefficients beyond it
+            // (slopes above 32) round to double's 53 bits.
+            const double d = double(w[c]) / WEIGHT_ONE;
             std::memcpy(p, &d, 8);
             p += 8;
         }
-    }
+    };
+    for (const Weight& w : weights) put(w, 4);
+    for (const Weight& w : affine) put(w, 12);
     std::uint32_t first = 0;
     for (const VectorNode* v : leaves) {
         const format::VgeoLeaf l{first, std::uint32_t(v->segments.size())};
@@ -79,12 +94,15 @@ SerialisedTree serialise_tree(const VectorNode& root) {
     }
     for (const VectorNode* v : leaves) {
         for (const LeafSegment& s : v->segments) {
-            const format::VgeoSegment fs{s.x0, s.y0, s.x1, s.y1, palette.at(s.w), 0};
+            const std::uint32_t index = is_affine(s.w)
+                                            ? rec.weight_count + affine_palette.at(s.w)
+                                            : palette.at(s.w);
+            const format::VgeoSegment fs{s.x0, s.y0, s.x1, s.y1, index, 0};
             std::memcpy(p, &fs, sizeof fs);
             p += sizeof fs;
         }
     }
-    out.weights = rec.weight_count;
+    out.weights = rec.weight_count + rec.affine_weight_count;
     return out;
 }
 

@@ -1,17 +1,22 @@
 // VGEO, the vector payload (format 1.1, formats/SPEC.md 3.5): each vector leaf's local
-// geometry as weighted, left-to-right line segments in leaf-local fixed point, and the one
+// geometry as weighted, left-to-right line segments in leaf-local coordinates, and the one
 // definition of the colour field they describe, shared by the packer (node means) and the
 // runtime (integrals). Standard library only: the reader and libareal include it.
 //
 // The field. In leaf-local coordinates (x, y) in [0,1)^2 (x = (u - x0) / size, y likewise,
 // y downwards), the colour is
-//     c(x, y) = sum over segments s with x0_s <= x < x1_s and y_s(x) > y  of  w_s,
+//     c(x, y) = sum over segments s with x0_s <= x < x1_s and y_s(x) > y  of  w_s(x, y),
 // y_s the segment's height at x: each segment adds its weight to everything above it (a
 // vertical ray from the point downwards counts the segments it crosses). A boundary between
 // a region of colour A above and B below is one segment of weight A - B; the leaf's bottom
 // side carries the colour just above it. Vertical boundaries need no segment (they are where
-// segments start and end). Integrating the field over a region needs only the segments and
-// closed forms (see integrate_* below): no clipping, no region reconstruction.
+// segments start and end). A weight is a constant colour difference, or (gradients) an
+// affine one, w(u, v) = c0 + cu*u + cv*v in texture coordinates, evaluated at the point (not
+// at the segment): then region colours are affine and so are their differences. Integrating
+// the field over a region needs only the segments and closed forms (see integrate_* below):
+// no clipping, no region reconstruction; with affine weights the integrals of 1, x and y
+// over the same slabs (polynomials of degree <= 2 along x, integrated exactly by Simpson's
+// rule on each straight piece).
 #pragma once
 
 #include <algorithm>
@@ -26,17 +31,22 @@ namespace areal::format {
 /// of the leaf's side). (x - x0) / size is exact in double for a point of the leaf, so the
 /// packer's geometry is stored without further rounding.
 inline constexpr std::uint32_t VGEO_COORDINATES_F64 = 1;
-/// Largest |weight| component a reader accepts: sums over any leaf stay far from overflow.
+/// Largest |weight| component a reader accepts (constant weights and every coefficient of
+/// an affine one): sums over any leaf stay far from overflow.
 inline constexpr double VGEO_MAX_WEIGHT = 65536.0;
 
-/// The section's head (64 bytes), then weight_count x f64[4] (linear premultiplied RGBA
-/// differences), leaf_count x VgeoLeaf, segment_count x VgeoSegment.
+/// The section's head (64 bytes), then weight_count x f64[4] (constant weights: linear
+/// premultiplied RGBA differences), affine_weight_count x f64[12] (affine weights: c0[4],
+/// cu[4], cv[4], the difference c0 + cu*u + cv*v at texture point (u, v)), leaf_count x
+/// VgeoLeaf, segment_count x VgeoSegment. A file without gradients has no affine weights
+/// and the bytes of the first 1.1 layout (the count sat in reserved bytes, zero).
 struct VgeoRecord {
     std::uint32_t leaf_count;
     std::uint32_t weight_count;
     std::uint32_t segment_count;
     std::uint32_t coordinate_format;  ///< VGEO_COORDINATES_F64
-    std::uint8_t reserved[48];
+    std::uint32_t affine_weight_count;
+    std::uint8_t reserved[44];
 };
 static_assert(sizeof(VgeoRecord) == 64);
 
@@ -48,7 +58,8 @@ struct VgeoLeaf {
 static_assert(sizeof(VgeoLeaf) == 8);
 
 /// A segment from (x0, y0) to (x1, y1), leaf-local, 0 <= x0 < x1 <= 1, 0 <= y <= 1; its
-/// weight is an index into the weight palette.
+/// weight is an index into the weight palette: below weight_count a constant weight,
+/// weight_count + k the affine weight k.
 struct VgeoSegment {
     double x0, y0, x1, y1;
     std::uint32_t weight;
@@ -57,24 +68,26 @@ struct VgeoSegment {
 static_assert(sizeof(VgeoSegment) == 40);
 
 constexpr std::uint64_t vgeo_section_size(std::uint64_t leaves, std::uint64_t weights,
-                                          std::uint64_t segments) {
-    return sizeof(VgeoRecord) + 32 * weights + sizeof(VgeoLeaf) * leaves +
+                                          std::uint64_t segments, std::uint64_t affine = 0) {
+    return sizeof(VgeoRecord) + 32 * weights + 96 * affine + sizeof(VgeoLeaf) * leaves +
            sizeof(VgeoSegment) * segments;
 }
 
 /// Pointers into a validated VGEO section (all null when the file has none).
 struct VgeoView {
     const VgeoRecord* record = nullptr;
-    const double* weights = nullptr;  ///< 4 per weight
+    const double* weights = nullptr;         ///< 4 per constant weight
+    const double* affine_weights = nullptr;  ///< 12 per affine weight
     const VgeoLeaf* leaves = nullptr;
     const VgeoSegment* segments = nullptr;
     std::uint32_t leaf_count = 0;
+    std::uint32_t weight_count = 0;  ///< constant weights; indices from here are affine
 };
 
 /// Validates a VGEO section of `size` bytes at `data` (8-byte aligned), which starts at file
 /// offset `offset` (for messages): sizes and counts, reserved bytes, finite coordinates in
-/// [0, 1] with x0 < x1, weight indices, finite bounded weights, leaf ranges inside the
-/// segment array.
+/// [0, 1] with x0 < x1, weight indices (constant or affine), finite bounded weights and
+/// affine coefficients, leaf ranges inside the segment array.
 /// On failure sets *error to one line and returns false. (formats/src/vgeo_reader.cpp)
 bool check_vgeo_section(const std::uint8_t* data, std::uint64_t offset, std::uint64_t size,
                         VgeoView* out, std::string* error);
@@ -177,6 +190,121 @@ inline double segment_polygon_signed(const LocalSegment& s, const double* xy, st
         if (!(hi > lo)) continue;
         const LocalSegment e{ax, ay, bx, by};
         sum += dir * min_area(lo, hi, s.at(lo), s.at(hi), e.at(lo), e.at(hi));
+    }
+    return sum;
+}
+
+// ---- Affine weights (gradients) ----
+
+/// An affine weight in leaf-local coordinates, w(x, y) = a + bx*x + by*y per channel.
+struct LocalAffine {
+    double a[4], bx[4], by[4];
+};
+
+/// The texture-plane affine weight w12 = {c0[4], cu[4], cv[4]} in the coordinates of the leaf
+/// [x0, x0+size) x [y0, y0+size): u = x0 + size*x, v = y0 + size*y.
+inline LocalAffine local_affine(const double* w12, double x0, double y0, double size) {
+    LocalAffine l;
+    for (int c = 0; c < 4; ++c) {
+        l.a[c] = w12[c] + w12[4 + c] * x0 + w12[8 + c] * y0;
+        l.bx[c] = w12[4 + c] * size;
+        l.by[c] = w12[8 + c] * size;
+    }
+    return l;
+}
+
+/// Integrals of 1, x and y over a region; a LocalAffine weight integrates to
+/// a*m0 + bx*mx + by*my.
+struct Moments {
+    double m0 = 0, mx = 0, my = 0;
+};
+
+/// Adds the moments of the slab {xa <= x <= xb, lo <= y <= h(x)}, h linear from ha to hb,
+/// lo constant: m0 = int (h - lo), mx = int x (h - lo), my = int (h - lo)(h + lo) / 2.
+/// The last two are quadratics in x, so Simpson's rule is exact for them.
+inline void add_slab(Moments* m, double xa, double xb, double ha, double hb, double lo) {
+    const double w = xb - xa;
+    if (!(w > 0)) return;
+    const double xm = 0.5 * (xa + xb), hm = 0.5 * (ha + hb);
+    const double ga = ha - lo, gb = hb - lo, gm = hm - lo;
+    m->m0 += w * gm;
+    m->mx += w / 6.0 * (xa * ga + 4.0 * xm * gm + xb * gb);
+    m->my += w / 12.0 * (ga * (ha + lo) + 4.0 * gm * (hm + lo) + gb * (hb + lo));
+}
+
+/// Moments of the part of [a,b] x [c,d] above the segment (the unit field's support there),
+/// cut where the segment crosses c and d as clamped_area does.
+inline Moments segment_rect_moments(const LocalSegment& s, double a, double b, double c,
+                                    double d) {
+    Moments m;
+    const double lo = std::max(a, s.x0), hi = std::min(b, s.x1);
+    if (!(hi > lo)) return m;
+    const double ya = s.at(lo), yb = s.at(hi);
+    if (ya <= c && yb <= c) return m;
+    auto clamp = [&](double y) { return std::min(std::max(y, c), d); };
+    double t[4] = {0.0, 1.0, 1.0, 1.0};
+    int n = 1;
+    const double dy = yb - ya;
+    if ((ya - c) * (yb - c) < 0) t[n++] = (c - ya) / dy;
+    if ((ya - d) * (yb - d) < 0) t[n++] = (d - ya) / dy;
+    if (n == 3 && t[2] < t[1]) std::swap(t[1], t[2]);
+    t[n++] = 1.0;
+    for (int k = 0; k + 1 < n; ++k) {
+        const double t0 = std::min(std::max(t[k], 0.0), 1.0);
+        const double t1 = std::min(std::max(t[k + 1], 0.0), 1.0);
+        if (!(t1 > t0)) continue;
+        // Inside one piece clamp(y) is linear; its ends are the clamped line at t0 and t1
+        // (clamping the middle decides which side a piece is on, as in clamped_area).
+        const double tm = 0.5 * (t0 + t1);
+        const double ym = ya + dy * tm;
+        double h0, h1;
+        if (ym <= c) continue;
+        if (ym >= d) {
+            h0 = h1 = d;
+        } else {
+            h0 = clamp(ya + dy * t0);
+            h1 = clamp(ya + dy * t1);
+        }
+        add_slab(&m, lo + (hi - lo) * t0, lo + (hi - lo) * t1, h0, h1, c);
+    }
+    return m;
+}
+
+/// Signed moments of the unit field of segment s over a closed polygon, as
+/// segment_polygon_signed: times -sign(A) they are the moments over the enclosed region.
+/// Green's theorem along a vertical slice with G(x, y) = int_0^y (1, x, eta) d eta.
+inline Moments segment_polygon_moments(const LocalSegment& s, const double* xy, std::size_t n) {
+    Moments sum;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = i + 1 == n ? 0 : i + 1;
+        double ax = xy[2 * i], ay = xy[2 * i + 1], bx = xy[2 * j], by = xy[2 * j + 1];
+        double dir = 1.0;
+        if (bx < ax) {
+            std::swap(ax, bx);
+            std::swap(ay, by);
+            dir = -1.0;
+        } else if (!(bx > ax)) {
+            continue;
+        }
+        const double lo = std::max(ax, s.x0), hi = std::min(bx, s.x1);
+        if (!(hi > lo)) continue;
+        const LocalSegment e{ax, ay, bx, by};
+        const double pa = s.at(lo), pb = s.at(hi), qa = e.at(lo), qb = e.at(hi);
+        Moments m;
+        const double da = pa - qa, db = pb - qb;
+        if (da <= 0 && db <= 0) {
+            add_slab(&m, lo, hi, pa, pb, 0.0);
+        } else if (da >= 0 && db >= 0) {
+            add_slab(&m, lo, hi, qa, qb, 0.0);
+        } else {
+            const double t = da / (da - db);
+            const double xm = lo + (hi - lo) * t, ym = pa + (pb - pa) * t;
+            add_slab(&m, lo, xm, da < 0 ? pa : qa, ym, 0.0);
+            add_slab(&m, xm, hi, ym, da < 0 ? qb : pb, 0.0);
+        }
+        sum.m0 += dir * m.m0;
+        sum.mx += dir * m.mx;
+        sum.my += dir * m.my;
     }
     return sum;
 }

@@ -1,0 +1,475 @@
+// Cut lines and affine pieces of gradient paints (gradient_cut.hpp).
+#include "gradient_cut.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace areal::packer::vector {
+namespace {
+
+constexpr double PI = 3.14159265358979323846;
+
+double srgb_encode(double c) {
+    if (!(c > 0)) return 0;
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+}
+double srgb_decode(double c) {
+    if (!(c > 0)) return 0;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+SceneColor lerp(const SceneColor& a, const SceneColor& b, double t) {
+    return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t,
+            a.a + (b.a - a.a) * t};
+}
+SceneColor minus(const SceneColor& a, const SceneColor& b) {
+    return {a.r - b.r, a.g - b.g, a.b - b.b, a.a - b.a};
+}
+double max_diff(const SceneColor& a, const SceneColor& b) {
+    return std::max(
+        {std::fabs(a.r - b.r), std::fabs(a.g - b.g), std::fabs(a.b - b.b), std::fabs(a.a - b.a)});
+}
+SceneColor over_white(const SceneColor& e) {
+    const double k = 1 - e.a;
+    return {e.r + k, e.g + k, e.b + k, 1};
+}
+SceneColor over_black(const SceneColor& e) { return {e.r, e.g, e.b, 1}; }
+
+/// The largest pointwise difference, in linear light, between the colour at parameter
+/// x in [0, 1] of an encoded affine function (ea -> eb) and the chord of its linear-light
+/// values, sampled at `samples` interior points, alone and over opaque white and black.
+double chord_error(const SceneColor& ea, const SceneColor& eb, int samples) {
+    double worst = 0;
+    for (int bg = 0; bg < 3; ++bg) {
+        auto put = [bg](const SceneColor& e) {
+            return premultiplied_linear(bg == 0 ? e : bg == 1 ? over_white(e) : over_black(e));
+        };
+        const SceneColor la = put(ea), lb = put(eb);
+        for (int k = 1; k <= samples; ++k) {
+            const double x = double(k) / (samples + 1);
+            worst = std::max(worst, max_diff(put(lerp(ea, eb, x)), lerp(la, lb, x)));
+        }
+    }
+    return worst;
+}
+
+/// Clips the segment p -> q to the box (Liang-Barsky); false when nothing is left. An end cut
+/// by a side of the box lies on that side exactly (snapped), so a cut line meets a shape
+/// edge that runs along the box (a rectangle's) instead of stopping a rounding short of it.
+bool clip_to_box(const Box& b, double px, double py, double qx, double qy, CutLine* out) {
+    double t0 = 0, t1 = 1;
+    int side0 = -1, side1 = -1;
+    const double dx = qx - px, dy = qy - py;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {px - b.x0, b.x1 - px, py - b.y0, b.y1 - py};
+    for (int i = 0; i < 4; ++i) {
+        if (p[i] == 0) {
+            if (q[i] < 0) return false;
+            continue;
+        }
+        const double r = q[i] / p[i];
+        if (p[i] < 0 && r > t0) t0 = r, side0 = i;
+        if (p[i] > 0 && r < t1) t1 = r, side1 = i;
+    }
+    if (!(t1 > t0)) return false;
+    *out = {px + dx * t0, py + dy * t0, px + dx * t1, py + dy * t1};
+    const double bound[4] = {b.x0, b.x1, b.y0, b.y1};
+    auto snap = [&](int side, double* x, double* y) {
+        if (side < 0) return;
+        (side < 2 ? *x : *y) = bound[side];
+        *x = std::clamp(*x, b.x0, b.x1);
+        *y = std::clamp(*y, b.y0, b.y1);
+    };
+    if (side0 < 0) out->x0 = px, out->y0 = py;
+    if (side1 < 0) out->x1 = qx, out->y1 = qy;
+    snap(side0, &out->x0, &out->y0);
+    snap(side1, &out->x1, &out->y1);
+    return !(out->x0 == out->x1 && out->y0 == out->y1);
+}
+
+/// Values of s in [0, 1] where the stop function needs a cut: every stop offset, and
+/// between consecutive stops enough points that each chord is within tolerance.
+std::vector<double> stop_breaks(const SceneGradient& g, double tol) {
+    std::vector<double> out;
+    const auto& s = g.stops;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        const double a = std::clamp(s[k].offset, 0.0, 1.0);
+        out.push_back(a);
+        if (k + 1 == s.size()) break;
+        const double b = std::clamp(s[k + 1].offset, a, 1.0);
+        if (!(b > a)) continue;
+        const SceneColor ea = gradient_encoded_at(g, a + (b - a) * 0.25);
+        const SceneColor eb = gradient_encoded_at(g, a + (b - a) * 0.75);
+        // The encoded colour is affine on [a, b]: extrapolate the two interior samples to
+        // the ends (the ends themselves may sit on a jump).
+        const SceneColor e0 = lerp(ea, eb, -0.5), e1 = lerp(ea, eb, 1.5);
+        // The chord of a function with |f''| <= M over a piece of length h is within
+        // h^2 M / 8 of it; the sRGB decoding has |dec''| <= 3.1, so with straight colours
+        // changing by D across the interval, n >= D sqrt(3.1 / (8 tol)) pieces suffice at
+        // constant alpha. Varying alpha has no such simple bound: start there and add pieces
+        // until every piece passes the sampled check (alone, over white and over black).
+        const double D = max_diff(e1, e0) + std::fabs(e1.a - e0.a);
+        int n = std::max(1, int(std::ceil(D * std::sqrt(3.1 / (8 * tol)))));
+        while (n < 4096) {
+            double worst = 0;
+            for (int i = 0; i < n && worst <= tol; ++i)
+                worst = std::max(worst, chord_error(lerp(e0, e1, double(i) / n),
+                                                    lerp(e0, e1, double(i + 1) / n), 8));
+            if (worst <= tol) break;
+            n += std::max(1, n / 8);
+        }
+        for (int i = 1; i < n; ++i) out.push_back(a + (b - a) * (double(i) / n));
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+}  // namespace
+
+SceneColor premultiplied_srgb(const SceneColor& lin) {
+    if (!(lin.a > 0)) return {};
+    return {srgb_encode(lin.r / lin.a) * lin.a, srgb_encode(lin.g / lin.a) * lin.a,
+            srgb_encode(lin.b / lin.a) * lin.a, lin.a};
+}
+SceneColor premultiplied_linear(const SceneColor& enc) {
+    if (!(enc.a > 0)) return {};
+    return {srgb_decode(enc.r / enc.a) * enc.a, srgb_decode(enc.g / enc.a) * enc.a,
+            srgb_decode(enc.b / enc.a) * enc.a, enc.a};
+}
+
+SceneColor gradient_encoded_at(const SceneGradient& g, double t) {
+    double s = t;
+    if (g.spread == SceneSpread::repeat) {
+        s = t - std::floor(t);
+    } else if (g.spread == SceneSpread::reflect) {
+        const double m = t - 2 * std::floor(t / 2);
+        s = m <= 1 ? m : 2 - m;
+    }
+    s = std::clamp(s, 0.0, 1.0);
+    const auto& st = g.stops;
+    if (st.empty()) return {};
+    // The last stop at or before s (so a later stop at the same offset wins, as SVG says).
+    std::size_t k = 0;
+    while (k + 1 < st.size() && std::clamp(st[k + 1].offset, 0.0, 1.0) <= s) ++k;
+    SceneColor c;
+    const double a = std::clamp(st[k].offset, 0.0, 1.0);
+    if (k + 1 == st.size() || s < a) {
+        c = premultiplied_srgb(s < a ? st[0].color : st[k].color);
+    } else {
+        const double b = std::clamp(st[k + 1].offset, 0.0, 1.0);
+        c = lerp(premultiplied_srgb(st[k].color), premultiplied_srgb(st[k + 1].color),
+                 b > a ? (s - a) / (b - a) : 1.0);
+    }
+    return {c.r * g.opacity, c.g * g.opacity, c.b * g.opacity, c.a * g.opacity};
+}
+
+double gradient_parameter(const SceneGradient& g, double u, double v) {
+    const double* m = g.to_gradient;
+    const double gx = m[0] * u + m[2] * v + m[4], gy = m[1] * u + m[3] * v + m[5];
+    if (g.kind == SceneGradient::Kind::linear) {
+        const double dx = g.x2 - g.x1, dy = g.y2 - g.y1;
+        return ((gx - g.x1) * dx + (gy - g.y1) * dy) / (dx * dx + dy * dy);
+    }
+    // The circle of centre f + t (c - f) and radius t r through the point: with d = g - f,
+    // e = c - f, A = e.e - r^2 < 0 (the focus is inside): t^2 A - 2 t d.e + d.d = 0, whose
+    // root t >= 0 is d.d / (d.e + sqrt((d.e)^2 - A d.d)) (no cancellation).
+    const double dx = gx - g.fx, dy = gy - g.fy, ex = g.cx - g.fx, ey = g.cy - g.fy;
+    const double A = ex * ex + ey * ey - g.r * g.r;
+    const double B = dx * ex + dy * ey, C = dx * dx + dy * dy;
+    const double den = B + std::sqrt(std::max(0.0, B * B - A * C));
+    return den > 0 ? C / den : 0.0;
+}
+
+GradientCut::GradientCut(const SceneGradient& g, const Box& box,
+                         const std::vector<ScenePoint>& points)
+    : m_g(&g) {
+    if (points.empty()) {
+        m_ok = false;
+        return;
+    }
+    if (g.kind == SceneGradient::Kind::linear) cut_linear(box, points);
+    else cut_radial(box, points);
+}
+
+void GradientCut::cut_linear(const Box& box, const std::vector<ScenePoint>& points) {
+    const SceneGradient& g = *m_g;
+    const double* m = g.to_gradient;
+    const double dx = g.x2 - g.x1, dy = g.y2 - g.y1, l2 = dx * dx + dy * dy;
+    m_tu = (m[0] * dx + m[1] * dy) / l2;
+    m_tv = (m[2] * dx + m[3] * dy) / l2;
+    m_t0 = ((m[4] - g.x1) * dx + (m[5] - g.y1) * dy) / l2;
+    // t is affine: its range over the shape is its range over the rings' points.
+    m_tmin = m_tmax = m_tu * points[0].x + m_tv * points[0].y + m_t0;
+    for (const ScenePoint& p : points) {
+        const double t = m_tu * p.x + m_tv * p.y + m_t0;
+        m_tmin = std::min(m_tmin, t);
+        m_tmax = std::max(m_tmax, t);
+    }
+    const double n2 = m_tu * m_tu + m_tv * m_tv;
+    if (!(n2 > 0) || !std::isfinite(n2) || !std::isfinite(m_tmin) || !std::isfinite(m_tmax)) {
+        m_ok = false;
+        return;
+    }
+    std::vector<double> s = stop_breaks(g, GRADIENT_TOLERANCE);
+    if (g.spread != SceneSpread::pad) {
+        s.push_back(0);
+        s.push_back(1);
+    }
+    // Periods to cover; checked before enumerating so a tiny period cannot run away.
+    const double period = g.spread == SceneSpread::reflect ? 2.0 : 1.0;
+    if (g.spread != SceneSpread::pad) {
+        const double periods = (m_tmax - m_tmin) / period + 2;
+        if (!(periods * double(s.size()) <= double(GRADIENT_MAX_CUTS))) {
+            m_ok = false;
+            return;
+        }
+        std::vector<double> all;
+        const double first = std::floor(m_tmin / period) * period;
+        for (double base = first; base <= m_tmax; base += period)
+            for (double b : s) {
+                all.push_back(base + b);
+                if (g.spread == SceneSpread::reflect) all.push_back(base + 2 - b);
+            }
+        s.swap(all);
+    }
+    for (double t : s)
+        if (t > m_tmin && t < m_tmax) m_breaks.push_back(t);
+    std::sort(m_breaks.begin(), m_breaks.end());
+    m_breaks.erase(std::unique(m_breaks.begin(), m_breaks.end()), m_breaks.end());
+    if (m_breaks.size() > GRADIENT_MAX_CUTS) {
+        m_ok = false;
+        return;
+    }
+    // The line t(u, v) = T: its point nearest the origin, along (-tv, tu), clipped to the box.
+    const double span = 2 * (box.x1 - box.x0 + box.y1 - box.y0) + 1;
+    const double len = std::sqrt(n2);
+    const double ux = -m_tv / len, uy = m_tu / len;
+    for (double t : m_breaks) {
+        const double px = (t - m_t0) * m_tu / n2, py = (t - m_t0) * m_tv / n2;
+        // Start from the point of the line nearest the box's centre so the clip is short.
+        const double cx = 0.5 * (box.x0 + box.x1) - px, cy = 0.5 * (box.y0 + box.y1) - py;
+        const double along = cx * ux + cy * uy;
+        const double ox = px + along * ux, oy = py + along * uy;
+        CutLine l;
+        if (clip_to_box(box, ox - span * ux, oy - span * uy, ox + span * ux, oy + span * uy, &l))
+            m_lines.push_back(l);
+    }
+}
+
+GradientPiece GradientCut::linear_piece(double u, double v) const {
+    const double t = m_tu * u + m_tv * v + m_t0;
+    const std::size_t k =
+        std::size_t(std::upper_bound(m_breaks.begin(), m_breaks.end(), t) - m_breaks.begin());
+    const double lo = k == 0 ? m_tmin : m_breaks[k - 1];
+    const double hi = k == m_breaks.size() ? m_tmax : m_breaks[k];
+    GradientPiece p;
+    if (!(hi > lo)) {
+        p.base = gradient_encoded_at(*m_g, t);
+        return p;
+    }
+    // Affine inside the piece: extrapolate two interior samples to the ends.
+    const SceneColor a = gradient_encoded_at(*m_g, lo + 0.25 * (hi - lo));
+    const SceneColor b = gradient_encoded_at(*m_g, lo + 0.75 * (hi - lo));
+    p.params = 1;
+    p.p[0] = {m_tu, m_tv, m_t0, lo, hi};
+    p.base = lerp(a, b, -0.5);
+    p.d[0] = minus(lerp(a, b, 1.5), p.base);
+    return p;
+}
+
+GradientPiece GradientCut::piece_at(double u, double v) const {
+    return m_g->kind == SceneGradient::Kind::linear ? linear_piece(u, v) : radial_piece(u, v);
+}
+
+// ---- radial ----
+//
+// In gradient space the circle of parameter t has centre f + t e (e = c - f) and radius t r,
+// so the point of angle theta on it is f + t w(theta), w(theta) = e + r (cos, sin)(theta):
+// along each ray from the focus, t is proportional to the distance. The packer cuts the
+// plane into N sectors at theta_j = 2 pi j / N. In sector j, replace the arcs by their chords:
+// the chords at every t are parallel (a homothety about f), so the "chord parameter"
+//     t~(g) = n . (g - f) / n . w_j,   n normal to w_{j+1} - w_j,
+// is affine, equals t on the two rays, and the sector is a linear gradient in t~: cut by
+// chords at the same break values as a linear gradient and stored affine between them.
+// The only new error is t~ - t = t (rho - 1), rho = n.w(theta) / n.w_j in [1, 1 + sag /
+// (n.w_j)], sag = r (1 - cos(pi / N)) the arc's sagitta; N is doubled until
+// max|dC/dt| t_max (rho_max - 1) <= RADIAL_ANGLE_TOLERANCE. Near a jump of the stop function
+// (equal stop offsets, a repeat's wrap) the sliver between chord and arc, of width at most
+// t (rho - 1) in t, takes the colour of the chord's side instead.
+
+namespace {
+
+/// The radial bound's two halves: the chord of the sRGB decoding along t and the arcs
+/// replaced by chords (RADIAL_TOLERANCE in all, gradient_cut.hpp).
+constexpr double RADIAL_DECODE_TOLERANCE = 0.5 * RADIAL_TOLERANCE;
+constexpr double RADIAL_ANGLE_TOLERANCE = 0.5 * RADIAL_TOLERANCE;
+constexpr int RADIAL_MAX_SECTORS = 4096;
+
+/// |dC/dt| in linear light, the most over the stop function: measured by differences over
+/// 64 steps of every stop interval (alone, over white and over black), with a 25 % margin
+/// for the largest slope falling between two steps (C is smooth inside an interval).
+double max_parameter_slope(const SceneGradient& g) {
+    double slope = 0;
+    const auto& st = g.stops;
+    for (std::size_t k = 0; k + 1 < st.size(); ++k) {
+        const double a = std::clamp(st[k].offset, 0.0, 1.0);
+        const double b = std::clamp(st[k + 1].offset, a, 1.0);
+        if (!(b > a)) continue;  // a jump: on a cut line (see above)
+        const SceneColor ea = gradient_encoded_at(g, a + 0.25 * (b - a));
+        const SceneColor eb = gradient_encoded_at(g, a + 0.75 * (b - a));
+        const SceneColor e0 = lerp(ea, eb, -0.5), e1 = lerp(ea, eb, 1.5);
+        for (int bg = 0; bg < 3; ++bg) {
+            auto put = [bg](const SceneColor& e) {
+                return premultiplied_linear(bg == 0 ? e : bg == 1 ? over_white(e) : over_black(e));
+            };
+            SceneColor prev = put(e0);
+            for (int i = 1; i <= 64; ++i) {
+                const SceneColor c = put(lerp(e0, e1, i / 64.0));
+                slope = std::max(slope, max_diff(c, prev) / ((b - a) / 64));
+                prev = c;
+            }
+        }
+    }
+    return 1.25 * slope;
+}
+
+}  // namespace
+
+void GradientCut::cut_radial(const Box& box, const std::vector<ScenePoint>& points) {
+    const SceneGradient& g = *m_g;
+    const double* m = g.to_gradient;
+    // texture = inverse(to_gradient) (g - b)
+    const double det = m[0] * m[3] - m[2] * m[1];
+    if (!(std::fabs(det) > 0) || !std::isfinite(det)) {
+        m_ok = false;
+        return;
+    }
+    m_inv[0] = m[3] / det;
+    m_inv[1] = -m[1] / det;
+    m_inv[2] = -m[2] / det;
+    m_inv[3] = m[0] / det;
+    auto to_texture = [&](double gx, double gy, double* u, double* v) {
+        const double x = gx - m[4], y = gy - m[5];
+        *u = m_inv[0] * x + m_inv[2] * y;
+        *v = m_inv[1] * x + m_inv[3] * y;
+    };
+    // t is convex (the gauge of the unit circle about the focus): its maximum over the
+    // shape is its maximum over the rings' points.
+    m_tmax = 0;
+    for (const ScenePoint& p : points) m_tmax = std::max(m_tmax, gradient_parameter(g, p.x, p.y));
+    if (!(m_tmax > 0) || !std::isfinite(m_tmax)) {
+        m_ok = false;
+        return;
+    }
+    const double ex = g.cx - g.fx, ey = g.cy - g.fy, elen = std::hypot(ex, ey);
+    const double t_eff = g.spread == SceneSpread::pad ? std::min(m_tmax, 1.0) : m_tmax;
+    const double need = max_parameter_slope(g) * t_eff;
+    // sag / dist <= q with sag = r (1 - cos a), dist = r cos a - |e| (the focus's distance to
+    // any chord, at least), a = pi / N: cos a >= (r + q |e|) / (r (1 + q)).
+    const double q = need > 0 ? RADIAL_ANGLE_TOLERANCE / need : 1.0;
+    const double cos_min = (g.r + q * elen) / (g.r * (1 + q));
+    int n = 8;
+    if (cos_min < 1) n = std::max(8, int(std::ceil(PI / std::acos(cos_min))));
+    if (n > RADIAL_MAX_SECTORS) {
+        m_ok = false;
+        return;
+    }
+    m_sectors = n;
+    // Chord parameters exceed t by the factor rho <= 1 + sag / dist.
+    const double a = PI / n;
+    const double t_reach =
+        m_tmax * (1 + g.r * (1 - std::cos(a)) / std::max(g.r * std::cos(a) - elen, 1e-300));
+    m_treach = t_reach;
+    std::vector<double> s = stop_breaks(g, RADIAL_DECODE_TOLERANCE);
+    std::vector<double> breaks;
+    if (g.spread == SceneSpread::pad) {
+        breaks = s;
+    } else {
+        s.push_back(0);
+        s.push_back(1);
+        const double period = g.spread == SceneSpread::reflect ? 2.0 : 1.0;
+        // Checked before enumerating so a tiny period cannot run away.
+        if (!((t_reach / period + 2) * double(s.size()) <= double(GRADIENT_MAX_CUTS))) {
+            m_ok = false;
+            return;
+        }
+        for (double base = 0; base <= t_reach; base += period)
+            for (double b : s) {
+                breaks.push_back(base + b);
+                if (g.spread == SceneSpread::reflect) breaks.push_back(base + 2 - b);
+            }
+    }
+    for (double t : breaks)
+        if (t > 0 && t < t_reach) m_breaks.push_back(t);
+    std::sort(m_breaks.begin(), m_breaks.end());
+    m_breaks.erase(std::unique(m_breaks.begin(), m_breaks.end()), m_breaks.end());
+    if (double(m_breaks.size() + 1) * n > double(GRADIENT_MAX_CUTS)) {
+        m_ok = false;
+        return;
+    }
+    auto add = [&](double gx0, double gy0, double gx1, double gy1) {
+        double u0, v0, u1, v1;
+        to_texture(gx0, gy0, &u0, &v0);
+        to_texture(gx1, gy1, &u1, &v1);
+        CutLine l;
+        if (clip_to_box(box, u0, v0, u1, v1, &l)) m_lines.push_back(l);
+    };
+    const double far = t_reach + 1;
+    for (int j = 0; j < n; ++j) {
+        const double wx = ex + g.r * std::cos(2 * PI * j / n);
+        const double wy = ey + g.r * std::sin(2 * PI * j / n);
+        const double vx = ex + g.r * std::cos(2 * PI * (j + 1) / n);
+        const double vy = ey + g.r * std::sin(2 * PI * (j + 1) / n);
+        add(g.fx, g.fy, g.fx + far * wx, g.fy + far * wy);
+        // A chord's ends lie on the two rays only up to rounding: overshoot by 2^-24 of its
+        // length so it crosses them (ending a rounding short would leave it dangling and
+        // merge two pieces into one face). The overshoot is an antenna inside the
+        // neighbouring piece, which changes no face.
+        const double o = std::ldexp(1.0, -24);
+        const double ax = wx - o * (vx - wx), ay = wy - o * (vy - wy);
+        const double bx = vx + o * (vx - wx), by = vy + o * (vy - wy);
+        for (double t : m_breaks) add(g.fx + t * ax, g.fy + t * ay, g.fx + t * bx, g.fy + t * by);
+    }
+}
+
+GradientPiece GradientCut::radial_piece(double u, double v) const {
+    const SceneGradient& g = *m_g;
+    const double* m = g.to_gradient;
+    const double gx = m[0] * u + m[2] * v + m[4], gy = m[1] * u + m[3] * v + m[5];
+    const double ex = g.cx - g.fx, ey = g.cy - g.fy;
+    // The sector: the angle theta with g - f = t w(theta).
+    const double t = gradient_parameter(g, u, v);
+    int j = 0;
+    if (t > 0) {
+        const double theta = std::atan2((gy - g.fy) / t - ey, (gx - g.fx) / t - ex);
+        j = int(std::floor(theta / (2 * PI) * m_sectors));
+        j = ((j % m_sectors) + m_sectors) % m_sectors;
+    }
+    const double wx = ex + g.r * std::cos(2 * PI * j / m_sectors);
+    const double wy = ey + g.r * std::sin(2 * PI * j / m_sectors);
+    const double vx = ex + g.r * std::cos(2 * PI * (j + 1) / m_sectors);
+    const double vy = ey + g.r * std::sin(2 * PI * (j + 1) / m_sectors);
+    const double nx = -(vy - wy), ny = vx - wx;
+    const double den = nx * wx + ny * wy;
+    // t~ as an affine function of the texture point.
+    const double pu = (nx * m[0] + ny * m[1]) / den, pv = (nx * m[2] + ny * m[3]) / den;
+    const double p0 = (nx * (m[4] - g.fx) + ny * (m[5] - g.fy)) / den;
+    const double tt = pu * u + pv * v + p0;
+    const std::size_t k =
+        std::size_t(std::upper_bound(m_breaks.begin(), m_breaks.end(), tt) - m_breaks.begin());
+    const double lo = k == 0 ? 0.0 : m_breaks[k - 1];
+    // Every break below t_reach is kept, so [lo, t_reach] holds none: one affine piece.
+    const double hi = k == m_breaks.size() ? std::max(m_treach, lo + 1e-9) : m_breaks[k];
+    GradientPiece p;
+    const SceneColor a = gradient_encoded_at(g, lo + 0.25 * (hi - lo));
+    const SceneColor b = gradient_encoded_at(g, lo + 0.75 * (hi - lo));
+    p.params = 1;
+    p.p[0] = {pu, pv, p0, lo, hi};
+    p.base = lerp(a, b, -0.5);
+    p.d[0] = minus(lerp(a, b, 1.5), p.base);
+    return p;
+}
+
+}  // namespace areal::packer::vector
