@@ -31,6 +31,9 @@ Content::Content(const format::TextureView& view)
         m_edge_v = 1.0 / double(blocked.height());
         m_work_u = double(blocked.width());
         m_work_v = double(blocked.height());
+        m_blocked_root = m_nodes[0].first_child == 0 &&
+                         format::payload_kind(m_nodes[0].payload) ==
+                             format::PayloadKind::raster_blocked;
     }
     // Exact for a raster root (the table's total), the node means otherwise.
     m_total = integrate_rect(UnitRect{0, 0, 1, 1}, nullptr);

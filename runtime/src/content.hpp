@@ -23,7 +23,7 @@ class Content {
 
     /// Exact integral over r (inside [0,1]^2). Adds the nodes it touched to *nodes_visited.
     Rgba integrate_rect(const UnitRect& r, std::uint64_t* nodes_visited) const {
-        if (m_raster_root) {
+        if (m_raster_root || m_blocked_root) {
             // The walk meeting a root payload leaf at once (one node, no clipping).
             if (nodes_visited != nullptr) ++*nodes_visited;
             return m_payloads.leaf_rect(m_nodes[0], 0, LeafSquare{}, r);
@@ -52,6 +52,9 @@ class Content {
     /// True when the whole unit texture is one raster payload leaf (every raster file with
     /// more than one colour, SPEC.md 3.2).
     bool raster_root() const { return m_raster_root; }
+    /// True when the whole unit texture is one blocked raster leaf (RBLK, SPEC.md 3.6, a
+    /// tree with no uniform square): rect_integral's raster path serves it too.
+    bool blocked_root() const { return m_blocked_root; }
 
     /// True when the whole unit texture is one uniform leaf.
     bool uniform_root() const { return m_nodes != nullptr && m_nodes[0].first_child == 0 &&
@@ -75,6 +78,7 @@ class Content {
     double m_edge_u = 1, m_edge_v = 1;
     double m_work_u = 0, m_work_v = 0;
     bool m_raster_root = false;
+    bool m_blocked_root = false;
 };
 
 }  // namespace areal::detail

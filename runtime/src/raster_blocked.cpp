@@ -66,15 +66,29 @@ RasterBlocked::RasterBlocked(const void* section, std::uint64_t size) {
     m_axes = RasterSat(&axes, &AXES_DUMMY_TABLE);
 }
 
-bool RasterBlocked::load_block(int bx, int by, Block* b) const {
-    if (bx < 0 || by < 0 || bx >= m_blocks_x || by >= m_blocks_y) return false;
+const std::uint8_t* RasterBlocked::block_start(int bx, int by) const {
+    if (bx < 0 || by < 0 || bx >= m_blocks_x || by >= m_blocks_y) return nullptr;
     const std::uint64_t offset =
         m_directory[std::size_t(by) * std::size_t(m_blocks_x) + std::size_t(bx)];
     const std::uint64_t header = fmt::rblk_header_bytes(std::uint32_t(m_channels));
     // The reader checked every present block; this guard keeps a logic slip in bounds.
     if (offset == fmt::RBLK_ABSENT || offset > m_data_size || m_data_size - offset < header)
-        return false;
-    const std::uint8_t* p = m_data + offset;
+        return nullptr;
+    return m_data + offset;
+}
+
+void RasterBlocked::prefetch_local(const Block& b, int x, int y) const {
+    if (x <= 0 || y <= 0) return;
+    const std::uint64_t entry = std::uint64_t(y - 1) * SIDE + std::uint64_t(x - 1);
+    const std::uint64_t bit =
+        std::uint64_t(fmt::RBLK_EDGE_ENTRIES) * b.edge_stride + entry * b.local_stride;
+    __builtin_prefetch(b.bits + (bit >> 3));
+}
+
+bool RasterBlocked::load_block(int bx, int by, Block* b) const {
+    const std::uint8_t* p = block_start(bx, by);
+    if (p == nullptr) return false;
+    const std::uint64_t header = fmt::rblk_header_bytes(std::uint32_t(m_channels));
     fmt::RasterBlockHeader h;
     std::memcpy(&h, p, sizeof h);
     unsigned eo = 0, lo = 0;
@@ -168,6 +182,19 @@ std::int64_t RasterBlocked::block_sum(int i0, int j0, int i1, int j1, int c) con
     return c >= 0 && c < 4 ? s[c] : 0;
 }
 
+void RasterBlocked::prefetch_axes(const RasterAxis& u, const RasterAxis& v) const {
+    if (!valid() || u.count < 1 || u.count > 3 || v.count < 1 || v.count > 3) return;
+    // The blocks of the lattice's first and last lines (those between share one of them).
+    const int bx[2] = {std::clamp(u.line[0] / SIDE, 0, m_blocks_x - 1),
+                       std::clamp((u.line[u.count] - 1) / SIDE, 0, m_blocks_x - 1)};
+    const int by[2] = {std::clamp(v.line[0] / SIDE, 0, m_blocks_y - 1),
+                       std::clamp((v.line[v.count] - 1) / SIDE, 0, m_blocks_y - 1)};
+    for (int b : by)
+        for (int a : bx)
+            __builtin_prefetch(m_directory + std::size_t(b) * std::size_t(m_blocks_x) +
+                               std::size_t(a));
+}
+
 Rgba RasterBlocked::integrate_axes(const RasterAxis& u, const RasterAxis& v) const {
     if (!valid() || u.count < 1 || u.count > 3 || v.count < 1 || v.count > 3) return {};
     if (u.line[0] < 0 || u.line[u.count] > m_width || v.line[0] < 0 || v.line[v.count] > m_height)
@@ -191,26 +218,55 @@ Rgba RasterBlocked::integrate_axes(const RasterAxis& u, const RasterAxis& v) con
                 inner(block, u.line[p] - bx0 * SIDE, v.line[q] - by0 * SIDE, F[q][p]);
         return combine(F, u, v, block.shift);
     }
-    // The lattice's lines fall in at most two blocks per axis (a partial first texel and
-    // its neighbour, a partial last texel and its neighbour): at most four blocks, each
-    // decoded once.
-    Block cache[4];
-    int keys_x[4], keys_y[4], cached = 0;
-    for (int q = 0; q <= v.count; ++q) {
-        const int Y = v.line[q], ty = q < v.count ? Y : Y - 1, by = ty / SIDE;
-        for (int p = 0; p <= u.count; ++p) {
-            const int X = u.line[p], tx = p < u.count ? X : X - 1, bx = tx / SIDE;
-            int slot = 0;
-            while (slot < cached && (keys_x[slot] != bx || keys_y[slot] != by)) ++slot;
-            if (slot == cached) {
-                slot = cached < 4 ? cached++ : 3;  // more than four: reuse the last slot
-                if (!load_block(bx, by, &cache[slot])) return {};
-                keys_x[slot] = bx;
-                keys_y[slot] = by;
-            }
-            prefix(cache[slot], X - bx * SIDE, Y - by * SIDE, F[q][p]);
-        }
+    // The lattice's lines fall in at most three blocks per axis (a partial first texel and
+    // its neighbour, the last texel). The query is bound by memory latency, not arithmetic:
+    // each block is a chain directory -> header -> fields of dependent loads. So the loads
+    // of every block are issued together, stage by stage (prefetches), rather than block
+    // after block: the misses of one stage overlap instead of adding up.
+    int bxs[4], bys[4];
+    for (int p = 0; p <= u.count; ++p) {
+        const int X = u.line[p];
+        bxs[p] = (p < u.count ? X : X - 1) / SIDE;
     }
+    for (int q = 0; q <= v.count; ++q) {
+        const int Y = v.line[q];
+        bys[q] = (q < v.count ? Y : Y - 1) / SIDE;
+    }
+    int ux[4], uy[4], nx = 0, ny = 0, col[4], row[4];  // distinct block columns and rows
+    for (int p = 0; p <= u.count; ++p) {
+        int k = 0;
+        while (k < nx && ux[k] != bxs[p]) ++k;
+        if (k == nx) ux[nx++] = bxs[p];
+        col[p] = k;
+    }
+    for (int q = 0; q <= v.count; ++q) {
+        int k = 0;
+        while (k < ny && uy[k] != bys[q]) ++k;
+        if (k == ny) uy[ny++] = bys[q];
+        row[q] = k;
+    }
+    for (int b = 0; b < ny; ++b)
+        for (int a = 0; a < nx; ++a)
+            __builtin_prefetch(m_directory + std::size_t(uy[b]) * std::size_t(m_blocks_x) +
+                               std::size_t(ux[a]));
+    // Each block's header and edge entries: its first few cache lines.
+    const std::uint64_t head = fmt::rblk_header_bytes(std::uint32_t(m_channels)) + 64;
+    for (int b = 0; b < ny; ++b)
+        for (int a = 0; a < nx; ++a)
+            if (const std::uint8_t* start = block_start(ux[a], uy[b]))
+                for (std::uint64_t at = 0; at < head + 4u * 64u; at += 64) __builtin_prefetch(start + at);
+    Block blocks[4][4];
+    for (int b = 0; b < ny; ++b)
+        for (int a = 0; a < nx; ++a)
+            if (!load_block(ux[a], uy[b], &blocks[b][a])) return {};
+    for (int q = 0; q <= v.count; ++q)
+        for (int p = 0; p <= u.count; ++p)
+            prefetch_local(blocks[row[q]][col[p]], u.line[p] - bxs[p] * SIDE,
+                           v.line[q] - bys[q] * SIDE);
+    for (int q = 0; q <= v.count; ++q)
+        for (int p = 0; p <= u.count; ++p)
+            prefix(blocks[row[q]][col[p]], u.line[p] - bxs[p] * SIDE, v.line[q] - bys[q] * SIDE,
+                   F[q][p]);
     const unsigned no_shift[4] = {0, 0, 0, 0};
     return combine(F, u, v, no_shift);
 }

@@ -60,6 +60,9 @@ class RasterBlocked {
         return m_axes.axis_v(t0, t1, shift);
     }
 
+    /// Starts loading the directory entries integrate_axes(u, v) will read, so that a caller
+    /// with several products to sum overlaps their first memory round trips.
+    void prefetch_axes(const RasterAxis& u, const RasterAxis& v) const;
     /// Exact integral (weighted colour, eq. 3) over the product of two axes.
     Rgba integrate_axes(const RasterAxis& u, const RasterAxis& v) const;
     /// Exact integral over r (inside [0,1]^2), in unit-texture area units.
@@ -98,17 +101,18 @@ class RasterBlocked {
     double bytes_per_texel() const { return m_bytes_per_texel; }
 
   private:
-    /// One present block, decoded enough to evaluate F anywhere in it.
+    /// One present block, decoded enough to evaluate F anywhere in it. load_block fills the
+    /// entries of channels < C; no initialisers, so an array of them costs nothing to declare.
     struct Block {
-        const std::uint8_t* bits = nullptr;  ///< start of the block's bit stream
-        std::uint64_t corner[4] = {0, 0, 0, 0}, bias[4] = {0, 0, 0, 0};
-        std::uint64_t slope_x[4] = {0, 0, 0, 0}, slope_y[4] = {0, 0, 0, 0};
-        std::uint64_t top_slope[4] = {0, 0, 0, 0}, left_slope[4] = {0, 0, 0, 0};
-        unsigned shift[4] = {0, 0, 0, 0};
-        unsigned edge_bits[4] = {0, 0, 0, 0}, local_bits[4] = {0, 0, 0, 0};
-        unsigned edge_offset[4] = {0, 0, 0, 0}, local_offset[4] = {0, 0, 0, 0};
-        unsigned edge_stride = 0, local_stride = 0;  ///< bits per entry, all channels
+        const std::uint8_t* bits;  ///< start of the block's bit stream
+        std::uint64_t corner[4], bias[4], slope_x[4], slope_y[4], top_slope[4], left_slope[4];
+        unsigned shift[4], edge_bits[4], local_bits[4], edge_offset[4], local_offset[4];
+        unsigned edge_stride, local_stride;  ///< bits per entry, all channels
     };
+    /// The start of block (bx, by)'s bytes, or null when it is absent or out of range.
+    const std::uint8_t* block_start(int bx, int by) const;
+    /// Prefetches the cache line of local entry (x, y) of every channel of block b.
+    void prefetch_local(const Block& b, int x, int y) const;
     /// The weighted sum of the block sums of an F lattice (differences shifted by `shift`).
     Rgba combine(const std::uint64_t (&F)[4][4][4], const RasterAxis& u, const RasterAxis& v,
                  const unsigned* shift) const;

@@ -7,15 +7,19 @@
 #include "rgba_math.hpp"
 #include "wrap_axis.hpp"
 
+#include <type_traits>
+
 namespace areal::detail {
 
 namespace {
 
 /// A raster root: every child fragment is a product of one u piece and one v piece, so each
 /// axis piece is turned into texel blocks once (at most 3 + 3 instead of 9 + 9 times).
-Rgba integrate_raster(const Content& content, const AxisPieces& pu, const AxisPieces& pv,
-                      const SampleOptions& options, WalkCounters* counters) {
-    const RasterSat& raster = content.raster();
+/// Table: RasterSat (RSAT) or RasterBlocked (RBLK), which split axes identically.
+template <class Table>
+Rgba integrate_raster(const Table& raster, const Content& content, const AxisPieces& pu,
+                      const AxisPieces& pv, const SampleOptions& options,
+                      WalkCounters* counters) {
     RasterAxis au[3], av[3];
     double wu[3] = {0, 0, 0}, wv[3] = {0, 0, 0};
     // The exact form of a piece just left of or above a tile border (AxisPiece::shifted):
@@ -31,6 +35,12 @@ Rgba integrate_raster(const Content& content, const AxisPieces& pu, const AxisPi
         if (y.outside) continue;
         av[j] = y.shifted ? raster.axis_v(y.plane_lo, y.plane_hi, 1.0) : raster.axis_v(y.lo, y.hi);
         wv[j] = y.shifted ? 1.0 : y.weight;
+    }
+    if constexpr (std::is_same_v<Table, RasterBlocked>) {
+        // RBLK is bound by chains of dependent loads: start every product's first ones.
+        for (int j = 0; j < pv.count; ++j)
+            for (int i = 0; i < pu.count; ++i)
+                if (!pu.piece[i].outside && !pv.piece[j].outside) raster.prefetch_axes(au[i], av[j]);
     }
     Rgba sum;
     std::uint64_t visited = 0;
@@ -71,7 +81,11 @@ Rgba integrate_plane_rect(const Content& content, double u0, double v0, double u
                           const SampleOptions& options, WalkCounters* counters) {
     const AxisPieces pu = wrap_axis(u0, u1, options.wrap_u, content.edge_width_u());
     const AxisPieces pv = wrap_axis(v0, v1, options.wrap_v, content.edge_width_v());
-    if (content.raster_root()) return integrate_raster(content, pu, pv, options, counters);
+    if (content.raster_root())
+        return integrate_raster(content.raster(), content, pu, pv, options, counters);
+    if (content.blocked_root())  // RBLK's hook (notes/H8.md)
+        return integrate_raster(content.payloads().raster_blocked().table(), content, pu, pv,
+                                options, counters);
 
     // Tree content: each child fragment walks the tree (Content::integrate_rect).
     Rgba sum;
