@@ -92,11 +92,20 @@ TEST_P(ContentKinds, CoverAndDefaultMeetDeltaAgainstExact) {
         if (e.stats.flags & QUAD_DEGENERATE) continue;
         ASSERT_EQ(cover(*f.texture.texture, q, o, &c), Status::ok);
         ASSERT_EQ(f.texture.texture->integrate_quad(q.data(), o, &d), Status::ok);
-        // Eq. (5) bounds the colour's error by the achieved area error times the range; a
-        // capped or fallen-back cover reports what it achieved.
+        // The balanced cover alone (the default takes the exact path where it is cheaper).
+        QuadOptions ob = o;
+        ob.fragment_shape = FragmentShape::balanced;
+        QuadResult b;
+        ASSERT_EQ(cover(*f.texture.texture, q, ob, &b), Status::ok);
+        // Eq. (5) bounds the colour's error by the achieved area error times the range (for
+        // balanced fragments, the excess area's: CoverShape); a capped or fallen-back cover
+        // reports what it achieved.
         const double bound_c = std::max(o.delta, c.stats.area_error) * range + 1e-12;
         const double bound_d = std::max(o.delta, d.stats.area_error) * range + 1e-12;
+        const double bound_b = std::max(o.delta, b.stats.area_error) * range + 1e-12;
         for (int ch = 0; ch < 4; ++ch) {
+            EXPECT_NEAR(channel(b.color, ch), channel(e.color, ch), bound_b)
+                << content_name(f.kind) << " balanced cover " << describe(q);
             EXPECT_NEAR(channel(c.color, ch), channel(e.color, ch), bound_c)
                 << content_name(f.kind) << " cover " << describe(q);
             EXPECT_NEAR(channel(d.color, ch), channel(e.color, ch), bound_d)
@@ -206,8 +215,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(ContentKindsClamp, NineNodeTreeRightOfTheTexture) {
     TreeSpec root;
     root.kids.resize(4);
-    const double leaf[4][4] = {{0.9, 0.9, 0.9, 0.9}, {0.9, 0.9, 0.9, 0.9},
-                               {0.1, 0.1, 0.1, 1.0}, {0.5, 0.2, 0.1, 0.6}};
+    const double leaf[4][4] = {
+        {0.9, 0.9, 0.9, 0.9}, {0.9, 0.9, 0.9, 0.9}, {0.1, 0.1, 0.1, 1.0}, {0.5, 0.2, 0.1, 0.6}};
     for (int k = 0; k < 4; ++k)
         for (int c = 0; c < 4; ++c) root.kids[std::size_t(k)].colour[c] = leaf[k][c];
     root.kids[1].kids.resize(4);  // 9 nodes: a split top-right child
