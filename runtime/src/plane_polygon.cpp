@@ -6,7 +6,7 @@
 #include "polygon_clip.hpp"
 #include "raster_green.hpp"  // band_integral: clamp's raster edge profile
 #include "rgba_math.hpp"
-#include "wrap_axis.hpp"     // floor_exact, ceil_exact, odd_integer
+#include "wrap_axis.hpp"  // floor_exact, ceil_exact, odd_integer
 
 #include <algorithm>
 #include <cmath>
@@ -15,53 +15,7 @@
 
 namespace areal::detail {
 
-
 namespace {
-
-bool odd_tile(double t) { return odd_integer(t); }
-
-/// One axis of one tile mapped into the unit texture.
-struct AxisMap {
-    bool outside = false;  ///< Wrap::border outside [0,1]
-    bool reflect = false;  ///< Wrap::mirror, odd tile
-    double scale = 1;      ///< Wrap::clamp outside [0,1]: the edge band's width
-    double offset = 0;     ///< ... and where the band starts
-    double tile = 0;
-
-    /// The coordinate of plane coordinate x inside this tile, in [0,1]. Exact (Sterbenz) for
-    /// every tile the periodic and mirror wraps meet (reduced coordinates are >= 0; (t+1) - x
-    /// in an odd tile t has x and t + 1 within a factor of 2), and for tile 0. Only x - t in
-    /// tile -1 rounds; that is clamp's outside band (squeezed_piece keeps plane coordinates)
-    /// or border's (whose area is taken from plane coordinates).
-    double local(double x) const {
-        const double u = reflect ? (tile + 1.0) - x : x - tile;
-        return std::clamp(u, 0.0, 1.0);
-    }
-    bool squeezed() const { return scale != 1.0; }
-    double lo() const { return offset; }
-    double hi() const { return scale == 1.0 ? 1.0 : offset + scale; }
-};
-
-AxisMap axis_map(double tile, Wrap wrap, double edge_width) {
-    AxisMap m;
-    m.tile = tile;
-    switch (wrap) {
-        case Wrap::periodic: break;
-        case Wrap::mirror: m.reflect = odd_tile(tile); break;
-        case Wrap::clamp: {
-            // Outside [0,1] the edge band (one texel: one colour across its width) extends
-            // to infinity; a tile there is the band stretched by 1 / width.
-            const double w = std::clamp(edge_width, 0.0, 1.0);
-            if (tile != 0.0 && w > 0.0) {
-                m.scale = w;
-                m.offset = tile < 0.0 ? 0.0 : 1.0 - w;
-            }
-            break;
-        }
-        case Wrap::border: m.outside = tile != 0.0; break;
-    }
-    return m;
-}
 
 class PlaneIntegrator {
   public:
@@ -213,7 +167,8 @@ class PlaneIntegrator {
             squeezed_piece(mapped, t.n, mx, my);
             return;
         }
-        add(&m_sum, m_content.integrate_polygon(mapped, std::size_t(t.n), m_walk_options, &m_tally));
+        add(&m_sum,
+            m_content.integrate_polygon(mapped, std::size_t(t.n), m_walk_options, &m_tally));
     }
 
     /// Wrap::clamp outside [0,1] on one axis or both (mapped: tile-local coordinates, plane
@@ -234,8 +189,8 @@ class PlaneIntegrator {
             // directly: squeezing a small piece into the band near 1 - band would cost it
             // precision (the ulp there is large against the piece).
             const RasterSat& sat = m_content.raster();
-            const int edge = sx ? (mx.offset > 0 ? sat.width() - 1 : 0)
-                                : (my.offset > 0 ? sat.height() - 1 : 0);
+            const int edge =
+                sx ? (mx.offset > 0 ? sat.width() - 1 : 0) : (my.offset > 0 ? sat.height() - 1 : 0);
             add(&m_sum, band_integral(sat, mapped, n, sx, edge));
             ++m_tally.visited;
             return;

@@ -202,24 +202,19 @@ bool exact_is_cheaper(const detail::Content& content, const QuadGeometry& g, dou
 }
 
 /// [a, b] (a < b) inside one tile whose mapping into the unit texture is a translation or
-/// a reflection: its normalised interval. Periodic and mirror coordinates are reduced (>= 0),
-/// so x - t and (t + 1) - x are exact; clamp and border only map tile 0 as it is.
-bool in_one_tile(double a, double b, Wrap wrap, double* lo, double* hi) {
+/// a reflection (axis_map: periodic and mirror tiles, and tile 0 of every mode): its
+/// normalised interval. Periodic and mirror coordinates are reduced (>= 0), so x - t and
+/// (t + 1) - x are exact (Sterbenz); clamp's stretched edge bands and border's outside
+/// tiles are not one of these (integrate_plane_rect takes them).
+/// `edge_width`: the content's clamp band (axis_map).
+bool in_one_tile(double a, double b, Wrap wrap, double edge_width, double* lo, double* hi) {
     const double t = detail::floor_exact(a);
     if (!(b <= t + 1.0)) return false;
-    switch (wrap) {
-        case Wrap::periodic: *lo = a - t, *hi = b - t; return true;
-        case Wrap::mirror:
-            if (detail::odd_integer(t)) *lo = (t + 1.0) - b, *hi = (t + 1.0) - a;
-            else *lo = a - t, *hi = b - t;
-            return true;
-        case Wrap::clamp:
-        case Wrap::border:
-            if (t != 0.0) return false;
-            *lo = a, *hi = b;
-            return true;
-    }
-    return false;
+    const detail::AxisMap m = detail::axis_map(t, wrap, edge_width);
+    if (m.outside || m.squeezed()) return false;
+    *lo = m.local(m.reflect ? b : a);
+    *hi = m.local(m.reflect ? a : b);
+    return true;
 }
 
 /// The texels [first, last] that [t0, t1] (0 <= t0 < t1 <= 1) covers on an axis of n texels,
@@ -395,8 +390,8 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
             // normalised coordinates are exact (x - t, Sterbenz) and it goes straight to the
             // content walk; others are split at the tile borders by integrate_plane_rect.
             detail::UnitRect local;
-            if (in_one_tile(x0, x1, options.wrap_u, &local.u0, &local.u1) &&
-                in_one_tile(y0, y1, options.wrap_v, &local.v0, &local.v1)) {
+            if (in_one_tile(x0, x1, options.wrap_u, content.edge_width_u(), &local.u0, &local.u1) &&
+                in_one_tile(y0, y1, options.wrap_v, content.edge_width_v(), &local.v0, &local.v1)) {
                 ++counters.child_fragments;
                 add(&sum, content.integrate_rect(local, &counters.nodes_visited));
                 return;

@@ -9,6 +9,7 @@
 
 #include <areal/areal.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -42,6 +43,51 @@ inline double period_shift(double min_coordinate, Wrap wrap) {
         case Wrap::border: break;
     }
     return 0.0;
+}
+
+/// One axis of one unit tile of the plane mapped into the unit texture: the one place that
+/// says what each wrap mode does to a tile (the polygon walk maps its boundary-tile pieces
+/// with it, the cover its fragments inside one tile).
+struct AxisMap {
+    bool outside = false;  ///< Wrap::border outside [0,1]
+    bool reflect = false;  ///< Wrap::mirror, odd tile
+    double scale = 1;      ///< Wrap::clamp outside [0,1]: the edge band's width
+    double offset = 0;     ///< ... and where the band starts
+    double tile = 0;
+
+    /// The coordinate of plane coordinate x inside this tile, in [0,1]. Exact (Sterbenz) for
+    /// every tile the periodic and mirror wraps meet (reduced coordinates are >= 0; (t+1) - x
+    /// in an odd tile t has x and t + 1 within a factor of 2), and for tile 0. Only x - t in
+    /// tile -1 rounds; that is clamp's outside band (squeezed_piece keeps plane coordinates)
+    /// or border's (whose area is taken from plane coordinates).
+    double local(double x) const {
+        const double u = reflect ? (tile + 1.0) - x : x - tile;
+        return std::clamp(u, 0.0, 1.0);
+    }
+    bool squeezed() const { return scale != 1.0; }
+    double lo() const { return offset; }
+    double hi() const { return scale == 1.0 ? 1.0 : offset + scale; }
+};
+
+inline AxisMap axis_map(double tile, Wrap wrap, double edge_width) {
+    AxisMap m;
+    m.tile = tile;
+    switch (wrap) {
+        case Wrap::periodic: break;
+        case Wrap::mirror: m.reflect = odd_integer(tile); break;
+        case Wrap::clamp: {
+            // Outside [0,1] the edge band (one texel: one colour across its width) extends
+            // to infinity; a tile there is the band stretched by 1 / width.
+            const double w = std::clamp(edge_width, 0.0, 1.0);
+            if (tile != 0.0 && w > 0.0) {
+                m.scale = w;
+                m.offset = tile < 0.0 ? 0.0 : 1.0 - w;
+            }
+            break;
+        }
+        case Wrap::border: m.outside = tile != 0.0; break;
+    }
+    return m;
 }
 
 struct AxisPiece {
