@@ -13,6 +13,12 @@
 //      eq. (8) overestimates; see plan_cover). A set over max_fragments is not built; when
 //      no set fits, the exact integral is taken instead (QUAD_FALLBACK_EXACT). Only the
 //      chosen set is built, strip by strip (for_each_fragment).
+//      Fragments are the article's bounding rectangles with cover_only (the method as
+//      published); by default they are balanced (fragment_cover.hpp, CoverShape): a strip
+//      without a corner takes the rectangle of its middle cross-section, whose excess and
+//      deficit cancel in area, and eq. (5)'s role is played by the excess that remains, a
+//      quarter of the bounding rectangle's per strip, so delta is met about two levels
+//      coarser, with a quarter of the fragments, and the same bound on the colour error.
 //   Fig. 2d. Each fragment is integrated exactly through the wrap by integrate_plane_rect:
 //      its child fragments are the products of the two axes' tile pieces, whole tiles
 //      counted once with a multiplicity (a fragment over 10^6 tiles costs what one over two
