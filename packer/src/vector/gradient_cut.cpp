@@ -366,21 +366,44 @@ void GradientCut::cut_radial(const Box& box, const std::vector<ScenePoint>& poin
     const double ex = g.cx - g.fx, ey = g.cy - g.fy, elen = std::hypot(ex, ey);
     const double t_eff = g.spread == SceneSpread::pad ? std::min(m_tmax, 1.0) : m_tmax;
     const double need = max_parameter_slope(g) * t_eff;
-    // sag / dist <= q with sag = r (1 - cos a), dist = r cos a - |e| (the focus's distance to
-    // any chord, at least), a = pi / N: cos a >= (r + q |e|) / (r (1 + q)).
+    // Sector [theta, theta + d]: sag = r (1 - cos(d/2)), and the focus's distance to the
+    // chord is dist = r cos(d/2) + e . u(theta + d/2) (the chord's line lies at r cos(d/2)
+    // from the circle's centre e, along the mid direction). Sectors are as wide as
+    // sag / dist <= q allows, q = RADIAL_ANGLE_TOLERANCE / need: narrow where the focus is
+    // near the circle, wide across from it. The narrowest any sector needs is the uniform
+    // worst case (dist >= r cos(d/2) - |e|): cos(d/2) >= (r + q |e|) / (r (1 + q)).
     const double q = need > 0 ? RADIAL_ANGLE_TOLERANCE / need : 1.0;
     const double cos_min = (g.r + q * elen) / (g.r * (1 + q));
-    int n = 8;
-    if (cos_min < 1) n = std::max(8, int(std::ceil(PI / std::acos(cos_min))));
-    if (n > RADIAL_MAX_SECTORS) {
+    const double d_min = cos_min < 1 ? 2 * std::acos(cos_min) : PI / 4;
+    if (!(d_min > 2 * PI / RADIAL_MAX_SECTORS)) {
         m_ok = false;
         return;
     }
-    m_sectors = n;
-    // Chord parameters exceed t by the factor rho <= 1 + sag / dist.
-    const double a = PI / n;
-    const double t_reach =
-        m_tmax * (1 + g.r * (1 - std::cos(a)) / std::max(g.r * std::cos(a) - elen, 1e-300));
+    auto fits = [&](double theta, double d) {
+        const double mid = theta + d / 2;
+        const double dist = g.r * std::cos(d / 2) + ex * std::cos(mid) + ey * std::sin(mid);
+        return dist > 0 && g.r * (1 - std::cos(d / 2)) <= q * dist;
+    };
+    m_theta.clear();
+    for (double theta = 0; theta < 2 * PI;) {
+        m_theta.push_back(theta);
+        double lo = std::min(d_min, PI / 4), hi = lo;
+        while (hi < PI / 4 && fits(theta, std::min(2 * hi, PI / 4))) hi = std::min(2 * hi, PI / 4);
+        if (hi > lo) {
+            lo = hi / 2;
+            for (int it = 0; it < 20; ++it) {
+                const double mid = 0.5 * (lo + hi);
+                (fits(theta, mid) ? lo : hi) = mid;
+            }
+            if (fits(theta, hi)) lo = hi;
+        }
+        theta += lo;
+        if (2 * PI - theta < 0.25 * lo) break;  // a sliver left: the last sector takes it
+    }
+    m_theta.push_back(2 * PI);
+    m_sectors = int(m_theta.size()) - 1;
+    // Chord parameters exceed t by the factor rho <= 1 + sag / dist <= 1 + q.
+    const double t_reach = m_tmax * (1 + std::min(q, 1.0));
     m_treach = t_reach;
     std::vector<double> s = stop_breaks(g, RADIAL_DECODE_TOLERANCE);
     std::vector<double> breaks;
@@ -405,7 +428,7 @@ void GradientCut::cut_radial(const Box& box, const std::vector<ScenePoint>& poin
         if (t > 0 && t < t_reach) m_breaks.push_back(t);
     std::sort(m_breaks.begin(), m_breaks.end());
     m_breaks.erase(std::unique(m_breaks.begin(), m_breaks.end()), m_breaks.end());
-    if (double(m_breaks.size() + 1) * n > double(GRADIENT_MAX_CUTS)) {
+    if (double(m_breaks.size() + 1) * m_sectors > double(GRADIENT_MAX_CUTS)) {
         m_ok = false;
         return;
     }
@@ -417,11 +440,11 @@ void GradientCut::cut_radial(const Box& box, const std::vector<ScenePoint>& poin
         if (clip_to_box(box, u0, v0, u1, v1, &l)) m_lines.push_back(l);
     };
     const double far = t_reach + 1;
-    for (int j = 0; j < n; ++j) {
-        const double wx = ex + g.r * std::cos(2 * PI * j / n);
-        const double wy = ey + g.r * std::sin(2 * PI * j / n);
-        const double vx = ex + g.r * std::cos(2 * PI * (j + 1) / n);
-        const double vy = ey + g.r * std::sin(2 * PI * (j + 1) / n);
+    for (int j = 0; j < m_sectors; ++j) {
+        const double wx = ex + g.r * std::cos(m_theta[std::size_t(j)]);
+        const double wy = ey + g.r * std::sin(m_theta[std::size_t(j)]);
+        const double vx = ex + g.r * std::cos(m_theta[std::size_t(j) + 1]);
+        const double vy = ey + g.r * std::sin(m_theta[std::size_t(j) + 1]);
         add(g.fx, g.fy, g.fx + far * wx, g.fy + far * wy);
         // A chord's ends lie on the two rays only up to rounding: overshoot by 2^-24 of its
         // length so it crosses them (ending a rounding short would leave it dangling and
@@ -444,13 +467,14 @@ GradientPiece GradientCut::radial_piece(double u, double v) const {
     int j = 0;
     if (t > 0) {
         const double theta = std::atan2((gy - g.fy) / t - ey, (gx - g.fx) / t - ex);
-        j = int(std::floor(theta / (2 * PI) * m_sectors));
-        j = ((j % m_sectors) + m_sectors) % m_sectors;
+        const double th = theta < 0 ? theta + 2 * PI : theta;
+        j = int(std::upper_bound(m_theta.begin(), m_theta.end(), th) - m_theta.begin()) - 1;
+        j = std::clamp(j, 0, m_sectors - 1);
     }
-    const double wx = ex + g.r * std::cos(2 * PI * j / m_sectors);
-    const double wy = ey + g.r * std::sin(2 * PI * j / m_sectors);
-    const double vx = ex + g.r * std::cos(2 * PI * (j + 1) / m_sectors);
-    const double vy = ey + g.r * std::sin(2 * PI * (j + 1) / m_sectors);
+    const double wx = ex + g.r * std::cos(m_theta[std::size_t(j)]);
+    const double wy = ey + g.r * std::sin(m_theta[std::size_t(j)]);
+    const double vx = ex + g.r * std::cos(m_theta[std::size_t(j) + 1]);
+    const double vy = ey + g.r * std::sin(m_theta[std::size_t(j) + 1]);
     const double nx = -(vy - wy), ny = vx - wx;
     const double den = nx * wx + ny * wy;
     // t~ as an affine function of the texture point.

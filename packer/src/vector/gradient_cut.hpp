@@ -87,7 +87,8 @@ class GradientCut {
     // radial: the sectors about the focus (m_breaks then holds chord parameters) and the
     // inverse of to_gradient's linear part.
     int m_sectors = 0;
-    double m_treach = 0;  ///< chord parameters over the shape stay below it
+    std::vector<double> m_theta;  ///< sector boundaries, 0 .. 2 pi, increasing
+    double m_treach = 0;          ///< chord parameters over the shape stay below it
     double m_inv[4] = {1, 0, 0, 1};
 };
 
