@@ -6,7 +6,7 @@
 // every row above and the row totals of the blocks to the left; (C, parallel) bit-pack each
 // block. Every step is integer arithmetic whose result does not depend on how the work is
 // split, so any thread count writes the same bytes. Working memory: 16 rows of values, one
-// i64 per column and channel, and the output.
+// i64 per column and channel, and the output (written once, in place).
 #include "raster_blocked_build.hpp"
 
 #include <areal/packer/pack.hpp>
@@ -228,7 +228,12 @@ BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& 
     BlockedTable out;
     out.fraction_bits = grid.fraction_bits;
     std::vector<std::uint64_t> directory(blocks, fmt::RBLK_ABSENT);
-    std::vector<std::vector<std::uint8_t>> chunks;  // per block row, in order
+    // The section is written in place, block row after block row, behind room for the record
+    // and directory (filled in at the end): the output exists once, not as pieces plus a
+    // concatenated copy. Its capacity is extrapolated from the first block row, so it rarely
+    // grows (a growth would copy it once).
+    const std::size_t data_start = sizeof(fmt::RasterBlockedRecord) + 8 * blocks;
+    out.section.assign(data_start, 0);
     std::vector<std::int64_t> column_above(std::size_t(W) * std::size_t(C), 0);
     std::vector<double> rows(std::size_t(SIDE) * std::size_t(W) * std::size_t(C));
     std::vector<BlockWork> work{std::size_t(bw)};
@@ -285,7 +290,6 @@ BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& 
                 else work[std::size_t(bx)].bytes.clear();
             }
         });
-        std::vector<std::uint8_t> chunk;
         for (int bx = 0; bx < bw; ++bx) {
             BlockWork& w = work[std::size_t(bx)];
             out.max_deviation = std::max(out.max_deviation, w.max_deviation);
@@ -297,10 +301,15 @@ BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& 
             if (!present.empty() && !present[id]) continue;
             directory[id] = data_size;
             data_size += w.bytes.size();
-            chunk.insert(chunk.end(), w.bytes.begin(), w.bytes.end());
+            out.section.insert(out.section.end(), w.bytes.begin(), w.bytes.end());
             ++out.present_blocks;
         }
-        chunks.push_back(std::move(chunk));
+        if (by == 0 && bh > 1) {
+            // Rows alike in cost: this row's bytes times the rows, plus an eighth.
+            const std::size_t per_row = out.section.size() - data_start;
+            const std::size_t estimate = data_start + per_row * std::size_t(bh) / 8 * 9 + 4096;
+            out.section.reserve(std::max(out.section.capacity(), estimate));
+        }
     }
 
     // The whole image's sums: the column totals of every row.
@@ -321,15 +330,10 @@ BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& 
     rec.blocks_y = std::uint32_t(bh);
     rec.present_blocks = std::uint32_t(out.present_blocks);
     rec.data_size = data_size;
-    out.section.resize(sizeof rec + 8 * blocks + data_size);
     std::memcpy(out.section.data(), &rec, sizeof rec);
     std::memcpy(out.section.data() + sizeof rec, directory.data(), 8 * blocks);
-    std::size_t at = sizeof rec + 8 * blocks;
-    for (std::vector<std::uint8_t>& chunk : chunks) {
-        if (!chunk.empty()) std::memcpy(out.section.data() + at, chunk.data(), chunk.size());
-        at += chunk.size();
-        std::vector<std::uint8_t>().swap(chunk);
-    }
+    // Capacity beyond the size was never written, so it holds no memory (no shrink_to_fit:
+    // that would copy the section).
     return out;
 }
 

@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+
+#include <sys/mman.h>
+#include <unistd.h>
 
 namespace areal::packer {
 
@@ -153,6 +157,20 @@ class RasterTreeBuilder {
     int m_bw, m_bh;
 };
 
+/// Returns the whole pages of `table`'s buffer in [*released, end) to the system
+/// (madvise(MADV_DONTNEED): their contents are not needed again) and advances *released.
+void release_pages(const RasterTable& table, std::size_t end, std::size_t* released) {
+    static const std::size_t page = std::size_t(::sysconf(_SC_PAGESIZE));
+    const auto base = reinterpret_cast<std::uintptr_t>(table.words.get());
+    end = std::min(end, std::size_t(table.bytes()));
+    const std::uintptr_t first = (base + *released + page - 1) / page * page;
+    const std::uintptr_t last = (base + end) / page * page;
+    if (last >= first + (std::size_t(1) << 20)) {  // in steps of at least 1 MiB
+        ::madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+        *released = last - base;
+    }
+}
+
 std::uint32_t ceil_log2(std::uint32_t v) {
     std::uint32_t d = 0;
     while ((std::uint64_t(1) << d) < v) ++d;
@@ -184,10 +202,16 @@ bool pack_blocked(const std::string& input, const PackOptions& options,
     image.width = W;
     image.height = H;
     image.channels = C;
-    image.row = [&table, W, C](int j, double* out) {
+    std::size_t released = 0;  // bytes at the table's start already given back
+    image.row = [&table, &released, W, C](int j, double* out) {
         // Pass 1 stored texel (i, j) as a double in slot F[j+1][i+1] (raster_source.hpp).
         const std::int64_t* slots = table.table() + std::size_t(j + 1) * table.row + std::size_t(C);
         std::memcpy(out, slots, std::size_t(W) * std::size_t(C) * sizeof(double));
+        // Rows are asked for once each, in order, so the pages before the next row are done
+        // with: give them back as the section grows (peak memory about one table, not a
+        // table plus the output). The table is freed whole afterwards.
+        release_pages(table, (std::size_t(j + 2) * table.row + 8) * sizeof(std::int64_t),
+                      &released);
     };
     // The tree of uniform and detailed squares (fixed grid: one quantisation everywhere).
     std::vector<std::uint8_t> present;
