@@ -315,6 +315,53 @@ TEST(VectorGradient, RadialWithinToleranceOfSvgColour) {
     EXPECT_LE(err, packer::vector::RADIAL_TOLERANCE);
 }
 
+// Two translucent gradients overlapping: the composed colour is a product of two affine
+// functions (bilinear), which the packer linearises at the piece's corner (compose.cpp). No
+// bound is claimed; the measured error is reported and kept within twice the linear
+// tolerance (the pieces the sRGB chord needs are fine enough that the product's curvature
+// adds little: 2.5e-4 measured).
+TEST(VectorGradient, OverlappingGradientsMeasured) {
+    VectorScene sc;
+    add_shape(sc, {rect_ring(0.0, 0.0, 1.0, 1.0)}, premul(1, 1, 1, 1));
+    add_gradient_shape(sc, {rect_ring(0.1, 0.1, 0.7, 0.9)},
+                       linear(0.1, 0.0, 0.7, 0.0, SceneSpread::pad,
+                              {{0.0, premul(1, 0, 0, 0.9)}, {1.0, premul(0, 0, 1, 0.2)}}));
+    add_gradient_shape(sc, {rect_ring(0.3, 0.2, 0.9, 0.8)},
+                       linear(0.0, 0.2, 0.0, 0.8, SceneSpread::pad,
+                              {{0.0, premul(0, 1, 0, 0.3)}, {1.0, premul(1, 1, 0, 0.8)}}));
+    auto p = pack(sc);
+    const double err = max_point_error(*p->texture, sc, 3000, 0.0, 1.0);
+    RecordProperty("max_point_error", std::to_string(err));
+    std::printf("overlapping gradients: max point error %.3g\n", err);
+    EXPECT_LE(err, 2 * packer::vector::GRADIENT_TOLERANCE);
+}
+
+// A ramp steeper than MAX_SLOPE (2^12 per texture width: here 1 over 1e-7) is stored
+// constant piece by piece; everywhere else the colour stays within tolerance. A repeat
+// whose period is far below the shape's size needs more than GRADIENT_MAX_CUTS lines: the
+// shape keeps the gradient's mean colour and the packer says so.
+TEST(VectorGradient, SteepRampsAndRunawayRepeats) {
+    VectorScene sc;
+    add_gradient_shape(sc, {rect_ring(0.1, 0.1, 0.9, 0.4)},
+                       linear(0.0, 0.0, 1.0, 0.0, SceneSpread::pad,
+                              {{0.5, premul(1, 0, 0, 1)}, {0.5000001, premul(0, 0, 1, 1)}}));
+    packer::VectorPackOptions opt;
+    opt.max_level = 10;  // the ramp's 40 lines in 1e-7 would otherwise keep level 16 leaves
+    auto p = pack(sc, opt);
+    EXPECT_TRUE(p->summary.warnings.empty());
+    EXPECT_LE(max_point_error(*p->texture, sc, 500, 0.1, 0.49), packer::vector::GRADIENT_TOLERANCE);
+    const Rgba right = rect_integral(*p->texture, 0.6, 0.2, 0.6 + 1e-8, 0.2 + 1e-8);
+    EXPECT_NEAR(right.b / 1e-16, 1.0, 1e-6);
+
+    VectorScene rep;
+    add_gradient_shape(rep, {rect_ring(0.0, 0.0, 1.0, 1.0)},
+                       linear(0.0, 0.0, 1e-6, 0.0, SceneSpread::repeat,
+                              {{0.0, premul(1, 0, 0, 1)}, {1.0, premul(0, 0, 1, 1)}}));
+    auto q = pack(rep);
+    ASSERT_EQ(q->summary.warnings.size(), 1u);
+    EXPECT_NE(q->summary.warnings[0].message.find("mean colour"), std::string::npos);
+}
+
 TEST(VectorGradient, FilesWithoutGradientsHaveNoAffineWeights) {
     VectorScene sc;
     add_shape(sc, {rect_ring(0.1, 0.1, 0.6, 0.7)}, premul(1, 0.5, 0, 1));
