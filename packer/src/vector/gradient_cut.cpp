@@ -106,20 +106,42 @@ std::vector<double> stop_breaks(const SceneGradient& g, double tol) {
         const SceneColor e0 = lerp(ea, eb, -0.5), e1 = lerp(ea, eb, 1.5);
         // The chord of a function with |f''| <= M over a piece of length h is within
         // h^2 M / 8 of it; the sRGB decoding has |dec''| <= 3.1, so with straight colours
-        // changing by D across the interval, n >= D sqrt(3.1 / (8 tol)) pieces suffice at
-        // constant alpha. Varying alpha has no such simple bound: start there and add pieces
-        // until every piece passes the sampled check (alone, over white and over black).
+        // changing by D across the interval, n = D sqrt(3.1 / (8 tol)) equal pieces suffice
+        // at constant alpha. The curvature varies along the interval (it is small towards
+        // black, and varying alpha has no such simple bound), so the pieces are chosen
+        // greedily instead: from each break, the longest piece that passes the sampled
+        // check (8 interior points, alone, over white and over black), found by doubling
+        // from the uniform estimate and then bisecting; never shorter than 2^-12 of it.
         const double D = max_diff(e1, e0) + std::fabs(e1.a - e0.a);
-        int n = std::max(1, int(std::ceil(D * std::sqrt(3.1 / (8 * tol)))));
-        while (n < 4096) {
-            double worst = 0;
-            for (int i = 0; i < n && worst <= tol; ++i)
-                worst = std::max(worst, chord_error(lerp(e0, e1, double(i) / n),
-                                                    lerp(e0, e1, double(i + 1) / n), 8));
-            if (worst <= tol) break;
-            n += std::max(1, n / 8);
+        const double h0 = std::clamp(1.0 / std::max(1.0, std::ceil(D * std::sqrt(3.1 / (8 * tol)))),
+                                     1.0 / 4096, 1.0);
+        // 0.9 tol: the samples miss up to ~1.2 % of a piece's largest chord error (at 4/9 and
+        // 5/9 of a concave bump peaking at 1/2), and compositions other than the three
+        // checked (under a translucent shape) shift it a little.
+        auto passes = [&](double x0, double x1) {
+            return chord_error(lerp(e0, e1, x0), lerp(e0, e1, x1), 8) <= 0.9 * tol;
+        };
+        double x = 0;
+        while (x < 1) {
+            double lo = std::min(h0, 1 - x);
+            if (passes(x, x + lo)) {
+                double hi = lo;
+                while (x + hi < 1 && passes(x, std::min(1.0, x + 2 * hi))) hi = 2 * hi;
+                lo = std::min(hi, 1 - x);
+                if (x + hi < 1) {
+                    double top = std::min(2 * hi, 1 - x);
+                    for (int it = 0; it < 8; ++it) {
+                        const double mid = 0.5 * (lo + top);
+                        (passes(x, x + mid) ? lo : top) = mid;
+                    }
+                }
+            } else {
+                while (lo > 1.0 / 4096 && !passes(x, x + lo)) lo *= 0.5;
+                lo = std::max(lo, 1.0 / 4096);
+            }
+            x = x + lo >= 1 - 1e-12 ? 1 : x + lo;
+            if (x < 1) out.push_back(a + (b - a) * x);
         }
-        for (int i = 1; i < n; ++i) out.push_back(a + (b - a) * (double(i) / n));
     }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
