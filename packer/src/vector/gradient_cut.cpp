@@ -136,9 +136,17 @@ std::vector<double> stop_breaks(const SceneGradient& g, double tol) {
                     }
                 }
             } else {
-                while (lo > 1.0 / 4096 && !passes(x, x + lo)) lo *= 0.5;
+                double top = lo;
+                while (lo > 1.0 / 4096 && !passes(x, x + lo)) top = lo, lo *= 0.5;
                 lo = std::max(lo, 1.0 / 4096);
+                for (int it = 0; it < 8 && top > lo; ++it) {
+                    const double mid = 0.5 * (lo + top);
+                    (passes(x, x + mid) ? lo : top) = mid;
+                }
             }
+            // No sliver at the end (two close lines make deep leaves): a remainder shorter
+            // than half this piece is shared with it (two pieces no longer than this one).
+            if (x + lo < 1 && 1 - (x + lo) < 0.5 * lo) lo = 0.5 * (1 - x);
             x = x + lo >= 1 - 1e-12 ? 1 : x + lo;
             if (x < 1) out.push_back(a + (b - a) * x);
         }
