@@ -254,7 +254,8 @@ Rgba RasterBlocked::integrate_axes(const RasterAxis& u, const RasterAxis& v) con
     for (int b = 0; b < ny; ++b)
         for (int a = 0; a < nx; ++a)
             if (const std::uint8_t* start = block_start(ux[a], uy[b]))
-                for (std::uint64_t at = 0; at < head + 4u * 64u; at += 64) __builtin_prefetch(start + at);
+                for (std::uint64_t at = 0; at < head + 4u * 64u; at += 64)
+                    __builtin_prefetch(start + at);
     Block blocks[4][4];
     for (int b = 0; b < ny; ++b)
         for (int a = 0; a < nx; ++a)
@@ -307,13 +308,17 @@ Rgba RasterBlocked::texel(int i, int j) const {
 }
 
 void RasterBlocked::row_prefix(int i, int j, std::int64_t* out) const {
+    row_prefix(i, j, std::clamp(i, 0, m_width) < m_width ? i : i - 1, out);
+}
+
+void RasterBlocked::row_prefix(int i, int j, int tx, std::int64_t* out) const {
     for (int c = 0; c < m_channels; ++c) out[c] = 0;
     if (!valid()) return;
     i = std::clamp(i, 0, m_width);
     j = std::clamp(j, 0, m_height - 1);
-    // Both points in the block of texel (i, j) (or (i - 1, j) on the right edge): the same
-    // block, so the difference is left(y + 1) - left(y) + local terms, no corner at all.
-    const int tx = i < m_width ? i : i - 1;
+    // Both points in the block of texel (tx, j), tx = i or i - 1 (i - 1 on the right edge):
+    // the same block, so the difference is left(y + 1) - left(y) + local terms, no corner.
+    tx = std::clamp(tx, std::max(i - 1, 0), std::min(i, m_width - 1));
     std::uint64_t lo[4], hi[4];
     if (!lattice(i, j, tx, j, lo) || !lattice(i, j + 1, tx, j, hi)) return;
     for (int c = 0; c < m_channels; ++c) out[c] = std::int64_t(hi[c] - lo[c]);
@@ -421,12 +426,20 @@ Rgba RasterBlocked::integrate_polygon(const Vec2* v, int n) const {
             const double x1 = t1 >= 1.0 ? xb : xa + dx * t1;
             const double y1 = t1 >= 1.0 ? yb : ya + dy * t1;
             if (t1 > t0) {
-                const double tm = 0.5 * (t0 + t1);
-                const int i = std::clamp(int(std::floor(xa + dx * tm)), 0, m_width - 1);
+                const double tm = 0.5 * (t0 + t1), xm = xa + dx * tm;
+                // A piece on a texel line (a vertical side, such as the walk's clip to a
+                // leaf's right edge) may be taken in either neighbour; the left one, unless
+                // the piece is at the polygon's left end, so that the texel (and its block,
+                // SPEC 3.6: blocks no leaf needs are absent) is the polygon's own.
+                int i = int(std::floor(xm));
+                if (double(i) == xm && xm > min_x * Wd) --i;
+                i = std::clamp(i, 0, m_width - 1);
                 const int j = std::clamp(int(std::floor(ya + dy * tm)), 0, m_height - 1);
                 std::int64_t lo[4], hi[4], base[4];
+                // The texel's right line in the texel's own block (a leaf's last column:
+                // the block right of it may be absent).
                 row_prefix(i, j, lo);
-                row_prefix(i + 1, j, hi);
+                row_prefix(i + 1, j, i, hi);
                 row_prefix(ref, j, base);
                 const double frac = 0.5 * ((x0 - double(i)) + (x1 - double(i)));
                 for (int c = 0; c < m_channels; ++c) {

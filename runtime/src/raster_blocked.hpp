@@ -76,6 +76,10 @@ class RasterBlocked {
     /// out[c] = F(i, j + 1) - F(i, j): the prefix of texel row j up to column line i, up to
     /// a constant per row (RasterSat::row_prefix; Green's theorem takes only differences).
     void row_prefix(int i, int j, std::int64_t* out) const;
+    /// The same, evaluated in the block of texel (tx, j) (tx = i or i - 1: a block holds the
+    /// lattice lines on both of its sides). A leaf's right edge must be read in the leaf's
+    /// own block: the block right of it may be absent (SPEC 3.6, blocks no leaf needs).
+    void row_prefix(int i, int j, int tx, std::int64_t* out) const;
 
     /// RasterSat::integrate_weighted: sum of per-texel weights times texel values.
     bool integrate_weighted(int i0, int j0, int w, int h, const double* weights, Rgba* out) const;
@@ -152,10 +156,8 @@ class RasterBlockedPayload {
     Rgba integrate_polygon(std::uint32_t index, const LeafSquare& sq, const Vec2* pts,
                            std::size_t n) const;
     Rgba point(std::uint32_t index, const LeafSquare& sq, double u, double v) const;
-    Rgba edge_integral(std::uint32_t, const LeafSquare& sq, int side, double t0,
-                       double t1) const {
-        return m_table.edge_integral(sq.x0, sq.y0, sq.x0 + sq.size, sq.y0 + sq.size, side, t0,
-                                     t1);
+    Rgba edge_integral(std::uint32_t, const LeafSquare& sq, int side, double t0, double t1) const {
+        return m_table.edge_integral(sq.x0, sq.y0, sq.x0 + sq.size, sq.y0 + sq.size, side, t0, t1);
     }
     /// Texel-line crossings of a boundary round the whole leaf.
     double work(std::uint32_t) const;

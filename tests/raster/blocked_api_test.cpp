@@ -16,8 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <random>
@@ -55,8 +55,8 @@ std::string float_image() {
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i)
             for (int c = 0; c < 3; ++c)
-                px[(std::size_t(j) * w + std::size_t(i)) * 3 + std::size_t(c)] =
-                    float(0.5 + 0.45 * std::sin(0.3 * i + 0.2 * j + c) + (i == 7 && j == 9 ? 9 : 0));
+                px[(std::size_t(j) * w + std::size_t(i)) * 3 + std::size_t(c)] = float(
+                    0.5 + 0.45 * std::sin(0.3 * i + 0.2 * j + c) + (i == 7 && j == 9 ? 9 : 0));
     auto out = OIIO::ImageOutput::create(path);
     OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
     EXPECT_TRUE(out && out->open(path, spec) && out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
@@ -133,6 +133,41 @@ TEST(BlockedApi, MatchesTheSixtyFourBitTableOverEveryWrapMode) {
         std::printf("%s: %zu vs %zu bytes, worst mean difference %.3g (bound %.3g)\n",
                     fs::path(c.path).filename().c_str(), blocked.bytes.size(), exact.bytes.size(),
                     worst, c.bound);
+    }
+}
+
+// A blocked tree (uniform leaves beside kind-3 leaves, blocks no leaf needs absent: SPEC 3.6)
+// under the polygon path: the walk clips each piece to its leaf, so a piece's side lies on
+// the leaf's edge, where the texel (and block) on the far side may belong to a uniform leaf
+// and be absent. Found by the viewer's exact mode (wrong, even negative colours on ~5% of
+// small quads of photo.png). Expected: integrate_polygon and integrate_quad_exact on the
+// blocked file equal the 64-bit table's within the payload's bound (the fixed-point one of
+// the cases above), on axis-aligned squares and rotated quads anywhere in tile 0.
+TEST(BlockedApi, TreeOfUniformAndBlockedLeavesUnderThePolygonPath) {
+    const std::string path = std::string(AREAL_SAMPLES_DIR) + "/scenes/textures/photo.png";
+    const Packed blocked = pack(path, RasterPayloadChoice::blocked);
+    const Packed exact = pack(path, RasterPayloadChoice::exact64);
+    ASSERT_TRUE(blocked.texture && exact.texture);
+    ASSERT_GT(blocked.texture->info().node_count, 1u);  // a tree, not a root leaf
+    const double bound = std::ldexp(1.0, -17) + std::ldexp(1.0, -25);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u01(0, 1);
+    for (int k = 0; k < 4000; ++k) {
+        const double x0 = 0.95 * u01(rng), y0 = 0.95 * u01(rng), s = 0.002 + 0.03 * u01(rng);
+        const double a = k % 2 ? 6.283185307179586 * u01(rng) : 0.0;
+        const double c = std::cos(a), sn = std::sin(a);
+        areal::Vec2 q[4];
+        const double lx[4] = {0, 1, 1, 0}, ly[4] = {0, 0, 1, 1};
+        for (int i = 0; i < 4; ++i)
+            q[i] = {x0 + s * (lx[i] * c - ly[i] * sn) + s, y0 + s * (lx[i] * sn + ly[i] * c) + s};
+        areal::AreaIntegral pa, pb;
+        ASSERT_EQ(blocked.texture->integrate_polygon(q, 4, {}, &pa), areal::Status::ok);
+        ASSERT_EQ(exact.texture->integrate_polygon(q, 4, {}, &pb), areal::Status::ok);
+        ASSERT_LE(mean_difference(pa.integral, pb.integral, pb.area), bound) << "polygon " << k;
+        areal::QuadResult qa, qb;
+        ASSERT_EQ(blocked.texture->integrate_quad_exact(q, {}, &qa), areal::Status::ok);
+        ASSERT_EQ(exact.texture->integrate_quad_exact(q, {}, &qb), areal::Status::ok);
+        ASSERT_LE(mean_difference(qa.integral, qb.integral, qb.area), bound) << "quad " << k;
     }
 }
 
