@@ -27,8 +27,11 @@
 namespace areal::detail {
 
 /// Largest estimated work (exact_work_estimate) the exact mode takes on; beyond it
-/// integrate_quad_exact returns Status::unsupported rather than run for minutes.
-inline constexpr double EXACT_WORK_LIMIT = double(1 << 25);
+/// integrate_quad_exact and integrate_polygon return Status::unsupported rather than stall
+/// the caller: 2^20 crossings is ~8 ms (2^25 was ~270 ms). Enough for the exact reference
+/// of a footprint whose boundary crosses a million texel lines (a 1024^2 texture's horizon
+/// footprint over ~250 tiles); beyond, integrate_quad's cover answers within delta.
+inline constexpr double EXACT_WORK_LIMIT = double(1 << 20);
 
 /// The same bound for integrate_quad's fallback from a cover over max_fragments: a frame's
 /// pixel must not stall (2^25 units took ~270 ms for a long bow-tie, 2^20 ~8 ms; 2^17 is

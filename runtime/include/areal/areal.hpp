@@ -238,7 +238,9 @@ class AREAL_API Texture {
                           Error* error = nullptr) const noexcept;
 
     /// The exact integral over the quad itself (not a cover), to the texel for raster:
-    /// the reference mode. Same conventions as integrate_quad.
+    /// the reference mode. Same conventions as integrate_quad. Its cost is the boundary's
+    /// texel-line and tile crossings; beyond 2^20 of them (about 8 ms) it returns
+    /// Status::unsupported, naming the work bound, rather than stall the caller.
     Status integrate_quad_exact(const Vec2 corners[4], const SampleOptions& options,
                                 QuadResult* out, Error* error = nullptr) const noexcept;
 
