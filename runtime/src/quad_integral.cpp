@@ -443,7 +443,9 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
         return Status::ok;
     }
     if (!exact && !options.cover_only && exact_is_cheaper(impl.content, g, options.delta)) {
-        if (exact_integral(impl.content, g, options, &r)) {
+        // Within the per-call bound of the cover's fallback (~1 ms), not the exact mode's:
+        // at a small delta eq. (9)'s fragment count, and so the allowance, can be huge.
+        if (exact_integral(impl.content, g, options, &r, detail::FALLBACK_WORK_LIMIT)) {
             r.stats.level_eq9 = detail::level_eq9(g.perimeter, g.area, options.delta);
             r.stats.flags |= QUAD_EXACT_CHEAPER;
             *out = r;
