@@ -165,6 +165,29 @@ inline bool segment_below(const LocalSegment& s, double x, double y) {
     return s.x0 <= x && x < s.x1 && s.at(x) > y;
 }
 
+/// The edges of the closed polygon xy[0..n) (x, y pairs) over the x-range of segment s, each
+/// oriented left to right: f(e, dir, lo, hi) with the edge e, dir = +1 where the polygon runs
+/// rightwards along it and -1 where leftwards, and [lo, hi] its x-range inside s's
+/// (vertical edges and edges outside s's x-range are skipped: empty x-range).
+template <class F>
+inline void for_each_edge_over(const LocalSegment& s, const double* xy, std::size_t n, F&& f) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = i + 1 == n ? 0 : i + 1;
+        double ax = xy[2 * i], ay = xy[2 * i + 1], bx = xy[2 * j], by = xy[2 * j + 1];
+        double dir = 1.0;
+        if (bx < ax) {
+            std::swap(ax, bx);
+            std::swap(ay, by);
+            dir = -1.0;
+        } else if (!(bx > ax)) {
+            continue;
+        }
+        const double lo = std::max(ax, s.x0), hi = std::min(bx, s.x1);
+        if (!(hi > lo)) continue;
+        f(LocalSegment{ax, ay, bx, by}, dir, lo, hi);
+    }
+}
+
 /// The integral of the unit-weight field of segment s over a closed polygon (local
 /// coordinates, inside the leaf, implicit closing edge), signed by the polygon's
 /// orientation: with A the shoelace area in (x, y), the result times -sign(A) is the
@@ -175,22 +198,9 @@ inline bool segment_below(const LocalSegment& s, double x, double y) {
 /// crosses every vertical line as often leftwards as rightwards).
 inline double segment_polygon_signed(const LocalSegment& s, const double* xy, std::size_t n) {
     double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t j = i + 1 == n ? 0 : i + 1;
-        double ax = xy[2 * i], ay = xy[2 * i + 1], bx = xy[2 * j], by = xy[2 * j + 1];
-        double dir = 1.0;
-        if (bx < ax) {
-            std::swap(ax, bx);
-            std::swap(ay, by);
-            dir = -1.0;
-        } else if (!(bx > ax)) {
-            continue;  // vertical or degenerate: empty x-range
-        }
-        const double lo = std::max(ax, s.x0), hi = std::min(bx, s.x1);
-        if (!(hi > lo)) continue;
-        const LocalSegment e{ax, ay, bx, by};
+    for_each_edge_over(s, xy, n, [&](const LocalSegment& e, double dir, double lo, double hi) {
         sum += dir * min_area(lo, hi, s.at(lo), s.at(hi), e.at(lo), e.at(hi));
-    }
+    });
     return sum;
 }
 
@@ -234,8 +244,7 @@ inline void add_slab(Moments* m, double xa, double xb, double ha, double hb, dou
 
 /// Moments of the part of [a,b] x [c,d] above the segment (the unit field's support there),
 /// cut where the segment crosses c and d as clamped_area does.
-inline Moments segment_rect_moments(const LocalSegment& s, double a, double b, double c,
-                                    double d) {
+inline Moments segment_rect_moments(const LocalSegment& s, double a, double b, double c, double d) {
     Moments m;
     const double lo = std::max(a, s.x0), hi = std::min(b, s.x1);
     if (!(hi > lo)) return m;
@@ -275,20 +284,7 @@ inline Moments segment_rect_moments(const LocalSegment& s, double a, double b, d
 /// Green's theorem along a vertical slice with G(x, y) = int_0^y (1, x, eta) d eta.
 inline Moments segment_polygon_moments(const LocalSegment& s, const double* xy, std::size_t n) {
     Moments sum;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t j = i + 1 == n ? 0 : i + 1;
-        double ax = xy[2 * i], ay = xy[2 * i + 1], bx = xy[2 * j], by = xy[2 * j + 1];
-        double dir = 1.0;
-        if (bx < ax) {
-            std::swap(ax, bx);
-            std::swap(ay, by);
-            dir = -1.0;
-        } else if (!(bx > ax)) {
-            continue;
-        }
-        const double lo = std::max(ax, s.x0), hi = std::min(bx, s.x1);
-        if (!(hi > lo)) continue;
-        const LocalSegment e{ax, ay, bx, by};
+    for_each_edge_over(s, xy, n, [&](const LocalSegment& e, double dir, double lo, double hi) {
         const double pa = s.at(lo), pb = s.at(hi), qa = e.at(lo), qb = e.at(hi);
         Moments m;
         const double da = pa - qa, db = pb - qb;
@@ -305,7 +301,7 @@ inline Moments segment_polygon_moments(const LocalSegment& s, const double* xy, 
         sum.m0 += dir * m.m0;
         sum.mx += dir * m.mx;
         sum.my += dir * m.my;
-    }
+    });
     return sum;
 }
 
