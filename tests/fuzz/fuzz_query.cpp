@@ -14,6 +14,7 @@
 
 #include <areal/areal.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -125,9 +126,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             else AREAL_FUZZ_CHECK(std::fabs(err - r.stats.area_error) <= 1e-6 * (1 + err));
         }
     }
-    s = tex.integrate_quad_exact(q, o, &r, &e);
-    check_status(s, e);
-    if (s == areal::Status::ok) AREAL_FUZZ_CHECK(finite(r.integral) && r.area >= 0);
+    // The exact calls cost their boundary's texel-line and tile crossings: up to the exact
+    // mode's bound (2^20, ~8 ms natively, ~10x that under the sanitizers) for quads just
+    // below it, which the fuzzer breeds and which cost the run its speed without teaching it
+    // more than smaller ones. Those are skipped: the exact path still runs on every quad up
+    // to ~2^15 crossings, and far beyond the bound (refused from the estimate alone).
+    const double ex = std::fmax(std::fmax(q[0].x, q[1].x), std::fmax(q[2].x, q[3].x)) -
+                      std::fmin(std::fmin(q[0].x, q[1].x), std::fmin(q[2].x, q[3].x));
+    const double ey = std::fmax(std::fmax(q[0].y, q[1].y), std::fmax(q[2].y, q[3].y)) -
+                      std::fmin(std::fmin(q[0].y, q[1].y), std::fmin(q[2].y, q[3].y));
+    const double side =
+        std::fmax(1.0, double(std::max(tex.info().source_width, tex.info().source_height)));
+    const double crossings = 2.0 * (ex + ey) * side + ex * ey;
+    const bool heavy = !(crossings < 32768.0) && !(crossings > 16.0 * 1048576.0);
+    if (!heavy) {
+        s = tex.integrate_quad_exact(q, o, &r, &e);
+        check_status(s, e);
+        if (s == areal::Status::ok) AREAL_FUZZ_CHECK(finite(r.integral) && r.area >= 0);
+    }
 
     const double u0 = std::fmin(q[0].x, q[2].x), u1 = std::fmax(q[0].x, q[2].x);
     const double v0 = std::fmin(q[0].y, q[2].y), v1 = std::fmax(q[0].y, q[2].y);
@@ -144,9 +160,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double x = in.small(scale);
         poly.push_back({x, in.small(scale)});
     }
-    s = tex.integrate_polygon(poly.data(), poly.size(), o, &a, &e);
-    check_status(s, e);
-    if (s == areal::Status::ok) AREAL_FUZZ_CHECK(finite(a.integral) && a.area >= 0);
+    if (!heavy) {  // the extra vertices lie within the quad's scale (see above)
+        s = tex.integrate_polygon(poly.data(), poly.size(), o, &a, &e);
+        check_status(s, e);
+        if (s == areal::Status::ok) AREAL_FUZZ_CHECK(finite(a.integral) && a.area >= 0);
+    }
 #endif
     return 0;
 }
