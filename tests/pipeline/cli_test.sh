@@ -48,7 +48,7 @@ sleep 0.02; touch c.tif
 check "update: a touched input repacks alone" grep -qx "areal-pack: 2 files: 1 packed, 1 up to date, 0 failed" u4.txt
 "$tool" info upd/a.areal >info.txt
 check "info shows the build key" grep -Eq "^  areal\.build-key = [0-9a-f]{64}$" info.txt
-check "info shows the options" grep -qx "  areal.options = colorspace=linear;payload=exact64;max-level=-1;finest-footprint=0" info.txt
+check "info shows the options" grep -qx "  areal.options = colorspace=linear;payload=blocked;max-level=-1;finest-footprint=0" info.txt
 
 # --depfile: one rule per output, Make escapes.
 "$tool" pack a.png "my tex.png" -o dep/ --depfile dep/textures.d --quiet
