@@ -60,6 +60,27 @@ void poke(Bytes& b, std::size_t at, T value) {
     std::memcpy(b.data() + at, &value, sizeof value);
 }
 
+/// One broken field: how to break it, and what the reader's message must name.
+struct Case {
+    const char* name;
+    std::function<void(Bytes&)> mutate;
+    const char* expect;  // substring of the message
+};
+
+/// Each case applied to a copy of `good` must be refused with a one-line message naming VGEO
+/// and what is wrong.
+void expect_each_refused(const Bytes& good, const std::vector<Case>& cases) {
+    for (const Case& c : cases) {
+        Bytes b = good;
+        c.mutate(b);
+        std::string e;
+        EXPECT_FALSE(accepts(b, &e)) << c.name;
+        EXPECT_NE(e.find(c.expect), std::string::npos) << c.name << ": " << e;
+        EXPECT_NE(e.find("VGEO"), std::string::npos) << c.name << ": " << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << c.name;
+    }
+}
+
 TEST(VgeoCorruption, EachFieldRuleIsChecked) {
     const Bytes good = sample_file();
     std::string error;
@@ -74,11 +95,6 @@ TEST(VgeoCorruption, EachFieldRuleIsChecked) {
     const std::size_t leaves = weights + 32 * std::size_t(rec.weight_count);
     const std::size_t segs = leaves + 8 * std::size_t(rec.leaf_count);
 
-    struct Case {
-        const char* name;
-        std::function<void(Bytes&)> mutate;
-        const char* expect;  // substring of the message
-    };
     const std::vector<Case> cases = {
         {"reserved byte", [&](Bytes& b) { b[v.offset + 40] = 1; }, "reserved"},
         {"coordinate format", [&](Bytes& b) { poke<std::uint32_t>(b, v.offset + 12, 2); },
@@ -112,15 +128,7 @@ TEST(VgeoCorruption, EachFieldRuleIsChecked) {
         {"segment reserved word", [&](Bytes& b) { poke<std::uint32_t>(b, segs + 36, 7); },
          "reserved"},
     };
-    for (const Case& c : cases) {
-        Bytes b = good;
-        c.mutate(b);
-        std::string e;
-        EXPECT_FALSE(accepts(b, &e)) << c.name;
-        EXPECT_NE(e.find(c.expect), std::string::npos) << c.name << ": " << e;
-        EXPECT_NE(e.find("VGEO"), std::string::npos) << c.name << ": " << e;
-        EXPECT_EQ(e.find('\n'), std::string::npos);
-    }
+    expect_each_refused(good, cases);
 }
 
 /// A file with affine (gradient) weights: each rule SPEC.md 3.5 adds for them, broken.
@@ -142,14 +150,9 @@ TEST(VgeoCorruption, AffineWeightRulesAreChecked) {
     std::memcpy(&rec, good.data() + v.offset, sizeof rec);
     ASSERT_GT(rec.affine_weight_count, 0u);
     const std::size_t affine = v.offset + 64 + 32 * std::size_t(rec.weight_count);
-    const std::size_t segs = affine + 96 * std::size_t(rec.affine_weight_count) +
-                             8 * std::size_t(rec.leaf_count);
+    const std::size_t segs =
+        affine + 96 * std::size_t(rec.affine_weight_count) + 8 * std::size_t(rec.leaf_count);
     const std::uint32_t all = rec.weight_count + rec.affine_weight_count;
-    struct Case {
-        const char* name;
-        std::function<void(Bytes&)> mutate;
-        const char* expect;
-    };
     const std::vector<Case> cases = {
         {"affine count vs size",
          [&](Bytes& b) { poke(b, v.offset + 16, rec.affine_weight_count + 1); }, "size"},
@@ -162,19 +165,13 @@ TEST(VgeoCorruption, AffineWeightRulesAreChecked) {
         {"reserved byte after the affine count", [&](Bytes& b) { b[v.offset + 20] = 1; },
          "reserved"},
     };
-    for (const Case& c : cases) {
-        Bytes b = good;
-        c.mutate(b);
-        std::string e;
-        EXPECT_FALSE(accepts(b, &e)) << c.name;
-        EXPECT_NE(e.find(c.expect), std::string::npos) << c.name << ": " << e;
-        EXPECT_NE(e.find("VGEO"), std::string::npos) << c.name << ": " << e;
-    }
+    expect_each_refused(good, cases);
     // Random mutations of the gradient file never crash the reader or the queries.
     std::mt19937 rng(777);
     for (int trial = 0; trial < 1500; ++trial) {
         Bytes b = good;
-        for (int k = 0; k < 1 + int(rng() % 4); ++k) b[v.offset + rng() % v.size] = std::uint8_t(rng());
+        for (int k = 0; k < 1 + int(rng() % 4); ++k)
+            b[v.offset + rng() % v.size] = std::uint8_t(rng());
         format::refresh_checksums(b);
         std::vector<std::uint64_t> words((b.size() + 7) / 8, 0);
         std::memcpy(words.data(), b.data(), b.size());

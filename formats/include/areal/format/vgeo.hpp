@@ -106,6 +106,25 @@ struct LocalSegment {
 
 inline LocalSegment local_segment(const VgeoSegment& s) { return {s.x0, s.y0, s.x1, s.y1}; }
 
+/// The pieces of [0, 1] (a parameter along a line from ya to yb) on which clamp(y, c, d) is
+/// linear: the line cut where it crosses c and d. f(t0, t1) for each piece of positive
+/// length, in order.
+template <class F>
+inline void for_each_clamp_piece(double ya, double yb, double c, double d, F&& f) {
+    double t[4] = {0.0, 1.0, 1.0, 1.0};
+    int n = 1;
+    const double dy = yb - ya;
+    if ((ya - c) * (yb - c) < 0) t[n++] = (c - ya) / dy;
+    if ((ya - d) * (yb - d) < 0) t[n++] = (d - ya) / dy;
+    if (n == 3 && t[2] < t[1]) std::swap(t[1], t[2]);
+    t[n++] = 1.0;
+    for (int k = 0; k + 1 < n; ++k) {
+        const double t0 = std::min(std::max(t[k], 0.0), 1.0);
+        const double t1 = std::min(std::max(t[k + 1], 0.0), 1.0);
+        if (t1 > t0) f(t0, t1);
+    }
+}
+
 /// Integral over x in [a, b] of (clamp(y(x), c, d) - c), y linear from ya at a to yb at b:
 /// the area of [a,b] x [c,d] lying above the line y(x) (y downwards). The interval is cut
 /// where the line crosses c and d, so each piece is a trapezoid without cancellation.
@@ -114,22 +133,13 @@ inline double clamped_area(double a, double b, double ya, double yb, double c, d
     auto clamp = [&](double y) { return std::min(std::max(y, c), d) - c; };
     if ((ya <= c && yb <= c)) return 0.0;
     if (ya >= d && yb >= d) return (b - a) * (d - c);
-    double t[4] = {0.0, 1.0, 1.0, 1.0};
-    int n = 1;
     const double dy = yb - ya;
-    if ((ya - c) * (yb - c) < 0) t[n++] = (c - ya) / dy;
-    if ((ya - d) * (yb - d) < 0) t[n++] = (d - ya) / dy;
-    if (n == 3 && t[2] < t[1]) std::swap(t[1], t[2]);
-    t[n++] = 1.0;
     double area = 0.0;
-    for (int k = 0; k + 1 < n; ++k) {
-        const double t0 = std::min(std::max(t[k], 0.0), 1.0);
-        const double t1 = std::min(std::max(t[k + 1], 0.0), 1.0);
-        if (!(t1 > t0)) continue;
+    for_each_clamp_piece(ya, yb, c, d, [&](double t0, double t1) {
         // Inside one piece clamp(y) is linear; evaluate it at the piece's middle.
         const double tm = 0.5 * (t0 + t1);
         area += (t1 - t0) * clamp(ya + dy * tm);
-    }
+    });
     return area * (b - a);
 }
 
@@ -251,23 +261,14 @@ inline Moments segment_rect_moments(const LocalSegment& s, double a, double b, d
     const double ya = s.at(lo), yb = s.at(hi);
     if (ya <= c && yb <= c) return m;
     auto clamp = [&](double y) { return std::min(std::max(y, c), d); };
-    double t[4] = {0.0, 1.0, 1.0, 1.0};
-    int n = 1;
     const double dy = yb - ya;
-    if ((ya - c) * (yb - c) < 0) t[n++] = (c - ya) / dy;
-    if ((ya - d) * (yb - d) < 0) t[n++] = (d - ya) / dy;
-    if (n == 3 && t[2] < t[1]) std::swap(t[1], t[2]);
-    t[n++] = 1.0;
-    for (int k = 0; k + 1 < n; ++k) {
-        const double t0 = std::min(std::max(t[k], 0.0), 1.0);
-        const double t1 = std::min(std::max(t[k + 1], 0.0), 1.0);
-        if (!(t1 > t0)) continue;
+    for_each_clamp_piece(ya, yb, c, d, [&](double t0, double t1) {
         // Inside one piece clamp(y) is linear; its ends are the clamped line at t0 and t1
         // (clamping the middle decides which side a piece is on, as in clamped_area).
         const double tm = 0.5 * (t0 + t1);
         const double ym = ya + dy * tm;
         double h0, h1;
-        if (ym <= c) continue;
+        if (ym <= c) return;
         if (ym >= d) {
             h0 = h1 = d;
         } else {
@@ -275,7 +276,7 @@ inline Moments segment_rect_moments(const LocalSegment& s, double a, double b, d
             h1 = clamp(ya + dy * t1);
         }
         add_slab(&m, lo + (hi - lo) * t0, lo + (hi - lo) * t1, h0, h1, c);
-    }
+    });
     return m;
 }
 
