@@ -84,7 +84,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static const double DELTAS[] = {0.05, 0.0, 1e-6, 0.5, 1.0, 0.01, 1e-3, 0.25};
     o.delta = DELTAS[(modes >> 5) & 7];
     const std::uint8_t limits = in.byte();
-    if (limits & 1) o.max_fragments = std::uint64_t(1) << (limits >> 3);
+    // Budgets up to 2^20 fragments (the default is 2^15): a caller's budget is honoured,
+    // and 2^31 of them would take minutes per input under the sanitizers (a run stalled on
+    // one such input), without reaching code smaller budgets do not.
+    if (limits & 1) o.max_fragments = std::uint64_t(1) << ((limits >> 3) % 21);
     if (limits & 2) o.max_level = int(limits >> 3);
     if (limits & 4) o.fragment_shape = areal::FragmentShape::balanced;
     const bool balanced = o.fragment_shape == areal::FragmentShape::balanced || !o.cover_only;
