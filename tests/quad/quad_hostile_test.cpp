@@ -177,5 +177,33 @@ TEST(Hostile, LongBowTieIsBoundedAndFlagged) {
                 r.stats.flags, r.stats.area_error, (unsigned long long)r.stats.fragments);
 }
 
+// The exact-where-cheaper path is bounded like the cover's fallback. At a tiny delta eq. (9)
+// asks for millions of fragments, so the switch's allowance (crossings <= 32 + fragments / 2)
+// admits a quad over 4000 x 4000 tiles of a 16^2 texture, whose exact integral walks 4000
+// tile rows at some 64 units each (~2.6e5): above the ~1 ms fallback bound (2^17), below the
+// exact mode's (2^20), which the path used before this bound.
+// Expected: integrate_quad does not take the exact path for it (no QUAD_EXACT_CHEAPER, no
+// QUAD_FALLBACK_EXACT), builds at most max_fragments fragments, and its colour is within
+// its reported area_error x range of the exact mode's (which still answers it).
+TEST(Hostile, ExactWhereCheaperStaysWithinTheFallbackBound) {
+    const Image img = random_image(16, 16, 21);
+    const PackedTexture p = make_texture(img);
+    const auto range = value_range(img);
+    const Quad q = {Vec2{0.25, 0.5}, Vec2{4000.25, 30.5}, Vec2{3980.25, 4000.5},
+                    Vec2{-19.75, 3970.5}};
+    QuadOptions o;
+    o.delta = 1e-6;
+    QuadResult r, x;
+    ASSERT_EQ(p.texture->integrate_quad(q.data(), o, &r), Status::ok);
+    ASSERT_EQ(p.texture->integrate_quad_exact(q.data(), o, &x), Status::ok);
+    EXPECT_FALSE(r.stats.flags & QUAD_EXACT_CHEAPER) << r.stats.flags;
+    EXPECT_FALSE(r.stats.flags & QUAD_FALLBACK_EXACT) << r.stats.flags;
+    EXPECT_LE(r.stats.fragments, o.max_fragments);
+    for (int k = 0; k < 4; ++k)
+        EXPECT_LE(std::fabs(channel(r.color, k) - channel(x.color, k)),
+                  r.stats.area_error * range[std::size_t(k)] + 1e-12)
+            << "channel " << k << ", area error " << r.stats.area_error;
+}
+
 }  // namespace
 }  // namespace areal::test
