@@ -45,33 +45,17 @@ if "$AREAL_PACK" pack --help 2>&1 | grep -q -- '--threads'; then PACK_THREADS=(-
 BIG="$WORK/photo4096.png"
 if [[ ! -s "$BIG" ]]; then
     echo "making $BIG" >&2
-    "$PY" - "$BIG" <<'EOF'
+    "$PY" - "$BIG" "$ROOT/bench" <<'EOF'
 import sys
 import numpy as np
 import OpenImageIO as oiio
 
+sys.path.insert(0, sys.argv[2])
+from raster_noise import value_noise  # the blocked-raster images' generator
+
 n = 4096
 rng = np.random.default_rng(20240601)
-img = np.zeros((n, n, 3), np.float32)
-x = (np.arange(n, dtype=np.float32) + 0.5)
-for c in range(3):
-    acc = np.zeros((n, n), np.float32)
-    amp = 1.0
-    for spacing in (1024, 512, 256, 128, 64, 32, 16, 8, 4, 2):
-        cells = n // spacing
-        lat = rng.random((cells + 1, cells + 1), dtype=np.float32)
-        lat[-1, :] = lat[0, :]
-        lat[:, -1] = lat[:, 0]
-        f = x / spacing
-        i = np.floor(f).astype(np.int64)
-        t = (f - i).astype(np.float32)
-        t = t * t * (3 - 2 * t)
-        top = lat[i][:, i] * (1 - t)[None, :] + lat[i][:, i + 1] * t[None, :]
-        bot = lat[i + 1][:, i] * (1 - t)[None, :] + lat[i + 1][:, i + 1] * t[None, :]
-        acc += amp * (top * (1 - t)[:, None] + bot * t[:, None])
-        amp *= 0.6
-    acc = (acc - acc.min()) / (acc.max() - acc.min())
-    img[:, :, c] = acc
+img = value_noise(rng, n, 3, (1024, 512, 256, 128, 64, 32, 16, 8, 4, 2))
 img += rng.normal(0.0, 0.02, img.shape).astype(np.float32)  # sensor-like grain
 u8 = np.clip(np.round(img * 255), 0, 255).astype(np.uint8)
 out = oiio.ImageOutput.create(sys.argv[1])

@@ -181,9 +181,7 @@ void refresh_checksums(std::vector<std::uint8_t>& bytes) {
     std::memcpy(bytes.data() + offsetof(FileHeader, header_crc32), &h.header_crc32, 4);
 }
 
-namespace {
-
-const char* file_type_name(mode_t mode) {
+const char* file_type_name(unsigned mode) {
     if (S_ISDIR(mode)) return "a directory";
     if (S_ISFIFO(mode)) return "a FIFO";
     if (S_ISCHR(mode)) return "a character device";
@@ -191,6 +189,8 @@ const char* file_type_name(mode_t mode) {
     if (S_ISSOCK(mode)) return "a socket";
     return "not a regular file";
 }
+
+namespace {
 
 std::string directory_of(const std::string& path) {
     const std::size_t slash = path.find_last_of('/');
@@ -270,8 +270,8 @@ bool write_atomic(const std::string& path, BodyWriter body, const void* context,
     }
     // Make the rename itself durable (best effort: some file systems refuse to fsync a
     // directory, and the file is complete either way).
-    const int dfd = sync ? ::open(directory_of(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)
-                         : -1;
+    const int dfd =
+        sync ? ::open(directory_of(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC) : -1;
     if (dfd >= 0) {
         ::fsync(dfd);
         ::close(dfd);
@@ -330,8 +330,8 @@ bool resolve_output_path(const std::string& path, std::string* target, std::stri
             struct stat dir {};
             const std::string d = directory_of(p);
             if (::stat(d.c_str(), &dir) != 0 || !S_ISDIR(dir.st_mode)) {
-                set_error(error, "cannot write '" + path + "': directory '" + d +
-                                     "' does not exist");
+                set_error(error,
+                          "cannot write '" + path + "': directory '" + d + "' does not exist");
                 return false;
             }
             break;

@@ -6,6 +6,7 @@
 #include "memory_budget.hpp"
 #include "one_line.hpp"
 
+#include <areal/format/writer.hpp>
 #include <areal/packer/colour.hpp>
 
 #include <tbb/blocked_range.h>
@@ -33,15 +34,6 @@ std::string lower(std::string s) {
     return s;
 }
 
-const char* file_type_name(mode_t mode) {
-    if (S_ISDIR(mode)) return "a directory";
-    if (S_ISFIFO(mode)) return "a FIFO";
-    if (S_ISCHR(mode)) return "a character device";
-    if (S_ISBLK(mode)) return "a block device";
-    if (S_ISSOCK(mode)) return "a socket";
-    return "not a regular file";
-}
-
 /// stat, not open: opening a FIFO for reading blocks until a writer appears.
 void check_regular_input(const std::string& input) {
     struct stat st {};
@@ -51,7 +43,7 @@ void check_regular_input(const std::string& input) {
     }
     if (S_ISDIR(st.st_mode)) throw PackError("input '" + input + "' is a directory");
     if (!S_ISREG(st.st_mode))
-        throw PackError("input '" + input + "' is " + file_type_name(st.st_mode) +
+        throw PackError("input '" + input + "' is " + fmt::file_type_name(st.st_mode) +
                         ", not a regular file");
 }
 
@@ -256,12 +248,11 @@ void read_and_convert(OIIO::ImageInput& in, const SourceLayout& l, const std::st
         bool ok = false;
         try {
             ok = l.tiled ? in.read_image(0, 0, 0, l.file_channels, type, raw.data())
-                         : in.read_scanlines(0, 0, l.y0 + y, l.y0 + y + rows, 0, 0,
-                                             l.file_channels, type, raw.data());
+                         : in.read_scanlines(0, 0, l.y0 + y, l.y0 + y + rows, 0, 0, l.file_channels,
+                                             type, raw.data());
         } catch (const std::bad_alloc&) {
             throw_out_of_memory("OpenImageIO's decoding buffer for '" + input + "'",
-                                l.decoder_bytes ? l.decoder_bytes : l.source_bytes,
-                                "--max-memory");
+                                l.decoder_bytes ? l.decoder_bytes : l.source_bytes, "--max-memory");
         }
         if (!ok) {
             throw PackError("cannot read image '" + input + "' (rows " + std::to_string(y) + ".." +
@@ -340,9 +331,7 @@ void decode_into_table(Source& source, const std::string& input, RasterTable& ta
     std::int64_t* t = table.table();
     switch (l.read_type.basetype) {
         case OIIO::TypeDesc::UINT8: read_and_convert<std::uint8_t>(in, l, input, t, stats); break;
-        case OIIO::TypeDesc::UINT16:
-            read_and_convert<std::uint16_t>(in, l, input, t, stats);
-            break;
+        case OIIO::TypeDesc::UINT16: read_and_convert<std::uint16_t>(in, l, input, t, stats); break;
         case OIIO::TypeDesc::FLOAT: read_and_convert<float>(in, l, input, t, stats); break;
         default: read_and_convert<double>(in, l, input, t, stats); break;
     }

@@ -12,6 +12,11 @@
 
 namespace areal::format {
 
+/// What a path that is not a regular file is, for messages ("a directory", "a FIFO", "a
+/// character device", "a block device", "a socket", else "not a regular file"), from its
+/// st_mode. The packer's inputs and the writer's outputs name it the same way.
+const char* file_type_name(unsigned mode);
+
 /// One section to write: its tag and bytes (not owned: they must outlive the write).
 struct SectionSpan {
     std::uint32_t tag = 0;
