@@ -3,13 +3,16 @@
 # in build/fuzz and runs each for a chosen time (docs/FAULTS.md, "Fuzzing").
 #
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]   run each harness SECONDS (default 60); harnesses:
-#                                            reader reader_fixcrc query import (default: all)
+#                                            reader reader_fixcrc query query_small import
+#                                            (default: all)
 #   scripts/fuzz.sh --runs N [HARNESS...]    run each for N inputs instead of a time
 #   scripts/fuzz.sh --seeds                  regenerate the committed seeds (tests/fuzz/corpus)
 #
 # New inputs and crash artifacts go to build/fuzz/tests/fuzz/work_<harness>/ (never into the
 # committed corpus); a crash ends that harness with a non-zero status and its reproducer path.
-# Environment: AREAL_FUZZ_BUILD (build directory), AREAL_FUZZ_JOBS (parallel build jobs).
+# Environment: AREAL_FUZZ_BUILD (build directory), AREAL_FUZZ_JOBS (parallel build jobs),
+# AREAL_FUZZ_ARGS (more libFuzzer flags, e.g. "-runs=1000000" beside a time: whichever comes
+# first ends the run).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${AREAL_FUZZ_BUILD:-$root/build/fuzz}
@@ -31,7 +34,8 @@ elif [[ ${1:-} =~ ^[0-9]+$ ]]; then
     shift
 fi
 harnesses=("$@")
-[[ ${#harnesses[@]} -gt 0 ]] || harnesses=(reader reader_fixcrc query import)
+[[ ${#harnesses[@]} -gt 0 ]] || harnesses=(reader reader_fixcrc query query_small import)
+read -r -a extra <<<"${AREAL_FUZZ_ARGS:-}"
 
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DAREAL_FUZZ=ON -DAREAL_WERROR=OFF -DAREAL_BUILD_BENCH=OFF >/dev/null
@@ -48,16 +52,21 @@ cmake --build "$build" --target "${targets[@]}" -j "$jobs"
 # OpenImageIO 2.4's PNG reader leaks a string when libpng longjmps out of a read: a known
 # third-party leak, suppressed as in the packer tests.
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/packer/lsan.supp:fast_unwind_on_malloc=0}
+# A UBSan report is a crash (the build does not pass -fno-sanitize-recover): libFuzzer keeps
+# the input and the run stops, instead of a line in the log and the run going on.
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 status=0
 for h in "${harnesses[@]}"; do
     corpus=$root/tests/fuzz/corpus/$h
     [[ $h == reader_fixcrc ]] && corpus=$root/tests/fuzz/corpus/reader
+    [[ $h == query_small ]] && corpus=$root/tests/fuzz/corpus/query
     work=$build/tests/fuzz/work_$h
     mkdir -p "$work"
     log=$build/tests/fuzz/$h.log
-    echo "== $h: ${limit[*]} (log: $log)"
+    echo "== $h: ${limit[*]} ${extra[*]} (log: $log)"
     start=$(date +%s)
-    if ! "$build/tests/fuzz/fuzz_$h" "${limit[@]}" -rss_limit_mb=2048 -print_final_stats=1 \
+    if ! "$build/tests/fuzz/fuzz_$h" "${limit[@]}" ${extra[@]+"${extra[@]}"} -rss_limit_mb=2048 \
+        -print_final_stats=1 \
         -artifact_prefix="$work/" "$work" "$corpus" >"$log" 2>&1; then
         status=1
         echo "   FAILED: see $log" >&2
@@ -65,6 +74,11 @@ for h in "${harnesses[@]}"; do
     end=$(date +%s)
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
     speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-    echo "   $runs executions in $((end - start)) s ($speed exec/s)"
+    units=$(grep -o 'stat::new_units_added: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+    slowest=$(grep -o 'stat::slowest_unit_time_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+    reports=$(grep -c -e 'runtime error:' -e 'ERROR: AddressSanitizer' -e 'ERROR: LeakSanitizer' \
+        -e 'ERROR: libFuzzer' "$log" || true)
+    echo "   $runs executions in $((end - start)) s ($speed exec/s), $units new units," \
+        "slowest input ${slowest} s, $reports sanitizer/libFuzzer reports"
 done
 exit $status

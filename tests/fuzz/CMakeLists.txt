@@ -37,8 +37,9 @@ function(areal_fuzz_harness name)
              COMMAND fuzz_${name} -runs=2000 -seed=1 -rss_limit_mb=2048
                      -artifact_prefix=${work}/ ${work} ${CORPUS}/${F_CORPUS})
     # OpenImageIO 2.4's PNG reader leaks a string when libpng longjmps (tests/packer/lsan.supp).
+    # A UBSan report fails the test (the build does not pass -fno-sanitize-recover).
     set_tests_properties(fuzz_smoke_${name} PROPERTIES TIMEOUT 120 ENVIRONMENT
-      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/packer/lsan.supp:fast_unwind_on_malloc=0")
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/packer/lsan.supp:fast_unwind_on_malloc=0;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
   endif()
 endfunction()
 
@@ -55,6 +56,13 @@ add_test(NAME fuzz_replay_query_mutations
          COMMAND fuzz_query_replay ${CORPUS}/query --mutations 20000)
 add_test(NAME fuzz_regressions_query
          COMMAND fuzz_query_replay ${CMAKE_CURRENT_SOURCE_DIR}/regressions/query)
+# The same queries with every call's work bounded to about 2^12 fragments or crossings (fast
+# enough under the sanitizers for long runs: docs/FAULTS.md); the same seeds and regressions.
+areal_fuzz_harness(query_small CORPUS query MUTATIONS 20000 SOURCES fuzz_query.cpp
+                   LIBS areal::areal areal_format_writer
+                   DEFINES ${POLYGON_DEFINE} AREAL_FUZZ_QUERY_SMALL)
+add_test(NAME fuzz_regressions_query_small
+         COMMAND fuzz_query_small_replay ${CMAKE_CURRENT_SOURCE_DIR}/regressions/query)
 if(AREAL_BUILD_TOOLS)
   # Each input is a temporary file through OpenImageIO: about 4 ms.
   areal_fuzz_harness(import CORPUS import MUTATIONS 500 SOURCES fuzz_import.cpp

@@ -9,6 +9,20 @@
 // message; a success with finite input has a finite colour and a non-negative area; a cover
 // that claims an area error meets delta unless it says it was level-capped, and its claimed
 // error matches its reported areas (the 28 / 6.125 with area_error 0).
+//
+// Two builds of this file (docs/FAULTS.md, "Fuzzing"):
+// - `query` (the full harness): fragment budgets up to 2^20, and the exact calls on every
+//   quad whose estimated exact work is at most 2^15 or beyond 4x the exact mode's bound
+//   (refused from the estimate alone); the runtime's own bounds (2^17 for integrate_quad's
+//   exact paths, 2^20 for the exact mode) do the rest. Tens of milliseconds per input
+//   under the sanitizers.
+// - `query_small` (AREAL_FUZZ_QUERY_SMALL): fragment budgets up to 2^12 (also in place of
+//   the default 2^15), and a quad or polygon whose estimated exact work lies between 2^12
+//   and 4x the exact mode's bound is scaled down about the origin by a power of two (exact)
+//   until it is at most 2^12. Every call then runs on every input, every code path stays
+//   reachable (a cover's fragment count depends on delta and the quad's shape, not on its
+//   size; the work bounds' refusals still come from the quads beyond 4x the bound), and an
+//   input costs at most about 2^12 fragments or crossings per call.
 #include "fuzz_check.hpp"
 #include "fuzz_textures.hpp"
 
@@ -70,6 +84,67 @@ void check_status(areal::Status s, const areal::Error& e) {
         AREAL_FUZZ_CHECK(!e.message.empty() && e.message.find('\n') == std::string::npos);
 }
 
+#ifdef AREAL_FUZZ_QUERY_SMALL
+constexpr int MAX_FRAGMENTS_LOG2 = 12;
+#else
+constexpr int MAX_FRAGMENTS_LOG2 = 20;
+#endif
+/// Estimated exact work at most this: the exact calls run (query: skipped above it, up to
+/// WORK_REFUSED; query_small: scaled down to it).
+#ifdef AREAL_FUZZ_QUERY_SMALL
+constexpr double WORK_CAP = 4096.0;
+#else
+constexpr double WORK_CAP = 32768.0;
+#endif
+/// 4x the exact mode's bound (runtime/src/plane_polygon.hpp, EXACT_WORK_LIMIT = 2^20): the
+/// runtime refuses such quads and polygons from its estimate, at no cost.
+constexpr double WORK_REFUSED = 4.0 * 1048576.0;
+
+/// The part of the runtime's exact work estimate (runtime/src/plane_polygon.cpp,
+/// exact_work_estimate) that grows with the polygon's size: its sides' texel-line and
+/// tile-border crossings and its rows of tiles. `w`, `h`: texel (or finest node) lines per
+/// tile width; for the harness's textures the source size (raster: the table's; trees:
+/// 2^depth; the uniform leaf: 1). It mirrors the runtime's formula so that the bounds above
+/// hold; if the runtime's estimate changes, only the harness's speed does.
+double scaled_work(const areal::Vec2* p, std::size_t n, double w, double h) {
+    double work = 0, ymin = p[0].y, ymax = p[0].y;
+    for (std::size_t i = 0; i < n; ++i) {
+        const areal::Vec2& a = p[i];
+        const areal::Vec2& b = p[(i + 1) % n];
+        const double dx = std::fabs(b.x - a.x), dy = std::fabs(b.y - a.y);
+        work += dx * w + dy * h + (dx + dy) * (w + h + 1.0);
+        ymin = std::fmin(ymin, a.y);
+        ymax = std::fmax(ymax, a.y);
+    }
+    return work + (ymax - ymin);
+}
+
+/// integrate_polygon's: the polygon itself up to 12 vertices, else its fan of triangles
+/// from the first vertex (runtime/src/polygon_integral.cpp, DIRECT_VERTICES).
+double polygon_work(const std::vector<areal::Vec2>& p, double w, double h) {
+    if (p.size() <= 12) return scaled_work(p.data(), p.size(), w, h);
+    double work = 0;
+    for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+        const areal::Vec2 t[3] = {p[0], p[i], p[i + 1]};
+        work += scaled_work(t, 3, w, h);
+    }
+    return work;
+}
+
+/// Within (WORK_CAP, WORK_REFUSED): the exact calls would cost up to the runtime's bounds.
+bool heavy(double work) { return work > WORK_CAP && work < WORK_REFUSED; }
+
+#ifdef AREAL_FUZZ_QUERY_SMALL
+/// query_small: scales a heavy polygon about the origin by 2^-k (exact, bar underflow) so
+/// that its work is at most WORK_CAP; the work is linear in the scale.
+void scale_into_cap(areal::Vec2* p, std::size_t n, double work) {
+    if (!heavy(work)) return;
+    int k = 0;
+    while (std::ldexp(work, -k) > WORK_CAP) ++k;
+    for (std::size_t i = 0; i < n; ++i) p[i] = {std::ldexp(p[i].x, -k), std::ldexp(p[i].y, -k)};
+}
+#endif
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -84,10 +159,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static const double DELTAS[] = {0.05, 0.0, 1e-6, 0.5, 1.0, 0.01, 1e-3, 0.25};
     o.delta = DELTAS[(modes >> 5) & 7];
     const std::uint8_t limits = in.byte();
-    // Budgets up to 2^20 fragments (the default is 2^15): a caller's budget is honoured,
-    // and 2^31 of them would take minutes per input under the sanitizers (a run stalled on
-    // one such input), without reaching code smaller budgets do not.
-    if (limits & 1) o.max_fragments = std::uint64_t(1) << ((limits >> 3) % 21);
+    // Budgets up to 2^MAX_FRAGMENTS_LOG2 fragments (the default is 2^15): a caller's budget
+    // is honoured, and 2^31 of them would take minutes per input under the sanitizers (a run
+    // stalled on one such input), without reaching code smaller budgets do not.
+    if (limits & 1) o.max_fragments = std::uint64_t(1) << ((limits >> 3) % (MAX_FRAGMENTS_LOG2 + 1));
+#ifdef AREAL_FUZZ_QUERY_SMALL
+    else o.max_fragments = std::uint64_t(1) << MAX_FRAGMENTS_LOG2;
+#endif
     if (limits & 2) o.max_level = int(limits >> 3);
     if (limits & 4) o.fragment_shape = areal::FragmentShape::balanced;
     const bool balanced = o.fragment_shape == areal::FragmentShape::balanced || !o.cover_only;
@@ -108,6 +186,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         all_finite = all_finite && std::isfinite(v.x) && std::isfinite(v.y);
     }
+    const double tw = double(tex.info().source_width), th = double(tex.info().source_height);
+#ifdef AREAL_FUZZ_QUERY_SMALL
+    scale_into_cap(q, 4, scaled_work(q, 4, tw, th));
+#endif
 
     areal::Error e;
     areal::QuadResult r;
@@ -129,20 +211,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             else AREAL_FUZZ_CHECK(std::fabs(err - r.stats.area_error) <= 1e-6 * (1 + err));
         }
     }
-    // The exact calls cost their boundary's texel-line and tile crossings: up to the exact
-    // mode's bound (2^20, ~8 ms natively, ~10x that under the sanitizers) for quads just
-    // below it, which the fuzzer breeds and which cost the run its speed without teaching it
-    // more than smaller ones. Those are skipped: the exact path still runs on every quad up
-    // to ~2^15 crossings, and far beyond the bound (refused from the estimate alone).
-    const double ex = std::fmax(std::fmax(q[0].x, q[1].x), std::fmax(q[2].x, q[3].x)) -
-                      std::fmin(std::fmin(q[0].x, q[1].x), std::fmin(q[2].x, q[3].x));
-    const double ey = std::fmax(std::fmax(q[0].y, q[1].y), std::fmax(q[2].y, q[3].y)) -
-                      std::fmin(std::fmin(q[0].y, q[1].y), std::fmin(q[2].y, q[3].y));
-    const double side =
-        std::fmax(1.0, double(std::max(tex.info().source_width, tex.info().source_height)));
-    const double crossings = 2.0 * (ex + ey) * side + ex * ey;
-    const bool heavy = !(crossings < 32768.0) && !(crossings > 16.0 * 1048576.0);
-    if (!heavy) {
+    // query: the exact calls skip quads between WORK_CAP and WORK_REFUSED, which the fuzzer
+    // breeds and which cost up to a second each under the sanitizers without teaching it
+    // more than smaller ones (query_small scaled them above, so they run).
+    if (!heavy(scaled_work(q, 4, tw, th))) {
         s = tex.integrate_quad_exact(q, o, &r, &e);
         check_status(s, e);
         if (s == areal::Status::ok) AREAL_FUZZ_CHECK(finite(r.integral) && r.area >= 0);
@@ -163,7 +235,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double x = in.small(scale);
         poly.push_back({x, in.small(scale)});
     }
-    if (!heavy) {  // the extra vertices lie within the quad's scale (see above)
+#ifdef AREAL_FUZZ_QUERY_SMALL
+    scale_into_cap(poly.data(), poly.size(), polygon_work(poly, tw, th));
+#endif
+    if (!heavy(polygon_work(poly, tw, th))) {
         s = tex.integrate_polygon(poly.data(), poly.size(), o, &a, &e);
         check_status(s, e);
         if (s == areal::Status::ok) AREAL_FUZZ_CHECK(finite(a.integral) && a.area >= 0);
