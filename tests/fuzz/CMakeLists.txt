@@ -56,7 +56,7 @@ add_test(NAME fuzz_replay_query_mutations
          COMMAND fuzz_query_replay ${CORPUS}/query --mutations 20000)
 add_test(NAME fuzz_regressions_query
          COMMAND fuzz_query_replay ${CMAKE_CURRENT_SOURCE_DIR}/regressions/query)
-# The same queries with every call's work bounded to about 2^12 fragments or crossings (fast
+# The same queries with every call's work bounded to about 2^10 fragments or crossings (fast
 # enough under the sanitizers for long runs: docs/FAULTS.md); the same seeds and regressions.
 areal_fuzz_harness(query_small CORPUS query MUTATIONS 20000 SOURCES fuzz_query.cpp
                    LIBS areal::areal areal_format_writer

@@ -16,13 +16,14 @@
 //   (refused from the estimate alone); the runtime's own bounds (2^17 for integrate_quad's
 //   exact paths, 2^20 for the exact mode) do the rest. Tens of milliseconds per input
 //   under the sanitizers.
-// - `query_small` (AREAL_FUZZ_QUERY_SMALL): fragment budgets up to 2^12 (also in place of
-//   the default 2^15), and a quad or polygon whose estimated exact work lies between 2^12
+// - `query_small` (AREAL_FUZZ_QUERY_SMALL): fragment budgets up to 2^10 (also in place of
+//   the default 2^15), and a quad or polygon whose estimated exact work lies between 2^10
 //   and 4x the exact mode's bound is scaled down about the origin by a power of two (exact)
-//   until it is at most 2^12. Every call then runs on every input, every code path stays
+//   until it is at most 2^10. Every call then runs on every input, every code path stays
 //   reachable (a cover's fragment count depends on delta and the quad's shape, not on its
 //   size; the work bounds' refusals still come from the quads beyond 4x the bound), and an
-//   input costs at most about 2^12 fragments or crossings per call.
+//   input costs at most about 2^10 fragments or crossings per call (a few ms under the
+//   sanitizers; with 2^12 the run went at ~150 inputs/s on the loaded machine, too slow).
 #include "fuzz_check.hpp"
 #include "fuzz_textures.hpp"
 
@@ -85,14 +86,14 @@ void check_status(areal::Status s, const areal::Error& e) {
 }
 
 #ifdef AREAL_FUZZ_QUERY_SMALL
-constexpr int MAX_FRAGMENTS_LOG2 = 12;
+constexpr int MAX_FRAGMENTS_LOG2 = 10;
 #else
 constexpr int MAX_FRAGMENTS_LOG2 = 20;
 #endif
 /// Estimated exact work at most this: the exact calls run (query: skipped above it, up to
 /// WORK_REFUSED; query_small: scaled down to it).
 #ifdef AREAL_FUZZ_QUERY_SMALL
-constexpr double WORK_CAP = 4096.0;
+constexpr double WORK_CAP = 1024.0;
 #else
 constexpr double WORK_CAP = 32768.0;
 #endif
