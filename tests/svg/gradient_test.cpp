@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include <areal/packer/colour.hpp>
 #include <areal/packer/svg.hpp>
@@ -116,6 +117,128 @@ TEST(SvgGradient, DegenerateCases) {
     EXPECT_EQ(s.shapes[3].paint.color.g, 1.0);  // the fallback colour, with a warning
     EXPECT_EQ(s.shapes[3].paint.color.r, 1.0);
     EXPECT_EQ(s.gradients.size(), 0u);
+}
+
+// color-interpolation (SVG 1.1 11.7.1): an inherited property, cascaded like the others
+// (style attribute over presentation attribute over the parent's value; "inherit"; invalid
+// values ignored with a warning; keywords case-insensitive, "auto" = sRGB). A gradient takes
+// the value of the element the paint references, from its own ancestors in the document,
+// not the value of the template its href reaches.
+TEST(SvgGradient, ColorInterpolationCascade) {
+    const std::string stops =
+        "<stop offset='0' stop-color='red'/><stop offset='1' stop-color='blue'/>";
+    auto interpolation_of = [&](const std::string& defs, const std::string& id) {
+        const VectorScene s = doc(defs + "<rect width='10' height='10' fill='url(#" + id + ")'/>");
+        EXPECT_EQ(s.shapes.size(), 1u) << defs;
+        if (s.shapes.empty()) return std::string("none");
+        EXPECT_EQ(s.shapes[0].paint.kind, ScenePaint::Kind::gradient);
+        return std::string(s.gradients.at(s.shapes[0].paint.gradient).interpolation ==
+                                   SceneGradient::Interpolation::linear_rgb
+                               ? "linear"
+                               : "srgb");
+    };
+    const std::string g = "<linearGradient id='g'";
+    EXPECT_EQ(interpolation_of(g + ">" + stops + "</linearGradient>", "g"), "srgb");
+    EXPECT_EQ(interpolation_of(
+                  g + " color-interpolation='linearRGB'>" + stops + "</linearGradient>", "g"),
+              "linear");
+    EXPECT_EQ(interpolation_of(
+                  g + " color-interpolation='LinearRGB'>" + stops + "</linearGradient>", "g"),
+              "linear");
+    EXPECT_EQ(
+        interpolation_of(g + " color-interpolation='auto'>" + stops + "</linearGradient>", "g"),
+        "srgb");
+    // The style attribute beats the presentation attribute, both ways.
+    EXPECT_EQ(
+        interpolation_of(g + " color-interpolation='linearRGB' style='color-interpolation: sRGB'>" +
+                             stops + "</linearGradient>",
+                         "g"),
+        "srgb");
+    EXPECT_EQ(
+        interpolation_of(
+            g + " color-interpolation='sRGB' style='fill:red; COLOR-INTERPOLATION:linearRGB'>" +
+                stops + "</linearGradient>",
+            "g"),
+        "linear");
+    // Inherited from an ancestor of the gradient (defs, a group around the defs).
+    EXPECT_EQ(interpolation_of("<defs color-interpolation='linearRGB'>" + g + ">" + stops +
+                                   "</linearGradient></defs>",
+                               "g"),
+              "linear");
+    EXPECT_EQ(interpolation_of("<g style='color-interpolation:linearRGB'><defs>" + g + ">" + stops +
+                                   "</linearGradient></defs></g>",
+                               "g"),
+              "linear");
+    // A nearer declaration wins; "inherit" defers to the parent even over an attribute.
+    EXPECT_EQ(
+        interpolation_of("<defs color-interpolation='linearRGB'>" + g +
+                             " color-interpolation='sRGB'>" + stops + "</linearGradient></defs>",
+                         "g"),
+        "srgb");
+    EXPECT_EQ(
+        interpolation_of("<defs color-interpolation='linearRGB'>" + g +
+                             " color-interpolation='sRGB' style='color-interpolation:inherit'>" +
+                             stops + "</linearGradient></defs>",
+                         "g"),
+        "linear");
+    // An invalid value is ignored: the attribute (or the inherited value) stands.
+    EXPECT_EQ(interpolation_of("<defs color-interpolation='linearRGB'>" + g +
+                                   " style='color-interpolation:bogus'>" + stops +
+                                   "</linearGradient></defs>",
+                               "g"),
+              "linear");
+    // The painted shape's own value does not matter (the gradient element's does).
+    {
+        const VectorScene s = doc(g + ">" + stops +
+                                  "</linearGradient><rect width='10' height='10' fill='url(#g)' "
+                                  "color-interpolation='linearRGB'/>");
+        ASSERT_EQ(s.gradients.size(), 1u);
+        EXPECT_EQ(s.gradients[0].interpolation, SceneGradient::Interpolation::srgb);
+    }
+    // href: the referenced element's value, not the template's (both directions), for radial
+    // gradients too.
+    EXPECT_EQ(
+        interpolation_of("<radialGradient id='base' color-interpolation='linearRGB'>" + stops +
+                             "</radialGradient><radialGradient id='r' xlink:href='#base'/>",
+                         "r"),
+        "srgb");
+    EXPECT_EQ(interpolation_of("<radialGradient id='base'>" + stops +
+                                   "</radialGradient><radialGradient id='r' href='#base' "
+                                   "color-interpolation='linearRGB'/>",
+                               "r"),
+              "linear");
+    // An invalid value warns, as every invalid property does.
+    {
+        const VectorScene s = doc(g + " color-interpolation='bogus'>" + stops +
+                                  "</linearGradient><rect width='10' height='10' fill='url(#g)' "
+                                  "color-interpolation='nonsense'/>");
+        bool warned = false;
+        for (const SceneWarning& w : s.warnings)
+            warned = warned || w.message.find("color-interpolation") != std::string::npos;
+        EXPECT_TRUE(warned);
+    }
+}
+
+// linearRGB compositing (SVG 1.1 11.7.1 on shapes and groups) is not modelled: a translucent
+// element asking for it is warned about (with its line); an opaque one composes the same in
+// either space and is not.
+TEST(SvgGradient, LinearRgbCompositingWarns) {
+    auto warnings = [](const std::string& body) {
+        std::size_t n = 0;
+        for (const SceneWarning& w : doc(body).warnings)
+            n += w.message.find("linearRGB is supported on gradients only") != std::string::npos;
+        return n;
+    };
+    EXPECT_EQ(warnings("<rect width='10' height='10' color-interpolation='linearRGB'/>"), 0u);
+    EXPECT_EQ(warnings("<rect width='10' height='10' fill-opacity='0.5' "
+                       "color-interpolation='linearRGB'/>"),
+              1u);
+    EXPECT_EQ(warnings("<g opacity='0.5' style='color-interpolation:linearRGB'>"
+                       "<rect width='10' height='10' color-interpolation='sRGB'/></g>"),
+              1u);
+    EXPECT_EQ(warnings("<g color-interpolation='linearRGB'><rect width='10' height='10' "
+                       "fill='rgba(0,0,0,0.5)'/></g>"),
+              1u);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 //   reference's point colour.
 #include <areal/format/reader.hpp>
 #include <areal/format/vgeo.hpp>
+#include <areal/packer/svg.hpp>
 
 #include <gtest/gtest.h>
 
@@ -388,6 +389,155 @@ TEST(VectorGradient, OneThreadAndAllGiveTheSameBytes) {
     all.threads = 0;
     const auto a = pack(sc, one), b = pack(sc, all);
     EXPECT_EQ(a->bytes, b->bytes);
+}
+
+SceneGradient linear_rgb(SceneGradient g) {
+    g.interpolation = SceneGradient::Interpolation::linear_rgb;
+    return g;
+}
+
+/// Bright, opaque linearRGB gradients (every spread, a rotated one) under an opaque solid:
+/// SVG's colour is then affine in linear light between stop lines, so the stored field is
+/// exact (1e-9 relative against the slab reference, whose slabs are cut at every stop line;
+/// 1e-9 absolute pointwise) and needs no cuts but the stops'. The same scene in sRGB
+/// interpolation, within GRADIENT_TOLERANCE, needs many more (measured, and required to be
+/// at least 4x: the chord pieces).
+VectorScene bright_linear_rgb_scene(bool linear_light) {
+    auto pick = [&](SceneGradient g) { return linear_light ? linear_rgb(std::move(g)) : g; };
+    VectorScene sc;
+    add_shape(sc, {rect_ring(0.0, 0.0, 1.0, 1.0)}, premul(1, 1, 1, 1));
+    add_gradient_shape(sc, {rect_ring(0.05, 0.05, 0.95, 0.35)},
+                       pick(linear(0.1, 0.0, 0.9, 0.0, SceneSpread::pad,
+                                   {{0.0, premul(1, 0, 0, 1)},
+                                    {0.3, premul(0.2, 0.9, 0.1, 1)},
+                                    {0.6, premul(0.5, 0.5, 1, 1)},
+                                    {1.0, premul(0, 0, 0.05, 1)}})));
+    add_gradient_shape(sc, {rect_ring(0.05, 0.4, 0.95, 0.65)},
+                       pick(linear(0.3, 0.4, 0.42, 0.5, SceneSpread::repeat,
+                                   {{0.0, premul(1, 1, 0, 1)}, {1.0, premul(0, 0.3, 1, 1)}})));
+    SceneGradient r = linear(0.0, 0.0, 0.15, 0.0, SceneSpread::reflect,
+                             {{0.1, premul(0.9, 0.2, 0.6, 1)}, {0.8, premul(0.1, 1, 0.3, 1)}});
+    const double c = std::cos(0.4), s = std::sin(0.4);
+    r.to_gradient[0] = c, r.to_gradient[1] = -s, r.to_gradient[2] = s, r.to_gradient[3] = c;
+    add_gradient_shape(sc, {{{0.05, 0.7}, {0.95, 0.72}, {0.9, 0.95}, {0.1, 0.93}}}, pick(r));
+    add_shape(sc, {rect_ring(0.6, 0.2, 0.8, 0.8)}, premul(0.3, 0.2, 0.9, 1));
+    return sc;
+}
+
+TEST(VectorGradient, LinearRgbIsExactWhereOpaque) {
+    const VectorScene sc = bright_linear_rgb_scene(true);
+    auto p = pack(sc);
+    ASSERT_TRUE(p->texture);
+    EXPECT_TRUE(p->summary.warnings.empty());
+    const std::vector<Edge> lines = all_stop_lines(sc);
+    Rng rng;
+    for (int i = 0; i < 40; ++i) {
+        const double u0 = rng.uniform(0, 0.9), v0 = rng.uniform(0, 0.9);
+        const double u1 = u0 + rng.uniform(0.001, 0.1), v1 = v0 + rng.uniform(0.001, 0.1);
+        const Col want = integrate(sc, {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}}, lines);
+        expect_close(rect_integral(*p->texture, u0, v0, u1, v1), want, 1e-9, "rect");
+    }
+    for (int i = 0; i < 25; ++i) {
+        const double cx = rng.uniform(0.2, 0.8), cy = rng.uniform(0.2, 0.8), r = 0.15;
+        std::vector<ScenePoint> q;
+        double ang = rng.uniform(0, 1.5);
+        for (int k = 0; k < 4; ++k, ang += rng.uniform(0.6, 1.6))
+            q.push_back({cx + r * std::cos(ang), cy + r * std::sin(ang)});
+        expect_close(quad_exact(*p->texture, q), integrate(sc, q, lines), 1e-9, "quad");
+    }
+    const Col all = integrate(sc, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, lines);
+    const double* m = p->summary.mean;
+    expect_close({m[0], m[1], m[2], m[3]}, all, 1e-9, "root mean");
+    // Pointwise: the probe is a 1e-8 square against the colour at its centre, equal for an
+    // affine colour; a stop line through the probe (a kink, or the repeat's wrap, whose jump
+    // a probe straddles with probability ~1e-8 per line) moves it by at most the steepest
+    // slope (~10 per unit) times 1e-8.
+    const double err = max_point_error(*p->texture, sc, 3000, 0.0, 1.0);
+    EXPECT_LE(err, 1e-7);
+
+    auto srgb = pack(bright_linear_rgb_scene(false));
+    std::printf(
+        "linearRGB gradients: max point error %.3g, %llu segments, %llu bytes; the same in "
+        "sRGB: %llu segments, %llu bytes\n",
+        err, (unsigned long long)p->summary.segments, (unsigned long long)p->summary.packed_bytes,
+        (unsigned long long)srgb->summary.segments, (unsigned long long)srgb->summary.packed_bytes);
+    EXPECT_LE(4 * p->summary.segments, srgb->summary.segments);
+}
+
+/// linearRGB with translucency: the gradient composed over white and under a translucent
+/// solid (SVG composes in sRGB, so the colour is curved again and the chords come back),
+/// a translucent repeat, and a radial gradient: within the sRGB cases' tolerances.
+TEST(VectorGradient, LinearRgbTranslucentWithinTolerance) {
+    VectorScene sc;
+    add_shape(sc, {rect_ring(0.0, 0.0, 1.0, 1.0)}, premul(1, 1, 1, 1));
+    add_gradient_shape(sc, {rect_ring(0.05, 0.05, 0.95, 0.35)},
+                       linear_rgb(linear(0.1, 0.0, 0.9, 0.0, SceneSpread::pad,
+                                         {{0.0, premul(1, 0, 0, 1)},
+                                          {0.5, premul(0.5, 0.5, 1, 0.3)},
+                                          {1.0, premul(0, 0, 0.05, 1)}})));
+    add_gradient_shape(
+        sc, {rect_ring(0.05, 0.4, 0.55, 0.65)},
+        linear_rgb(linear(0.3, 0.4, 0.42, 0.5, SceneSpread::repeat,
+                          {{0.0, premul(1, 1, 0, 1)}, {1.0, premul(0, 0.3, 1, 0.4)}}, 0.8)));
+    add_shape(sc, {rect_ring(0.6, 0.2, 0.8, 0.6)}, premul(0.3, 0.2, 0.9, 0.5));
+    auto p = pack(sc);
+    EXPECT_TRUE(p->summary.warnings.empty());
+    const double err = max_point_error(*p->texture, sc, 3000, 0.0, 0.66);
+    std::printf("translucent linearRGB gradients: max point error %.3g (tolerance %.3g)\n", err,
+                packer::vector::GRADIENT_TOLERANCE);
+    EXPECT_LE(err, packer::vector::GRADIENT_TOLERANCE);
+
+    VectorScene rad;
+    add_shape(rad, {rect_ring(0.0, 0.0, 1.0, 1.0)}, premul(0, 0, 0, 1));
+    SceneGradient g;
+    g.kind = SceneGradient::Kind::radial;
+    g.cx = 0.5, g.cy = 0.5, g.r = 0.2, g.fx = 0.45, g.fy = 0.47;
+    g.spread = SceneSpread::reflect;
+    // (No channel near 0 where alpha < 1: composed over a background in sRGB, such a
+    // channel's linear-light slope is steep and the sectors times the chords would pass
+    // GRADIENT_MAX_CUTS; the packer then falls back to the mean with a warning.)
+    g.stops = {{0.0, premul(1, 1, 1, 1)},
+               {0.5, premul(1, 0.5, 0.2, 0.6)},
+               {1.0, premul(0.1, 0.05, 0.4, 1)}};
+    add_gradient_shape(rad, {rect_ring(0.2, 0.2, 0.8, 0.8)}, linear_rgb(g));
+    auto q = pack(rad);
+    EXPECT_TRUE(q->summary.warnings.empty());
+    const double rerr = max_point_error(*q->texture, rad, 3000, 0.0, 1.0);
+    std::printf("radial linearRGB gradient: max point error %.3g (tolerance %.3g), %llu bytes\n",
+                rerr, packer::vector::RADIAL_TOLERANCE,
+                (unsigned long long)q->summary.packed_bytes);
+    EXPECT_LE(rerr, packer::vector::RADIAL_TOLERANCE);
+}
+
+/// From SVG text to the texture: red to blue across a rect, the middle is half of each in
+/// linear light with linearRGB (0.5, 0, 0.5) and the decoding of the encoded half with sRGB
+/// (0.214...), everywhere along the gradient within 1e-7 of the linear ramp (only the stop
+/// lines' cuts: the colour is exactly affine).
+TEST(VectorGradient, LinearRgbFromSvgText) {
+    auto scene = [](const char* interpolation) {
+        return packer::svg::parse_string(
+            std::string("<svg xmlns='http://www.w3.org/2000/svg' width='100' height='100'>"
+                        "<linearGradient id='g' color-interpolation='") +
+                interpolation +
+                "'><stop offset='0' stop-color='red'/><stop offset='1' stop-color='blue'/>"
+                "</linearGradient><rect width='100' height='100' fill='url(#g)'/></svg>",
+            "linear_rgb.svg");
+    };
+    auto lin = pack(scene("linearRGB")), srgb = pack(scene("sRGB"));
+    const double e = 1e-6;
+    auto at = [&](const Packed& p, double u) {
+        const Rgba c = rect_integral(*p.texture, u, 0.5, u + e, 0.5 + e);
+        return std::array<double, 4>{c.r / (e * e), c.g / (e * e), c.b / (e * e), c.a / (e * e)};
+    };
+    for (double u = 0.01; u < 0.99; u += 0.0731) {
+        const auto c = at(*lin, u);
+        const double x = u + e / 2;
+        EXPECT_NEAR(c[0], 1 - x, 1e-7) << u;
+        EXPECT_NEAR(c[2], x, 1e-7) << u;
+        EXPECT_NEAR(c[3], 1, 1e-9) << u;
+    }
+    EXPECT_NEAR(at(*srgb, 0.5 - e / 2)[0], double(dec(0.5L)), 2.5e-4);  // within GRADIENT_TOLERANCE
+    EXPECT_LT(lin->summary.segments * 4, srgb->summary.segments);
 }
 
 }  // namespace

@@ -94,7 +94,8 @@ inline long double gradient_t(const packer::SceneGradient& g, long double x, lon
 }
 
 /// The gradient's colour at a point in SVG's composition space (premultiplied sRGB-encoded,
-/// stops interpolated premultiplied, the paint's opacity applied).
+/// stops interpolated premultiplied, the paint's opacity applied). color-interpolation
+/// linearRGB (SVG 1.1 11.7.1): the stops are interpolated in linear light, then encoded.
 inline Col gradient_color(const packer::SceneGradient& g, long double x, long double y) {
     long double t = gradient_t(g, x, y);
     if (g.spread == packer::SceneSpread::repeat) t -= std::floor(t);
@@ -104,9 +105,10 @@ inline Col gradient_color(const packer::SceneGradient& g, long double x, long do
     }
     t = std::clamp(t, 0.0L, 1.0L);
     const auto& st = g.stops;
+    const bool linear = g.interpolation == packer::SceneGradient::Interpolation::linear_rgb;
     auto enc_stop = [&](std::size_t k) {
         const SceneColor& c = st[k].color;
-        return to_srgb({c.r, c.g, c.b, c.a});
+        return linear ? Col{c.r, c.g, c.b, c.a} : to_srgb({c.r, c.g, c.b, c.a});
     };
     Col c = enc_stop(st.size() - 1);
     if (t < st[0].offset) c = enc_stop(0);
@@ -119,6 +121,7 @@ inline Col gradient_color(const packer::SceneGradient& g, long double x, long do
                  p.a + (q.a - p.a) * f};
         }
     }
+    if (linear) c = to_srgb(c);
     const long double o = g.opacity;
     return {c.r * o, c.g * o, c.b * o, c.a * o};
 }
@@ -231,7 +234,9 @@ inline Col integrate(const VectorScene& sc, const std::vector<ScenePoint>& query
             const long double um = 0.5L * (ys[i + 1].first + ys[i + 1].second);
             const long double w6 = (xb - xa) / 6;
             const long double mx = w6 * (xa * ha + 4 * xm * (um - lm) + xb * hb);
-            auto half_sq = [](long double lo, long double hi) { return 0.5L * (hi - lo) * (hi + lo); };
+            auto half_sq = [](long double lo, long double hi) {
+                return 0.5L * (hi - lo) * (hi + lo);
+            };
             const long double my =
                 w6 * (half_sq(ys[i].first, ys[i + 1].first) + 4 * half_sq(lm, um) +
                       half_sq(ys[i].second, ys[i + 1].second));

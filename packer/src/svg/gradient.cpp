@@ -104,6 +104,9 @@ ResolvedPaint resolve_gradient(const pugi::xml_node& element, const BoundingBox&
     SceneGradient g;
     g.stops = stops_of(chain, c);
     g.opacity = opacity;
+    // SVG 1.1 11.7.1: the referenced element's own (computed) value, not its template's.
+    if (linear_rgb_interpolation(element))
+        g.interpolation = SceneGradient::Interpolation::linear_rgb;
     if (g.stops.empty()) return out;  // SVG 1.1 13.2.4: no stops paint nothing
     const auto last_stop = [&]() {
         ResolvedPaint solid;

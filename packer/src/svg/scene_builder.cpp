@@ -209,6 +209,7 @@ void SceneBuilder::switch_element(const pugi::xml_node& element, Context c) {
     // Illustrator's exports need (a foreignObject with requiredExtensions, then the art).
     if (c.style.opacity == 0) return;
     if (c.style.opacity < 1) c.layer = new_layer(c.layer, c.style.opacity);
+    if (c.style.opacity < 1) warn_linear_compositing(c.style, true, m_doc.line_of(element));
     m_stack.push_back(element);
     for (const pugi::xml_node& child : element.children()) {
         if (child.type() != pugi::node_element || svg_local_name(child).empty()) continue;
@@ -217,6 +218,16 @@ void SceneBuilder::switch_element(const pugi::xml_node& element, Context c) {
         break;
     }
     m_stack.pop_back();
+}
+
+void SceneBuilder::warn_linear_compositing(const ComputedStyle& style, bool translucent,
+                                           std::uint32_t line) {
+    // SVG 1.1 11.7.1 also asks linearRGB of alpha compositing; only gradients honour it (an
+    // opaque element composes the same in either space, so only translucency is reported).
+    if (style.linear_rgb && translucent)
+        warn(line,
+             "color-interpolation: linearRGB is supported on gradients only; this "
+             "element is composed in sRGB");
 }
 
 std::uint32_t SceneBuilder::new_layer(std::uint32_t parent, double opacity) {
@@ -231,6 +242,7 @@ std::uint32_t SceneBuilder::new_layer(std::uint32_t parent, double opacity) {
 void SceneBuilder::group(const pugi::xml_node& element, Context c) {
     if (c.style.opacity == 0) return;  // paints nothing at all
     if (c.style.opacity < 1) c.layer = new_layer(c.layer, c.style.opacity);
+    if (c.style.opacity < 1) warn_linear_compositing(c.style, true, m_doc.line_of(element));
     m_stack.push_back(element);
     walk_children(element, c);
     m_stack.pop_back();
@@ -302,6 +314,7 @@ void SceneBuilder::use(const pugi::xml_node& element, const Context& context) {
     c.ctm = c.ctm * Affine::translate(x, y);
     if (c.style.opacity == 0) return;
     if (c.style.opacity < 1) c.layer = new_layer(c.layer, c.style.opacity);
+    if (c.style.opacity < 1) warn_linear_compositing(c.style, true, m_doc.line_of(element));
     m_stack.push_back(element);
     const std::string name = svg_local_name(target);
     if (name == "symbol" || name == "svg") {

@@ -66,6 +66,9 @@ class SceneBuilder {
     void add_shape(std::vector<SceneRing> rings, FillRule rule, const ScenePaint& paint,
                    std::uint32_t layer, std::uint32_t line);
     std::uint32_t new_layer(std::uint32_t parent, double opacity);
+    /// Warns when `style` asks for linearRGB compositing of a translucent element.
+    void warn_linear_compositing(const ComputedStyle& style, bool translucent, std::uint32_t line);
+    bool translucent(const ScenePaint& paint) const;
 
     const XmlDocument& m_doc;
     ParseOptions m_options;

@@ -103,6 +103,7 @@ void SceneBuilder::shape(const std::string& name, const pugi::xml_node& element,
     double folded = s.opacity;
     if (fills && strokes && s.opacity < 1) {
         layer = new_layer(c.layer, s.opacity);
+        warn_linear_compositing(s, true, line);
         folded = 1;
     }
     try {
@@ -127,7 +128,16 @@ void SceneBuilder::emit_fill(const Path& path, const ScenePaint& paint, const Co
         for (const Vec2& p : f.points) ring.push_back({p.x, p.y});
         rings.push_back(std::move(ring));
     }
+    warn_linear_compositing(c.style, translucent(paint), line);
     add_shape(std::move(rings), c.style.fill_rule, paint, layer, line);
+}
+
+bool SceneBuilder::translucent(const ScenePaint& paint) const {
+    if (paint.kind == ScenePaint::Kind::solid) return paint.color.a < 1;
+    const SceneGradient& g = m_scene.gradients.at(paint.gradient);
+    bool any = g.opacity < 1;
+    for (const SceneGradientStop& s : g.stops) any = any || s.color.a < 1;
+    return any;
 }
 
 void SceneBuilder::emit_stroke(const Path& path, const ScenePaint& paint, const Context& c,
@@ -180,6 +190,7 @@ void SceneBuilder::emit_stroke(const Path& path, const ScenePaint& paint, const 
         }
         rings.push_back(std::move(ring));
     }
+    warn_linear_compositing(c.style, translucent(paint), line);
     add_shape(std::move(rings), FillRule::nonzero, paint, layer, line);
 }
 

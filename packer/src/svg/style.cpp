@@ -65,6 +65,13 @@ bool parse_dasharray(std::string_view text, std::vector<StyleLength>& out) {
     return true;
 }
 
+/// auto | sRGB | linearRGB (lower-cased); "auto" leaves the choice to the renderer: sRGB.
+bool parse_color_interpolation(const std::string& v, bool& linear_rgb) {
+    if (v != "auto" && v != "srgb" && v != "linearrgb") return false;
+    linear_rgb = v == "linearrgb";
+    return true;
+}
+
 /// Sets one property; false if the value is invalid (the declaration is then ignored).
 /// `known` says whether `name` is a property this front end models.
 bool apply(const std::string& name, const std::string& raw, ComputedStyle& s,
@@ -141,6 +148,10 @@ bool apply(const std::string& name, const std::string& raw, ComputedStyle& s,
         else if (v == "hidden" || v == "collapse") s.visible = false;
         else return false;
         return true;
+    }
+    if (name == "color-interpolation") {
+        if (inherit) return s.linear_rgb = parent.linear_rgb, true;
+        return parse_color_interpolation(v, s.linear_rgb);
     }
     if (name == "display") {
         s.display_none = inherit ? parent.display_none : v == "none";
@@ -263,6 +274,7 @@ bool is_property(const std::string& name) {
                                         "stop-color",
                                         "visibility",
                                         "display",
+                                        "color-interpolation",
                                         "clip-path",
                                         "mask",
                                         "filter",
@@ -305,6 +317,40 @@ ComputedStyle compute_style(const pugi::xml_node& element, const ComputedStyle& 
                 declare(d.first, d.second, s, parent, warn);
     }
     return s;
+}
+
+}  // namespace areal::packer::svg
+
+namespace areal::packer::svg {
+
+bool linear_rgb_interpolation(const pugi::xml_node& element) {
+    // Up the document tree to the first element whose own declaration decides: the same
+    // precedence as compute_style (the style attribute's last valid declaration, else the
+    // presentation attribute; "inherit" or nothing defers to the parent), for one inherited
+    // property, without computing the rest.
+    enum class Said { nothing, inherit, value };
+    auto said = [](const std::string& raw, bool& linear) {
+        const std::string v = lower_trimmed(raw);
+        if (v == "inherit") return Said::inherit;
+        return parse_color_interpolation(v, linear) ? Said::value : Said::nothing;
+    };
+    for (pugi::xml_node n = element; n && n.type() == pugi::node_element; n = n.parent()) {
+        bool linear = false;
+        Said decl = Said::nothing;
+        if (const pugi::xml_attribute st = n.attribute("style")) {
+            for (const auto& d : style_declarations(st.value())) {
+                if (d.first != "color-interpolation") continue;
+                bool l = false;
+                const Said k = said(d.second, l);
+                if (k != Said::nothing) decl = k, linear = l;
+            }
+        }
+        if (decl == Said::nothing)
+            if (const pugi::xml_attribute a = n.attribute("color-interpolation"))
+                decl = said(a.value(), linear);
+        if (decl == Said::value) return linear;
+    }
+    return false;
 }
 
 }  // namespace areal::packer::svg

@@ -49,6 +49,8 @@ struct ComputedStyle {
     StyleLength dashoffset;
     EncodedColour colour;  ///< the `color` property, for currentColor
     bool visible = true;
+    /// color-interpolation is linearRGB (sRGB and auto: false). Only gradients use it.
+    bool linear_rgb = false;
     // not inherited
     double opacity = 1;
     bool display_none = false;
@@ -64,5 +66,12 @@ ComputedStyle compute_style(const pugi::xml_node& element, const ComputedStyle& 
 
 /// Parses a paint value (none, currentColor, a colour, url(#id) [fallback]).
 bool parse_paint(const std::string& text, Paint& out);
+
+/// The computed color-interpolation of `element` is linearRGB, by the cascade above (its
+/// style attribute over its presentation attribute, else inherited from its parent, else the
+/// initial sRGB; invalid values ignored). For a gradient SVG 1.1 takes the value of the
+/// element the paint references, not of the elements its href reaches; its ancestors are
+/// those of the document tree.
+bool linear_rgb_interpolation(const pugi::xml_node& element);
 
 }  // namespace areal::packer::svg

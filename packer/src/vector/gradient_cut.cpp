@@ -36,11 +36,33 @@ SceneColor over_white(const SceneColor& e) {
 }
 SceneColor over_black(const SceneColor& e) { return {e.r, e.g, e.b, 1}; }
 
-/// The largest pointwise difference, in linear light, between the colour at parameter
-/// x in [0, 1] of an encoded affine function (ea -> eb) and the chord of its linear-light
-/// values, sampled at `samples` interior points, alone and over opaque white and black.
-double chord_error(const SceneColor& ea, const SceneColor& eb, int samples) {
+/// The gradient's colour between two stops in its interpolation space (gradient_space_at):
+/// affine there, so known from two samples, and encoded on demand. `at(x)` is the encoded
+/// colour at x in [0, 1] of [lo, hi] (x outside it extrapolates the affine function).
+struct StopInterval {
+    const SceneGradient* g;
+    SceneColor s0, s1;  ///< in the interpolation space at the interval's ends
+    StopInterval(const SceneGradient& grad, double lo, double hi) : g(&grad) {
+        // Two interior samples extrapolated to the ends (the ends themselves may sit on a
+        // jump: a stop with the same offset, a repeat's wrap).
+        const SceneColor a = gradient_space_at(grad, lo + 0.25 * (hi - lo));
+        const SceneColor b = gradient_space_at(grad, lo + 0.75 * (hi - lo));
+        s0 = lerp(a, b, -0.5);
+        s1 = lerp(a, b, 1.5);
+    }
+    SceneColor at(double x) const { return gradient_encoded_from_space(*g, lerp(s0, s1, x)); }
+    SceneColor end0() const { return gradient_encoded_from_space(*g, s0); }
+    SceneColor end1() const { return gradient_encoded_from_space(*g, s1); }
+};
+
+/// The largest pointwise difference, in linear light, between the colour at x in [x0, x1]
+/// of an interval's encoded colour and the chord of its linear-light values over [x0, x1],
+/// sampled at `samples` interior points, alone and over opaque white and black.
+double chord_error(const StopInterval& f, double x0, double x1, int samples) {
     double worst = 0;
+    const SceneColor sa = lerp(f.s0, f.s1, x0), sb = lerp(f.s0, f.s1, x1);
+    const SceneColor ea = gradient_encoded_from_space(*f.g, sa);
+    const SceneColor eb = gradient_encoded_from_space(*f.g, sb);
     for (int bg = 0; bg < 3; ++bg) {
         auto put = [bg](const SceneColor& e) {
             return premultiplied_linear(bg == 0 ? e : bg == 1 ? over_white(e) : over_black(e));
@@ -48,7 +70,8 @@ double chord_error(const SceneColor& ea, const SceneColor& eb, int samples) {
         const SceneColor la = put(ea), lb = put(eb);
         for (int k = 1; k <= samples; ++k) {
             const double x = double(k) / (samples + 1);
-            worst = std::max(worst, max_diff(put(lerp(ea, eb, x)), lerp(la, lb, x)));
+            const SceneColor e = gradient_encoded_from_space(*f.g, lerp(sa, sb, x));
+            worst = std::max(worst, max_diff(put(e), lerp(la, lb, x)));
         }
     }
     return worst;
@@ -99,11 +122,8 @@ std::vector<double> stop_breaks(const SceneGradient& g, double tol) {
         if (k + 1 == s.size()) break;
         const double b = std::clamp(s[k + 1].offset, a, 1.0);
         if (!(b > a)) continue;
-        const SceneColor ea = gradient_encoded_at(g, a + (b - a) * 0.25);
-        const SceneColor eb = gradient_encoded_at(g, a + (b - a) * 0.75);
-        // The encoded colour is affine on [a, b]: extrapolate the two interior samples to
-        // the ends (the ends themselves may sit on a jump).
-        const SceneColor e0 = lerp(ea, eb, -0.5), e1 = lerp(ea, eb, 1.5);
+        const StopInterval f(g, a, b);
+        const SceneColor e0 = f.end0(), e1 = f.end1();
         // The chord of a function with |f''| <= M over a piece of length h is within
         // h^2 M / 8 of it; the sRGB decoding has |dec''| <= 3.1, so with straight colours
         // changing by D across the interval, n = D sqrt(3.1 / (8 tol)) equal pieces suffice
@@ -112,15 +132,15 @@ std::vector<double> stop_breaks(const SceneGradient& g, double tol) {
         // greedily instead: from each break, the longest piece that passes the sampled
         // check (8 interior points, alone, over white and over black), found by doubling
         // from the uniform estimate and then bisecting; never shorter than 2^-12 of it.
+        // (linearRGB: the colour is affine in linear light, so alone or opaque an interval
+        // passes whole; only translucency over a background, composed in sRGB, curves it.)
         const double D = max_diff(e1, e0) + std::fabs(e1.a - e0.a);
         const double h0 = std::clamp(1.0 / std::max(1.0, std::ceil(D * std::sqrt(3.1 / (8 * tol)))),
                                      1.0 / 4096, 1.0);
         // 0.9 tol: the samples miss up to ~1.2 % of a piece's largest chord error (at 4/9 and
         // 5/9 of a concave bump peaking at 1/2), and compositions other than the three
         // checked (under a translucent shape) shift it a little.
-        auto passes = [&](double x0, double x1) {
-            return chord_error(lerp(e0, e1, x0), lerp(e0, e1, x1), 8) <= 0.9 * tol;
-        };
+        auto passes = [&](double x0, double x1) { return chord_error(f, x0, x1, 8) <= 0.9 * tol; };
         double x = 0;
         while (x < 1) {
             double lo = std::min(h0, 1 - x);
@@ -169,7 +189,7 @@ SceneColor premultiplied_linear(const SceneColor& enc) {
             srgb_decode(enc.b / enc.a) * enc.a, enc.a};
 }
 
-SceneColor gradient_encoded_at(const SceneGradient& g, double t) {
+SceneColor gradient_space_at(const SceneGradient& g, double t) {
     double s = t;
     if (g.spread == SceneSpread::repeat) {
         s = t - std::floor(t);
@@ -183,16 +203,27 @@ SceneColor gradient_encoded_at(const SceneGradient& g, double t) {
     // The last stop at or before s (so a later stop at the same offset wins, as SVG says).
     std::size_t k = 0;
     while (k + 1 < st.size() && std::clamp(st[k + 1].offset, 0.0, 1.0) <= s) ++k;
+    const bool linear = g.interpolation == SceneGradient::Interpolation::linear_rgb;
+    auto stop = [&](std::size_t i) {
+        return linear ? st[i].color : premultiplied_srgb(st[i].color);
+    };
     SceneColor c;
     const double a = std::clamp(st[k].offset, 0.0, 1.0);
     if (k + 1 == st.size() || s < a) {
-        c = premultiplied_srgb(s < a ? st[0].color : st[k].color);
+        c = stop(s < a ? 0 : k);
     } else {
         const double b = std::clamp(st[k + 1].offset, 0.0, 1.0);
-        c = lerp(premultiplied_srgb(st[k].color), premultiplied_srgb(st[k + 1].color),
-                 b > a ? (s - a) / (b - a) : 1.0);
+        c = lerp(stop(k), stop(k + 1), b > a ? (s - a) / (b - a) : 1.0);
     }
     return {c.r * g.opacity, c.g * g.opacity, c.b * g.opacity, c.a * g.opacity};
+}
+
+SceneColor gradient_encoded_from_space(const SceneGradient& g, const SceneColor& c) {
+    return g.interpolation == SceneGradient::Interpolation::linear_rgb ? premultiplied_srgb(c) : c;
+}
+
+SceneColor gradient_encoded_at(const SceneGradient& g, double t) {
+    return gradient_encoded_from_space(g, gradient_space_at(g, t));
 }
 
 double gradient_parameter(const SceneGradient& g, double u, double v) {
@@ -299,13 +330,12 @@ GradientPiece GradientCut::linear_piece(double u, double v) const {
         p.base = gradient_encoded_at(*m_g, t);
         return p;
     }
-    // Affine inside the piece: extrapolate two interior samples to the ends.
-    const SceneColor a = gradient_encoded_at(*m_g, lo + 0.25 * (hi - lo));
-    const SceneColor b = gradient_encoded_at(*m_g, lo + 0.75 * (hi - lo));
+    // Affine inside the piece (in the interpolation space): its ends from two interior samples.
+    const StopInterval f(*m_g, lo, hi);
     p.params = 1;
     p.p[0] = {m_tu, m_tv, m_t0, lo, hi};
-    p.base = lerp(a, b, -0.5);
-    p.d[0] = minus(lerp(a, b, 1.5), p.base);
+    p.base = f.end0();
+    p.d[0] = minus(f.end1(), p.base);
     return p;
 }
 
@@ -347,16 +377,14 @@ double max_parameter_slope(const SceneGradient& g) {
         const double a = std::clamp(st[k].offset, 0.0, 1.0);
         const double b = std::clamp(st[k + 1].offset, a, 1.0);
         if (!(b > a)) continue;  // a jump: on a cut line (see above)
-        const SceneColor ea = gradient_encoded_at(g, a + 0.25 * (b - a));
-        const SceneColor eb = gradient_encoded_at(g, a + 0.75 * (b - a));
-        const SceneColor e0 = lerp(ea, eb, -0.5), e1 = lerp(ea, eb, 1.5);
+        const StopInterval f(g, a, b);
         for (int bg = 0; bg < 3; ++bg) {
             auto put = [bg](const SceneColor& e) {
                 return premultiplied_linear(bg == 0 ? e : bg == 1 ? over_white(e) : over_black(e));
             };
-            SceneColor prev = put(e0);
+            SceneColor prev = put(f.end0());
             for (int i = 1; i <= 64; ++i) {
-                const SceneColor c = put(lerp(e0, e1, i / 64.0));
+                const SceneColor c = put(f.at(i / 64.0));
                 slope = std::max(slope, max_diff(c, prev) / ((b - a) / 64));
                 prev = c;
             }
@@ -517,12 +545,11 @@ GradientPiece GradientCut::radial_piece(double u, double v) const {
     // Every break below t_reach is kept, so [lo, t_reach] holds none: one affine piece.
     const double hi = k == m_breaks.size() ? std::max(m_treach, lo + 1e-9) : m_breaks[k];
     GradientPiece p;
-    const SceneColor a = gradient_encoded_at(g, lo + 0.25 * (hi - lo));
-    const SceneColor b = gradient_encoded_at(g, lo + 0.75 * (hi - lo));
+    const StopInterval f(g, lo, hi);
     p.params = 1;
     p.p[0] = {pu, pv, p0, lo, hi};
-    p.base = lerp(a, b, -0.5);
-    p.d[0] = minus(lerp(a, b, 1.5), p.base);
+    p.base = f.end0();
+    p.d[0] = minus(f.end1(), p.base);
     return p;
 }
 

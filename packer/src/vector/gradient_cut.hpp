@@ -1,8 +1,11 @@
 // Gradient paints, cut into pieces on which the composed colour is stored affine.
 //
 // SVG interpolates gradient stops (and composes) in sRGB-encoded premultiplied values; the
-// texture stores linear light. Along a linear gradient the encoded colour is affine in the
-// gradient parameter t between consecutive stops, so the colour in linear light is the sRGB
+// texture stores linear light. (color-interpolation="linearRGB" on the gradient interpolates
+// the stops in linear light instead: the colour is then affine along t between stops, and
+// the same cutting finds that every stop interval passes whole unless translucency over
+// other shapes, composed in sRGB, curves it.) Along a linear gradient the encoded colour is affine
+// in the gradient parameter t between consecutive stops, so the colour in linear light is the sRGB
 // decoding of an affine function: smooth, not affine. The packer cuts the shape with lines
 // of constant t at every stop offset (and its repeats and reflections) and in between at
 // enough further values of t that, on each piece, the linear-light colour differs from its
@@ -46,9 +49,11 @@ struct AffineParam {
     double lo = 0, hi = 1;
 };
 
-/// The piece of a gradient around a point: the gradient's encoded colour (premultiplied
-/// sRGB, opacity applied) on it is base + sum_j d[j] * (p_j - lo_j) / (hi_j - lo_j).
-/// params = 0: constant base.
+/// The piece of a gradient around a point: base + d[j] is the gradient's encoded colour
+/// (premultiplied sRGB, opacity applied) where p_j = hi_j, base where every p_j = lo_j; with
+/// sRGB interpolation the encoded colour on the piece is base + sum_j d[j] * (p_j - lo_j) /
+/// (hi_j - lo_j), with linearRGB its linear-light value is affine instead (the packer stores
+/// the chord through the corners either way). params = 0: constant base.
 struct GradientPiece {
     int params = 0;
     AffineParam p[2];
@@ -95,6 +100,11 @@ class GradientCut {
 /// The gradient's encoded colour (premultiplied sRGB, opacity applied) at parameter t,
 /// spread applied (pad, reflect, repeat).
 SceneColor gradient_encoded_at(const SceneGradient& g, double t);
+/// The same in the gradient's interpolation space, where it is affine between stops:
+/// premultiplied sRGB-encoded (sRGB), premultiplied linear light (linearRGB).
+SceneColor gradient_space_at(const SceneGradient& g, double t);
+/// A colour of the interpolation space, encoded (premultiplied sRGB).
+SceneColor gradient_encoded_from_space(const SceneGradient& g, const SceneColor& c);
 /// The gradient parameter at texture point (u, v): linear, the projection onto p1 -> p2;
 /// radial, the circle through the point of the family from the focus to the circle.
 double gradient_parameter(const SceneGradient& g, double u, double v);

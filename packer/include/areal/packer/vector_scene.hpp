@@ -55,12 +55,16 @@ struct SceneGradient {
     std::vector<SceneGradientStop> stops;  ///< at least one
     /// The element's opacity factor (fill-opacity x opacity) to multiply the stops by.
     double opacity = 1;
+    /// The space the stops are interpolated in (SVG's color-interpolation on the gradient
+    /// element): sRGB-encoded premultiplied values (the default, and "auto"), or linear-light
+    /// premultiplied values (linearRGB). Either way the result is composed in sRGB.
+    enum class Interpolation { srgb, linear_rgb } interpolation = Interpolation::srgb;
 };
 
 /// What fills a shape: one colour, or a gradient (index into VectorScene::gradients).
 struct ScenePaint {
     enum class Kind { solid, gradient } kind = Kind::solid;
-    SceneColor color;          ///< for solid
+    SceneColor color;            ///< for solid
     std::uint32_t gradient = 0;  ///< for gradient
 };
 
