@@ -7,6 +7,7 @@ add_library(areal_packer STATIC
   src/raster_table.cpp
   src/raster_blocked_build.cpp
   src/raster_blocked_build_pack.cpp
+  src/raster_depth.cpp
   src/memory_budget.cpp
   src/stderr_filter.cpp
   src/inspect.cpp

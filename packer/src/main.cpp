@@ -87,20 +87,27 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"blocked", "exact64"}));
     int max_level = -1;
     pack->add_option("--max-level", max_level,
-                     "the finest tree level kept (SVG inputs; 1..24): squares of 2^-N of the "
-                     "texture; default: from --finest-footprint, else 16, and never deeper "
-                     "than the art needs")
+                     "the finest tree level kept (1..24): squares of 2^-N of the texture; "
+                     "default: from --finest-footprint, else 16 (SVG) or the image's own depth "
+                     "(raster: never finer; a coarser level keeps min(side, 2^N) texels per "
+                     "side, each the exact box average of the source over its square)")
         ->check(CLI::Range(1, 24));
     double finest_footprint = 0;
     pack->add_option("--finest-footprint", finest_footprint,
                      "the texture-plane width of the smallest pixel footprint the scene will "
                      "produce, in unit-texture units (areal-view prints it): no level finer "
-                     "than it is kept (SVG inputs)")
+                     "than it is kept, ceil(log2(1/X)) (SVG and raster inputs)")
         ->check(CLI::Range(1e-9, 1.0));
     bool strict = false;
     pack->add_flag("--strict", strict,
                    "SVG inputs: unsupported content (text, filters, masks, ...) is an error, "
                    "not a warning");
+    std::uint64_t svg_max_points = 0;  // 0: the SVG parser's default, 2^21
+    pack->add_option("--max-svg-points", svg_max_points,
+                     "SVG inputs: most flattened points in the whole document (default "
+                     "2097152 = 2^21, a bound for untrusted files; packing costs about 1.2 KB "
+                     "of memory and 10 us of CPU per point, ~2.6 GB and ~25 s at the default)")
+        ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 30));
     bool sync = false;
     pack->add_flag("--sync", sync,
                    "fsync the output before renaming it into place, so it survives a power "
@@ -145,6 +152,7 @@ int main(int argc, char** argv) {
             options.max_level = max_level;
             options.finest_footprint = finest_footprint;
             options.strict = strict;
+            options.svg_max_points = svg_max_points;
             options.payload =
                 payload == "exact64" ? RasterPayloadChoice::exact64 : RasterPayloadChoice::blocked;
             options.max_output_bytes =

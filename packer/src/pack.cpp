@@ -11,6 +11,7 @@
 #include <areal/packer/vector_pack.hpp>
 #include "raster_blocked_build_pack.hpp"
 #include "memory_budget.hpp"
+#include "raster_depth.hpp"
 #include "raster_source.hpp"
 #include "raster_table.hpp"
 #include "stderr_filter.hpp"
@@ -157,9 +158,12 @@ void describe(const std::string& input, const SourceLayout& l, Built& b) {
     fmt::InfoRecord& ir = b.info.record;
     ir = fmt::InfoRecord{};
     ir.kind = std::uint32_t(fmt::TextureKind::raster);
-    ir.tree_depth = ceil_log2(std::uint32_t(std::max(l.width, l.height)));
-    ir.source_width = std::uint32_t(l.width);
-    ir.source_height = std::uint32_t(l.height);
+    // The stored raster: the kept image when the depth is limited (raster_depth.hpp);
+    // source_extent and source_bytes keep describing the source itself (SPEC.md 3.1).
+    const int W = b.table.width, H = b.table.height;
+    ir.tree_depth = ceil_log2(std::uint32_t(std::max(W, H)));
+    ir.source_width = std::uint32_t(W);
+    ir.source_height = std::uint32_t(H);
     ir.source_channels = std::uint32_t(std::min(l.file_channels, 4));
     ir.source_format = std::uint32_t(l.format);
     ir.source_transfer =
@@ -176,8 +180,10 @@ void describe(const std::string& input, const SourceLayout& l, Built& b) {
 
     PackSummary& sum = b.summary;
     sum.source_name = b.info.source_name;
-    sum.width = ir.source_width;
-    sum.height = ir.source_height;
+    sum.width = std::uint32_t(l.width);
+    sum.height = std::uint32_t(l.height);
+    sum.kept_width = ir.source_width;
+    sum.kept_height = ir.source_height;
     sum.source_channels = ir.source_channels;
     sum.stored_channels = std::uint32_t(l.stored);
     sum.source_format = ir.source_format;
@@ -202,6 +208,13 @@ Built build(const std::string& input, const PackOptions& options, bool assembled
                                  "the summed-area table of '" + input + "'");
         std::vector<RowStats> stats;
         decode_into_table(src, input, b.table, stats);
+        // Depth limit (raster_depth.hpp): the kept image replaces the decoded one. A
+        // non-finite texel is reported by the table passes below, so it is not averaged.
+        const bool finite = std::none_of(stats.begin(), stats.end(),
+                                         [](const RowStats& s) { return s.first_bad >= 0; });
+        if (l.reduced() && finite)
+            reduce_decoded(b.table, l.kept_width, l.kept_height, stats,
+                           "the kept image of '" + input + "' (--max-level)");
         describe(input, l, b);
         if (!pack_blocked(input, options, stats, b.table, l.format, &b.root, &b.rblk, &b.summary))
             finish(input, stats, b);
@@ -278,6 +291,8 @@ std::string format_summary(const PackSummary& s, const std::string& output) {
       << ", " << source_alpha_name(s.source_alpha) << ") -> " << output << ": depth "
       << s.tree_depth << ", " << s.node_count << " node" << (s.node_count == 1 ? "" : "s")
       << (s.uniform ? " (uniform)" : "");
+    if (s.kept_width && (s.kept_width != s.width || s.kept_height != s.height))
+        o << ", kept " << s.kept_width << "x" << s.kept_height << " (box average)";
     if (!s.uniform) o << ", fraction bits " << s.fraction_bits;
     char ratio[32];
     std::snprintf(ratio, sizeof ratio, "%.2f",

@@ -9,6 +9,8 @@
 // i64 per column and channel, and the output (written once, in place).
 #include "raster_blocked_build.hpp"
 
+#include "memory_budget.hpp"
+
 #include <areal/packer/pack.hpp>
 
 #include <tbb/blocked_range.h>
@@ -304,6 +306,12 @@ BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& 
             out.section.insert(out.section.end(), w.bytes.begin(), w.bytes.end());
             ++out.present_blocks;
         }
+        if (out.section.size() > image.max_section_bytes)
+            throw PackError("the packed file would be more than the limit of " +
+                            format_bytes(image.max_section_bytes) +
+                            " (--max-output-gib): its blocked raster table passes " +
+                            format_bytes(out.section.size()) + " at block row " +
+                            std::to_string(by + 1) + " of " + std::to_string(bh));
         if (by == 0 && bh > 1) {
             // Rows alike in cost: this row's bytes times the rows, plus an eighth.
             const std::size_t per_row = out.section.size() - data_start;

@@ -44,6 +44,9 @@ BlockedGrid blocked_grid_for(format::SourceFormat source, std::uint64_t texels, 
 struct BlockedImage {
     int width = 0, height = 0, channels = 0;
     std::function<void(int j, double* out)> row;
+    /// The builder throws PackError as soon as the section grows past this many bytes (the
+    /// output limit: a blocked table's size is known only as it is built).
+    std::uint64_t max_section_bytes = ~std::uint64_t(0);
 };
 
 /// The built section and what it stores.

@@ -47,7 +47,7 @@ class RasterTreeBuilder {
         const double area = std::ldexp(1.0, -2 * int(k));
         std::int64_t first[4];
         if (uniform(s, first)) {
-            double v[4];
+            double v[4] = {0, 0, 0, 0};
             for (int c = 0; c < m_C; ++c) {
                 v[c] = std::ldexp(double(first[c]), -16);
                 integral[c] = v[c] * area;
@@ -72,7 +72,7 @@ class RasterTreeBuilder {
             node.children.clear();
             node.payload = fmt::make_payload(fmt::PayloadKind::raster_blocked, 0);
         }
-        double v[4];
+        double v[4] = {0, 0, 0, 0};
         for (int c = 0; c < m_C; ++c) v[c] = integral[c] / area;
         set_mean(v, &node);
         return node;
@@ -232,7 +232,13 @@ bool pack_blocked(const std::string& input, const PackOptions& options,
             return true;
         }
     }
-    BlockedTable built = build_raster_blocked(image, grid, present);
+    image.max_section_bytes = options.max_output_bytes;
+    BlockedTable built;
+    try {
+        built = build_raster_blocked(image, grid, present);
+    } catch (const PackError& e) {
+        throw PackError("'" + input + "': " + e.what());
+    }
     table.words.reset();
     table.word_count = 0;
     *section = std::move(built.section);

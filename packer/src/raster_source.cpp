@@ -5,7 +5,9 @@
 
 #include "memory_budget.hpp"
 #include "one_line.hpp"
+#include "raster_depth.hpp"
 
+#include <areal/format/rblk_layout.hpp>
 #include <areal/format/writer.hpp>
 #include <areal/packer/colour.hpp>
 
@@ -276,6 +278,59 @@ void read_and_convert(OIIO::ImageInput& in, const SourceLayout& l, const std::st
     }
 }
 
+/// What a pack of layout `l` with `payload` costs, from the header alone.
+struct PayloadCost {
+    std::uint64_t decoded_bytes = 0;  ///< the decoded table (8 bytes per texel and channel)
+    std::uint64_t kept_bytes = 0;     ///< the kept image's table, 0 when not reduced
+    std::uint64_t payload_max = 0;    ///< the largest payload section the pack can write
+    std::uint64_t output_floor = 0;   ///< the payload section's size, or a lower bound of it
+    bool output_exact = false;        ///< output_floor is the exact size (RSAT)
+    bool blocked = false;
+
+    /// Peak memory. RSAT: the table is finished in place, so decoding (the table,
+    /// `reading`: OpenImageIO's buffer and a strip), the kept table when reduced and, for
+    /// pack_to_memory, the assembled copy, all added up as before. RBLK: the phases follow
+    /// each other and the largest counts: decoding; reducing (both tables); building, where
+    /// the rows are given back as the section consumes them (raster_blocked_build_pack.cpp),
+    /// so the table and the section together stay below the larger of the two; and the
+    /// assembled copy beside the section.
+    std::uint64_t memory(std::uint64_t reading, bool assembled_copy) const {
+        const std::uint64_t source = kept_bytes ? kept_bytes : decoded_bytes;
+        if (!blocked)
+            return decoded_bytes + kept_bytes + reading +
+                   (assembled_copy ? payload_max + (1u << 20) : 0);
+        std::uint64_t peak = decoded_bytes + reading;
+        peak = std::max(peak, decoded_bytes + kept_bytes);
+        peak = std::max(peak, std::max(source, payload_max));
+        if (assembled_copy) peak = std::max(peak, 2 * payload_max + (1u << 20));
+        return peak;
+    }
+};
+
+PayloadCost payload_cost(const SourceLayout& l, RasterPayloadChoice payload) {
+    PayloadCost c;
+    c.decoded_bytes = raster_table_bytes(l.width, l.height, l.stored);
+    if (l.reduced()) c.kept_bytes = raster_table_bytes(l.kept_width, l.kept_height, l.stored);
+    const std::uint64_t rsat = raster_table_bytes(l.kept_width, l.kept_height, l.stored);
+    c.blocked = payload == RasterPayloadChoice::blocked;
+    if (!c.blocked) {
+        c.payload_max = c.output_floor = rsat;
+        c.output_exact = true;
+        return c;
+    }
+    // RBLK (SPEC.md 3.6): record and directory are fixed; every block is at most the size
+    // of one with the widest fields the format allows. Uniform and absent blocks cost less,
+    // so only the fixed part is a floor.
+    const std::uint64_t blocks = std::uint64_t((l.kept_width + 15) / 16) *
+                                 std::uint64_t((l.kept_height + 15) / 16);
+    const auto C = std::uint32_t(l.stored);
+    c.output_floor = sizeof(fmt::RasterBlockedRecord) + 8 * blocks;
+    c.payload_max = c.output_floor +
+                    blocks * fmt::rblk_block_bytes(C, fmt::RBLK_MAX_EDGE_BITS * C,
+                                                   fmt::RBLK_MAX_LOCAL_BITS * C);
+    return c;
+}
+
 }  // namespace
 
 Source open_source(const std::string& input, const PackOptions& options, bool assembled_copy) {
@@ -299,26 +354,34 @@ Source open_source(const std::string& input, const PackOptions& options, bool as
     if (texels > options.max_texels)
         throw PackError("'" + input + "': image has " + std::to_string(texels) +
                         " texels, more than the limit of " + std::to_string(options.max_texels));
-    const std::uint64_t rsat_bytes = raster_table_bytes(l.width, l.height, l.stored);
-    if (rsat_bytes > options.max_output_bytes)
-        throw PackError("'" + input + "': the packed file would be " + format_bytes(rsat_bytes) +
-                        ", more than the limit of " + format_bytes(options.max_output_bytes) +
-                        " (--max-output-gib)");
+    l.kept_level = raster_kept_level(options, l.width, l.height);
+    l.kept_width = raster_kept_side(l.width, l.kept_level);
+    l.kept_height = raster_kept_side(l.height, l.kept_level);
     l.source_bytes = texels * std::uint64_t(l.file_channels) * spec.format.size();
     // OpenImageIO 2.4's PNG reader decodes the whole image into its own buffer on the first
     // read, whatever rows are asked for.
     if (lower(src.image->format_name()) == "png") l.decoder_bytes = l.source_bytes;
+    const PayloadCost cost = payload_cost(l, options.payload);
+    if (cost.output_floor > options.max_output_bytes)
+        throw PackError("'" + input + "': the packed file would be " +
+                        (cost.output_exact ? "" : "at least ") + format_bytes(cost.output_floor) +
+                        ", more than the limit of " + format_bytes(options.max_output_bytes) +
+                        " (--max-output-gib)");
     const std::uint64_t row_bytes =
         std::uint64_t(l.width) * std::uint64_t(l.file_channels) * l.read_type.size();
     const std::uint64_t strip_bytes =
         l.tiled ? texels * std::uint64_t(l.file_channels) * l.read_type.size()
                 : std::max<std::uint64_t>(row_bytes, std::uint64_t(16) << 20);
-    const std::uint64_t needed = rsat_bytes + l.decoder_bytes + strip_bytes +
-                                 std::uint64_t(l.height) * sizeof(RowStats) + (2u << 20) +
-                                 (assembled_copy ? rsat_bytes + (1u << 20) : 0);
+    const std::uint64_t needed = cost.memory(l.decoder_bytes + strip_bytes, assembled_copy) +
+                                 std::uint64_t(l.height) * sizeof(RowStats) + (2u << 20);
     check_memory("packing '" + input + "' (" + std::to_string(l.width) + "x" +
                      std::to_string(l.height) + ", " + std::to_string(l.stored) +
-                     " stored channels: a " + format_bytes(rsat_bytes) + " summed-area table)",
+                     " stored channels: a " + format_bytes(cost.decoded_bytes) +
+                     " decoded table" +
+                     (options.payload == RasterPayloadChoice::exact64
+                          ? ", the summed-area table in place"
+                          : ", a blocked table of at most " + format_bytes(cost.payload_max)) +
+                     ")",
                  needed, options.max_memory_bytes, "--max-memory");
     return src;
 }

@@ -32,6 +32,11 @@ struct SourceLayout {
     bool tiled = false;
     std::uint64_t source_bytes = 0;   ///< W*H*channels*bytes per channel, as stored
     std::uint64_t decoder_bytes = 0;  ///< what OpenImageIO itself buffers while reading
+    /// What the pack keeps (raster_depth.hpp): the finest level and the kept image's size,
+    /// min(side, 2^kept_level); equal to width x height unless the options limit the depth.
+    std::uint32_t kept_level = 0;
+    int kept_width = 0, kept_height = 0;
+    bool reduced() const { return kept_width != width || kept_height != height; }
 };
 
 /// An opened source image whose header passed every limit.
@@ -43,7 +48,12 @@ struct Source {
 /// Checks that `input` is a regular file (a FIFO or device is refused without being opened,
 /// so it cannot block), opens it, maps its channels and checks its size against the format's
 /// limits and the options' (texels, output bytes, memory; `assembled_copy`: the caller will
-/// also hold the assembled file in memory, as pack_to_memory does). Throws PackError.
+/// also hold the assembled file in memory, as pack_to_memory does). The output and memory
+/// checks are those of the payload the options choose and of the kept image
+/// (raster_depth.hpp): the exact 64-bit table's size is known from the header; the blocked
+/// table's is not, so before decoding only its record and directory are checked against the
+/// output limit (its builder checks the rest as the section grows) and the memory check
+/// takes the largest section the format allows. Throws PackError.
 Source open_source(const std::string& input, const PackOptions& options, bool assembled_copy);
 
 /// Per-row results of the decoding pass, combined in row order afterwards.

@@ -349,9 +349,10 @@ TEST(Faults, FifoInputsAreRefusedWithoutBlocking) {
     }
 }
 
-/// A PNG of `size` bytes or so whose header claims w x h RGB texels and whose body is a
-/// few compressed zero rows: what an attacker sends.
-std::string png_bomb(const std::string& path, std::uint32_t w, std::uint32_t h) {
+/// A PNG of `size` bytes or so whose header claims w x h RGB (or RGBA) texels and whose body
+/// is a few compressed zero rows: what an attacker sends.
+std::string png_bomb(const std::string& path, std::uint32_t w, std::uint32_t h,
+                     bool rgba = false) {
     write_image(path, random_raw(1, 1, 3, OIIO::TypeDesc::UINT8, 1));
     std::vector<std::uint8_t> b = slurp(path);
     // IHDR is the first chunk: 8-byte signature, length, "IHDR", width, height (big-endian).
@@ -360,6 +361,7 @@ std::string png_bomb(const std::string& path, std::uint32_t w, std::uint32_t h) 
     };
     put32(16, w);
     put32(20, h);
+    if (rgba) b[25] = 6;  // IHDR colour type: 2 RGB, 6 RGBA
     // Re-seal IHDR's CRC (over type + data) so the reader gets past the header.
     std::uint32_t crc = 0xFFFFFFFFu;
     for (std::size_t i = 12; i < 29; ++i) {
@@ -401,6 +403,85 @@ TEST(Faults, HeaderBombFailsFastWithoutTheMemory) {
     EXPECT_TRUE(contains(r.message, "more than the budget of 256 MiB")) << r.message;
     EXPECT_TRUE(contains(r.message, "--max-memory")) << r.message;
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"bomb.png"});
+}
+
+// Expected: the output limit and the memory budget are those of the payload the pack writes
+// (issue 11). A 16384^2 RGBA image's 64-bit table is 8.00 GiB, over the 4 GiB default output
+// limit; its blocked table's size is not known from the header (at most 5.09 bytes per texel
+// and channel, SPEC.md 3.6), so only its record and directory (8 MiB) are checked before
+// decoding, and the pack goes on to the memory check (here a 256 MiB budget refuses it, from
+// the header alone). Before the fix the blocked default was refused as a 8.00 GiB file.
+TEST(Faults, OutputAndMemoryChecksUseTheChosenPayload) {
+    TempDir dir;
+    const std::string bomb = png_bomb(dir / "bomb.png", 16384, 16384, true);
+    PackOptions o = one_thread();
+    o.max_memory_bytes = std::uint64_t(256) << 20;
+    try {
+        pack_file(bomb, dir / "o.areal", o);
+        ADD_FAILURE() << "accepted";
+    } catch (const PackError& e) {
+        EXPECT_TRUE(contains(e.what(), "--max-memory")) << e.what();
+        EXPECT_FALSE(contains(e.what(), "--max-output-gib")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "a blocked table of at most 5.09 GiB")) << e.what();
+    }
+    try {
+        pack_file(bomb, dir / "o.areal", exact64(o));
+        ADD_FAILURE() << "accepted";
+    } catch (const PackError& e) {
+        EXPECT_TRUE(contains(e.what(), "would be 8.00 GiB")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "--max-output-gib")) << e.what();
+    }
+    o.max_output_bytes = std::uint64_t(1) << 20;  // below the directory alone
+    try {
+        pack_file(bomb, dir / "o.areal", o);
+        ADD_FAILURE() << "accepted";
+    } catch (const PackError& e) {
+        EXPECT_TRUE(contains(e.what(), "would be at least 8.00 MiB")) << e.what();
+    }
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"bomb.png"});
+
+    // A real image: 512^2 RGBA, a smooth gradient. Its 64-bit table (8.03 MiB) is over a
+    // 4 MiB limit and refused before decoding; the blocked table fits and is written. Under
+    // a 200 KiB limit the blocked builder stops as the section passes it, naming the limit,
+    // and writes nothing.
+    RawImage img = random_raw(512, 512, 4, OIIO::TypeDesc::UINT8, 4);
+    for (int j = 0; j < 512; ++j)
+        for (int i = 0; i < 512; ++i)
+            for (int c = 0; c < 4; ++c) img.at(i, j, c) = double((i / 2 + j / 3 + 40 * c) % 256);
+    write_image(dir / "g.png", img);
+    PackOptions lim = one_thread();
+    lim.max_output_bytes = std::uint64_t(4) << 20;
+    const PackSummary s = pack_file(dir / "g.png", dir / "g.areal", lim);
+    EXPECT_LE(s.packed_bytes, lim.max_output_bytes);
+    EXPECT_THROW(pack_file(dir / "g.png", dir / "g64.areal", exact64(lim)), PackError);
+    lim.max_output_bytes = std::uint64_t(200) << 10;
+    try {
+        pack_file(dir / "g.png", dir / "g2.areal", lim);
+        ADD_FAILURE() << "accepted";
+    } catch (const PackError& e) {
+        EXPECT_TRUE(contains(e.what(), "more than the limit of 200 KiB")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "(--max-output-gib)")) << e.what();
+    }
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"bomb.png", "g.areal", "g.png"}));
+
+    // pack_to_memory of a 1024^2 RGBA PNG: the 64-bit path holds its 32 MiB table twice (the
+    // table and the assembled copy: ~87 MiB with OpenImageIO's buffer and a strip), the
+    // blocked one the decoded table with the reading buffers (~54 MiB), then the section
+    // and its copy: a 72 MiB budget admits blocked, not exact64.
+    RawImage big = random_raw(1024, 1024, 4, OIIO::TypeDesc::UINT8, 5);
+    for (int j = 0; j < 1024; ++j)
+        for (int i = 0; i < 1024; ++i)
+            for (int c = 0; c < 4; ++c) big.at(i, j, c) = double((i / 4 + j / 5 + 60 * c) % 256);
+    write_image(dir / "b.png", big);
+    PackOptions mem = one_thread();
+    mem.max_memory_bytes = std::uint64_t(72) << 20;
+    EXPECT_NO_THROW(pack_to_memory(dir / "b.png", mem));
+    try {
+        pack_to_memory(dir / "b.png", exact64(mem));
+        ADD_FAILURE() << "accepted";
+    } catch (const PackError& e) {
+        EXPECT_TRUE(contains(e.what(), "--max-memory")) << e.what();
+    }
 }
 
 // Expected: when the budget allows a pack but the system refuses the memory (here an address

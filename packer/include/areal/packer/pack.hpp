@@ -45,15 +45,22 @@ struct PackOptions {
     /// Raster payload (--payload blocked|exact64). Both integrate any rectangle exactly (to
     /// their stored values) in O(1); blocked is about a third of exact64's bytes or less.
     RasterPayloadChoice payload = RasterPayloadChoice::blocked;
-    /// Shared with the vector packer: the finest tree level kept (-1: automatic) and the
-    /// narrowest footprint the scene will sample, in unit-texture units (0: automatic). The
-    /// raster packer does not use them yet (notes/H6.md: box averaging of whole texel blocks
-    /// is the planned way).
+    /// The finest tree level kept (-1: automatic; --max-level) and the narrowest footprint
+    /// the scene will sample, in unit-texture units (0: not given; --finest-footprint), for
+    /// SVG and raster inputs alike. max_level wins; a footprint X gives the first level whose
+    /// squares are no wider, ceil(log2(1 / X)). A raster keeps min(W, 2^L) x min(H, 2^L)
+    /// texels, each the exact box average of the source over its square of the unit texture
+    /// (whole texel blocks when 2^L divides the side): a region of whole kept texels
+    /// integrates as at full resolution; the error elsewhere is bounded in raster_depth.hpp
+    /// (docs/BENCHMARKS.md has it measured). Never finer than the image itself.
     int max_level = -1;
     double finest_footprint = 0;
     /// SVG inputs: content the vector packer cannot represent (text, filters, masks, ...) is
     /// an error instead of a warning naming the element and its line.
     bool strict = false;
+    /// SVG inputs: most flattened points in the document (--max-svg-points; 0: the parser's
+    /// default 2^21, ~1.2 KB of memory and ~10 us of CPU per point when packed).
+    std::uint64_t svg_max_points = 0;
     ColorSpace color_space = ColorSpace::automatic;
     /// Refuse images with more texels than this before allocating anything (2^28: 16384^2).
     std::uint64_t max_texels = std::uint64_t(1) << 28;
@@ -80,7 +87,10 @@ struct PackOptions {
 /// What pack_file did.
 struct PackSummary {
     std::string source_name;  ///< the input's base name, as stored in INFO
-    std::uint32_t width = 0, height = 0;
+    std::uint32_t width = 0, height = 0;  ///< the source's pixels
+    /// The stored raster (INFO's source_width x source_height): width x height unless
+    /// max_level / finest_footprint kept a coarser level.
+    std::uint32_t kept_width = 0, kept_height = 0;
     std::uint32_t source_channels = 0;  ///< channels in the source file (as INFO records)
     std::uint32_t stored_channels = 0;  ///< channels of the table (1 Y, 2 YA, 3 RGB, 4 RGBA)
     std::uint32_t source_format = 0;    ///< SPEC.md 3.1 source_format code
