@@ -47,13 +47,15 @@ areal_fuzz_harness(reader CORPUS reader MUTATIONS 200000 SOURCES fuzz_reader.cpp
                    LIBS areal::areal areal_format_writer)
 areal_fuzz_harness(reader_fixcrc CORPUS reader MUTATIONS 100000 SOURCES fuzz_reader.cpp
                    LIBS areal::areal areal_format_writer DEFINES AREAL_FUZZ_FIX_CHECKSUMS)
-# The query replay's mutations found the runtime faults recorded in regressions/query (issue
-# 9, runtime side: a subnormal-slope cover, a clamp rectangle whose band weight overflows);
-# both are fixed, and the regressions and 20,000 mutations run in every test pass.
+# The query replay's mutations found runtime faults recorded in regressions/query (issue 9,
+# runtime side: a subnormal-slope cover, a clamp rectangle whose band weight overflows; both
+# fixed); the regressions run in every test pass through both query harnesses, with 2,000
+# mutations through the full one (~0.9 s natively; 20,000 took 8 s) and 20,000 through
+# query_small (~0.6 s).
 areal_fuzz_harness(query CORPUS query MUTATIONS 0 SOURCES fuzz_query.cpp
                    LIBS areal::areal areal_format_writer DEFINES ${POLYGON_DEFINE})
 add_test(NAME fuzz_replay_query_mutations
-         COMMAND fuzz_query_replay ${CORPUS}/query --mutations 20000)
+         COMMAND fuzz_query_replay ${CORPUS}/query --mutations 2000)
 add_test(NAME fuzz_regressions_query
          COMMAND fuzz_query_replay ${CMAKE_CURRENT_SOURCE_DIR}/regressions/query)
 # The same queries with every call's work bounded to about 2^10 fragments or crossings (fast
