@@ -10,8 +10,9 @@ namespace areal::packer::svg {
 void PointBudget::take(double count, std::uint32_t line) {
     if (!(count <= double(m_max - m_used)))
         throw SvgError(line, "the flattened geometry passes the limit of " + std::to_string(m_max) +
-                                 " points (ParseOptions::max_points): too many or too "
-                                 "fine curves, or absurd sizes");
+                                 " points (areal-pack pack --max-svg-points N raises it; "
+                                 "ParseOptions::max_points): too many or too fine curves, or "
+                                 "absurd sizes");
     m_used += std::uint64_t(count);
 }
 

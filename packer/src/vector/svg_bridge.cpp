@@ -20,6 +20,7 @@ VectorPackOptions vector_options(const PackOptions& o) {
     v.max_level = o.max_level;
     v.finest_footprint = o.finest_footprint;
     v.strict = o.strict;
+    v.max_points = o.svg_max_points;
     v.threads = o.threads;
     v.sync = o.sync;
     v.max_output_bytes = o.max_output_bytes;

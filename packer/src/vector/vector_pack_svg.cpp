@@ -24,6 +24,7 @@ std::unique_ptr<vector::PackedVector> pack_svg(const std::string& svg_path,
     svg::ParseOptions parse;
     parse.flatten_tolerance = vector_flatten_tolerance(level);
     parse.strict = options.strict;
+    if (options.max_points > 0) parse.max_points = options.max_points;
     const auto t0 = std::chrono::steady_clock::now();
     const VectorScene scene = svg::parse_file(svg_path, parse);
     const double parse_seconds =

@@ -20,7 +20,9 @@ struct ParseOptions {
     /// 2^21: packing costs ~1.2 KB of peak memory and ~10 us of CPU per point (measured on
     /// a 10^6-point ring: 1.21 GB, 10 s; the exact arrangement dominates, the parser's own
     /// ~130 B per point is small beside it), so a file at the limit packs in ~2.6 GB and
-    /// ~25 s. A 10^6-point polyline fits; 2^26 (the old default) allowed ~80 GB.
+    /// ~25 s. A 10^6-point polyline fits; 2^26 (the old default) allowed ~80 GB. Raised
+    /// for trusted input with `areal-pack pack --max-svg-points N`
+    /// (VectorPackOptions::max_points, PackOptions::svg_max_points).
     std::uint64_t max_points = std::uint64_t(1) << 21;
     /// Most nested <use> references (a deeper chain is an error).
     std::uint32_t max_use_depth = 32;

@@ -26,6 +26,9 @@ struct VectorPackOptions {
     int threads = 0;
     /// Unsupported SVG content is an error rather than a warning.
     bool strict = false;
+    /// SVG: most flattened points in the document (0: svg::ParseOptions's default, 2^21,
+    /// where that comment gives the cost per point).
+    std::uint64_t max_points = 0;
     /// fsync before renaming the output into place (see PackOptions::sync).
     bool sync = false;
     /// Refuse to produce a larger file.
