@@ -60,7 +60,10 @@ bool check_record(const RasterBlockedRecord& r, std::uint64_t size, std::uint64_
                     "RBLK section (offset %llu): %" PRIu32 "x%" PRIu32 " blocks for a %" PRIu32
                     "x%" PRIu32 " image (must be ceil(side / 16))",
                     ull(at), r.blocks_x, r.blocks_y, r.width, r.height);
-    if (r.reserved0 != 0 || !all_zero(r.reserved, sizeof r.reserved))
+    if (r.layout > RBLK_LAYOUT_PACKED)
+        return fail(error, "RBLK section (offset %llu): layout %" PRIu32 " is not 0 or 1", ull(at),
+                    r.layout);
+    if (!all_zero(r.reserved, sizeof r.reserved))
         return fail(error, "RBLK section (offset %llu): reserved bytes are not zero", ull(at));
     const std::uint64_t directory = 8 * std::uint64_t(r.blocks_x) * r.blocks_y;
     const std::uint64_t fixed = sizeof(RasterBlockedRecord) + directory;
@@ -78,8 +81,12 @@ bool check_block(const RasterBlockedRecord& r, const std::uint8_t* area, std::ui
                  std::uint64_t at, std::uint32_t bx, std::uint32_t by, std::uint64_t* bytes,
                  std::string* error) {
     const std::uint32_t C = r.channels;
-    const std::uint64_t header = rblk_header_bytes(C);
-    if (offset > r.data_size || r.data_size - offset < header)
+    const bool packed = r.layout == RBLK_LAYOUT_PACKED;
+    // The fixed part first (layout 1: header and corners; its predictor fields' size follows
+    // from the header's widths, checked below with the rest of the block).
+    const std::uint64_t fixed_part = packed ? sizeof(RasterBlockHeader) + 8 * std::uint64_t(C)
+                                            : rblk_header_bytes(C);
+    if (offset > r.data_size || r.data_size - offset < fixed_part)
         return fail(error,
                     "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32
                     ") header at data offset %llu runs past the data area",
@@ -87,27 +94,33 @@ bool check_block(const RasterBlockedRecord& r, const std::uint8_t* area, std::ui
     RasterBlockHeader h;
     std::memcpy(&h, area + offset, sizeof h);
     const bool fixed = r.grid == std::uint32_t(RblkGrid::fixed16);
-    std::uint32_t edge_sum = 0, local_sum = 0;
+    std::uint32_t edge_sum = 0, local_sum = 0, predictor_sum = 0;
     for (std::uint32_t c = 0; c < 4; ++c) {
         const bool used = c < C;
+        const unsigned p = h.predictor_bits[c];
         const bool ok = used ? (h.local_bits[c] >= 1 && h.local_bits[c] <= RBLK_MAX_LOCAL_BITS &&
                                 h.edge_bits[c] >= 1 && h.edge_bits[c] <= RBLK_MAX_EDGE_BITS &&
-                                h.shift[c] <= (fixed ? 0u : RBLK_MAX_SHIFT))
-                             : (h.local_bits[c] == 0 && h.edge_bits[c] == 0 && h.shift[c] == 0);
-        if (!ok || h.reserved[c] != 0)
+                                h.shift[c] <= (fixed ? 0u : RBLK_MAX_SHIFT) &&
+                                (packed ? p >= 1 && p <= RBLK_MAX_PREDICTOR_BITS : p == 0))
+                             : (h.local_bits[c] == 0 && h.edge_bits[c] == 0 && h.shift[c] == 0 &&
+                                p == 0);
+        if (!ok)
             return fail(error,
                         "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32
                         ") channel %" PRIu32
-                        ": shift %u, local bits %u, edge bits %u, "
-                        "reserved %u (SPEC.md 3.6: 1..32 local, 1..56 edge, shift %s, unused 0)",
+                        ": shift %u, local bits %u, edge bits %u, predictor bits %u (SPEC.md "
+                        "3.6: 1..32 local, 1..56 edge, predictor %s, shift %s, unused 0)",
                         ull(at), bx, by, c, unsigned(h.shift[c]), unsigned(h.local_bits[c]),
-                        unsigned(h.edge_bits[c]), unsigned(h.reserved[c]), fixed ? "0" : "0..62");
+                        unsigned(h.edge_bits[c]), p, packed ? "1..57" : "0 in layout 0",
+                        fixed ? "0" : "0..62");
         if (used) {
             edge_sum += h.edge_bits[c];
             local_sum += h.local_bits[c];
+            predictor_sum += p;
         }
     }
-    const std::uint64_t n = rblk_block_bytes(C, edge_sum, local_sum);
+    const std::uint64_t header = rblk_header_bytes(C, r.layout, predictor_sum);
+    const std::uint64_t n = rblk_block_bytes(C, edge_sum, local_sum, r.layout, predictor_sum);
     if (r.data_size - offset < n)
         return fail(error,
                     "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32
@@ -118,7 +131,10 @@ bool check_block(const RasterBlockedRecord& r, const std::uint8_t* area, std::ui
     const std::uint64_t used_bytes = header + (bits + 7) / 8;
     const std::uint8_t* p = area + offset;
     const unsigned tail_bits = unsigned(bits % 8);
-    if ((tail_bits != 0 && (p[used_bytes - 1] >> tail_bits) != 0) ||
+    // Layout 1: the bits between the last predictor field and the edge stream's byte.
+    const unsigned predictor_tail = unsigned(RBLK_PREDICTOR_FIELDS * predictor_sum % 8);
+    if ((packed && predictor_tail != 0 && (p[header - 1] >> predictor_tail) != 0) ||
+        (tail_bits != 0 && (p[used_bytes - 1] >> tail_bits) != 0) ||
         !all_zero(p + used_bytes, n - used_bytes))
         return fail(error,
                     "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32

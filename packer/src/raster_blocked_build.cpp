@@ -82,9 +82,13 @@ void fit_plane(const std::array<std::int64_t, 256>& q, int wb, int hb, BlockChan
             cy += (j - mj) * d;
         }
     const double vx = n * (double(wb) * wb - 1) / 12.0, vy = n * (double(hb) * hb - 1) / 12.0;
-    b.slope_x = wb > 1 ? std::llround(cx / vx) : 0;
-    b.slope_y = hb > 1 ? std::llround(cy / vy) : 0;
-    b.bias = std::llround(mean - double(b.slope_x) * mi - double(b.slope_y) * mj);
+    // Clamped to 2^54 (only the largest grid-2 values come near): any predictor keeps the
+    // sums exact, and these keep every predictor field within 56 bits (SPEC.md 3.6).
+    const double limit = std::ldexp(1.0, 54);
+    auto clamped = [limit](double x) { return std::llround(std::clamp(x, -limit, limit)); };
+    b.slope_x = wb > 1 ? clamped(cx / vx) : 0;
+    b.slope_y = hb > 1 ? clamped(cy / vy) : 0;
+    b.bias = clamped(mean - double(b.slope_x) * mi - double(b.slope_y) * mj);
 }
 
 /// Quantises one channel of a block at shift k and fills the predictor, locals, local_bits.
@@ -161,30 +165,60 @@ void put_field(std::uint8_t* bits, std::uint64_t bit, unsigned n, std::int64_t v
     std::memcpy(bits + (bit >> 3), &word, sizeof word);
 }
 
-/// Step C for one block: header, corners, biases, edge entries, local entries.
-void encode_block(int C, BlockWork& w) {
-    unsigned edge_sum = 0, local_sum = 0;
+/// The five predictors of a block's channel, in stream order (SPEC.md 3.6.2).
+std::array<std::int64_t, fmt::RBLK_PREDICTOR_FIELDS> predictors(const BlockChannel& b) {
+    return {b.bias, b.slope_x, b.slope_y, b.top_slope, b.left_slope};
+}
+
+/// Step C for one block: header, corners, predictors (i64 arrays in layout 0, bit fields of
+/// one width per channel in layout 1), edge entries, local entries.
+void encode_block(int C, std::uint32_t layout, BlockWork& w) {
+    unsigned edge_sum = 0, local_sum = 0, predictor_sum = 0;
+    unsigned predictor_bits[4] = {0, 0, 0, 0};
     for (int c = 0; c < C; ++c) {
-        edge_sum += w.ch[std::size_t(c)].edge_bits;
-        local_sum += w.ch[std::size_t(c)].local_bits;
+        const BlockChannel& b = w.ch[std::size_t(c)];
+        edge_sum += b.edge_bits;
+        local_sum += b.local_bits;
+        if (layout == fmt::RBLK_LAYOUT_PACKED) {
+            std::uint64_t mag = 0;
+            for (std::int64_t v : predictors(b)) mag |= magnitude(v);
+            predictor_bits[c] = signed_bits_of(mag);  // <= 56: fit_plane clamps to 2^54
+            if (predictor_bits[c] > fmt::RBLK_MAX_PREDICTOR_BITS)  // edge sums < 2^55: never
+                throw PackError("blocked raster payload: a predictor needs " +
+                                std::to_string(predictor_bits[c]) + " bits");
+            predictor_sum += predictor_bits[c];
+        }
     }
-    w.bytes.assign(fmt::rblk_block_bytes(std::uint32_t(C), edge_sum, local_sum), 0);
+    w.bytes.assign(
+        fmt::rblk_block_bytes(std::uint32_t(C), edge_sum, local_sum, layout, predictor_sum), 0);
     fmt::RasterBlockHeader h{};
     for (int c = 0; c < C; ++c) {
         h.shift[c] = std::uint8_t(w.ch[std::size_t(c)].shift);
         h.local_bits[c] = std::uint8_t(w.ch[std::size_t(c)].local_bits);
         h.edge_bits[c] = std::uint8_t(w.ch[std::size_t(c)].edge_bits);
+        h.predictor_bits[c] = std::uint8_t(predictor_bits[c]);
     }
     std::uint8_t* p = w.bytes.data();
     std::memcpy(p, &h, sizeof h);
     for (int c = 0; c < C; ++c) {
         const BlockChannel& b = w.ch[std::size_t(c)];
-        const std::int64_t words[fmt::RBLK_HEADER_WORDS] = {b.corner,  b.bias,      b.slope_x,
-                                                            b.slope_y, b.top_slope, b.left_slope};
-        for (std::size_t k = 0; k < fmt::RBLK_HEADER_WORDS; ++k)
-            std::memcpy(p + sizeof h + 8 * (k * std::size_t(C) + std::size_t(c)), &words[k], 8);
+        std::memcpy(p + sizeof h + 8 * std::size_t(c), &b.corner, 8);
+        if (layout != fmt::RBLK_LAYOUT_WORDS) continue;
+        const auto words = predictors(b);
+        for (std::size_t k = 0; k < words.size(); ++k)
+            std::memcpy(p + sizeof h + 8 * ((k + 1) * std::size_t(C) + std::size_t(c)), &words[k],
+                        8);
     }
-    std::uint8_t* bits = p + fmt::rblk_header_bytes(std::uint32_t(C));
+    if (layout == fmt::RBLK_LAYOUT_PACKED) {
+        std::uint8_t* fields = p + sizeof h + 8 * std::size_t(C);
+        std::uint64_t at = 0;
+        for (std::size_t k = 0; k < fmt::RBLK_PREDICTOR_FIELDS; ++k)
+            for (int c = 0; c < C; ++c) {
+                put_field(fields, at, predictor_bits[c], predictors(w.ch[std::size_t(c)])[k]);
+                at += predictor_bits[c];
+            }
+    }
+    std::uint8_t* bits = p + fmt::rblk_header_bytes(std::uint32_t(C), layout, predictor_sum);
     std::uint64_t at = 0;
     for (std::size_t e = 0; e < fmt::RBLK_EDGE_ENTRIES; ++e)
         for (int c = 0; c < C; ++c) {
@@ -288,7 +322,8 @@ BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& 
         tbb::parallel_for(tbb::blocked_range<int>(0, bw), [&](const tbb::blocked_range<int>& r) {
             for (int bx = r.begin(); bx < r.end(); ++bx) {
                 const std::size_t id = std::size_t(by) * std::size_t(bw) + std::size_t(bx);
-                if (present.empty() || present[id]) encode_block(C, work[std::size_t(bx)]);
+                if (present.empty() || present[id])
+                    encode_block(C, grid.layout, work[std::size_t(bx)]);
                 else work[std::size_t(bx)].bytes.clear();
             }
         });
@@ -337,6 +372,7 @@ BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& 
     rec.blocks_x = std::uint32_t(bw);
     rec.blocks_y = std::uint32_t(bh);
     rec.present_blocks = std::uint32_t(out.present_blocks);
+    rec.layout = grid.layout;
     rec.data_size = data_size;
     std::memcpy(out.section.data(), &rec, sizeof rec);
     std::memcpy(out.section.data() + sizeof rec, directory.data(), 8 * blocks);

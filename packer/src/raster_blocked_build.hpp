@@ -30,6 +30,9 @@ struct BlockedGrid {
     format::RblkGrid grid = format::RblkGrid::fixed16;
     int fraction_bits = 16;  ///< S: a global unit is 2^-S
     int max_local_bits = 32; ///< block_shift grid: the smallest shift keeping locals this narrow
+    /// The block layout written (SPEC.md 3.6.2): bit-packed predictors; RBLK_LAYOUT_WORDS
+    /// writes the first files' i64 predictor arrays (tests of the reader's compatibility).
+    std::uint32_t layout = format::RBLK_LAYOUT_PACKED;
 };
 
 /// The grid for a source sample format (SPEC.md 3.1 codes) and an image of `texels` values

@@ -45,7 +45,7 @@ RasterBlocked::RasterBlocked(const void* section, std::uint64_t size) {
     if (rec.width < 1 || rec.height < 1 || rec.width > 65536 || rec.height > 65536 ||
         rec.channels < 1 || rec.channels > 4 || rec.blocks_x != (rec.width + SIDE - 1) / SIDE ||
         rec.blocks_y != (rec.height + SIDE - 1) / SIDE ||
-        size != sizeof rec + 8 * blocks + rec.data_size)
+        size != sizeof rec + 8 * blocks + rec.data_size || rec.layout > fmt::RBLK_LAYOUT_PACKED)
         return;  // the reader rejects all of this; stay invalid rather than index with it
     const auto* base = static_cast<const std::uint8_t*>(section);
     m_directory = reinterpret_cast<const std::uint64_t*>(base + sizeof rec);
@@ -56,6 +56,7 @@ RasterBlocked::RasterBlocked(const void* section, std::uint64_t size) {
     m_channels = int(rec.channels);
     m_blocks_x = int(rec.blocks_x);
     m_blocks_y = int(rec.blocks_y);
+    m_layout = rec.layout;
     m_unit = std::ldexp(1.0, -rec.fraction_bits);
     m_texel_area = 1.0 / (double(m_width) * double(m_height));
     m_bytes_per_texel = double(size) * m_texel_area;
@@ -70,8 +71,9 @@ const std::uint8_t* RasterBlocked::block_start(int bx, int by) const {
     if (bx < 0 || by < 0 || bx >= m_blocks_x || by >= m_blocks_y) return nullptr;
     const std::uint64_t offset =
         m_directory[std::size_t(by) * std::size_t(m_blocks_x) + std::size_t(bx)];
+    // The reader checked every present block; this guard keeps a logic slip in bounds (the
+    // smallest block of either layout is at least layout 0's header).
     const std::uint64_t header = fmt::rblk_header_bytes(std::uint32_t(m_channels));
-    // The reader checked every present block; this guard keeps a logic slip in bounds.
     if (offset == fmt::RBLK_ABSENT || offset > m_data_size || m_data_size - offset < header)
         return nullptr;
     return m_data + offset;
@@ -88,19 +90,38 @@ void RasterBlocked::prefetch_local(const Block& b, int x, int y) const {
 bool RasterBlocked::load_block(int bx, int by, Block* b) const {
     const std::uint8_t* p = block_start(bx, by);
     if (p == nullptr) return false;
-    const std::uint64_t header = fmt::rblk_header_bytes(std::uint32_t(m_channels));
     fmt::RasterBlockHeader h;
     std::memcpy(&h, p, sizeof h);
     unsigned eo = 0, lo = 0;
     const std::size_t C = std::size_t(m_channels);
+    if (m_layout == fmt::RBLK_LAYOUT_PACKED) {
+        // Five fields of predictor_bits[c] per channel after the corners (SPEC.md 3.6.2).
+        const std::uint8_t* fields = p + sizeof h + 8 * C;
+        unsigned width[4] = {1, 1, 1, 1}, offset[4] = {0, 0, 0, 0}, stride = 0;
+        for (int c = 0; c < m_channels; ++c) {
+            width[c] = std::clamp<unsigned>(h.predictor_bits[c], 1, fmt::RBLK_MAX_PREDICTOR_BITS);
+            offset[c] = stride;
+            stride += width[c];
+        }
+        std::uint64_t* const out[fmt::RBLK_PREDICTOR_FIELDS] = {b->bias, b->slope_x, b->slope_y,
+                                                                b->top_slope, b->left_slope};
+        for (unsigned k = 0; k < fmt::RBLK_PREDICTOR_FIELDS; ++k)
+            for (int c = 0; c < m_channels; ++c)
+                out[k][c] = field(fields, std::uint64_t(k) * stride + offset[c], width[c]);
+        b->bits = fields + (std::uint64_t(fmt::RBLK_PREDICTOR_FIELDS) * stride + 7) / 8;
+    } else {
+        for (int c = 0; c < m_channels; ++c) {
+            const std::uint8_t* w = p + sizeof h + 8 * std::size_t(c);
+            std::memcpy(&b->bias[c], w + 8 * C, 8);  // two's complement i64 read as u64
+            std::memcpy(&b->slope_x[c], w + 16 * C, 8);
+            std::memcpy(&b->slope_y[c], w + 24 * C, 8);
+            std::memcpy(&b->top_slope[c], w + 32 * C, 8);
+            std::memcpy(&b->left_slope[c], w + 40 * C, 8);
+        }
+        b->bits = p + fmt::rblk_header_bytes(std::uint32_t(C));
+    }
     for (int c = 0; c < m_channels; ++c) {
-        const std::uint8_t* w = p + sizeof h + 8 * std::size_t(c);
-        std::memcpy(&b->corner[c], w, 8);  // two's complement i64 read as u64
-        std::memcpy(&b->bias[c], w + 8 * C, 8);
-        std::memcpy(&b->slope_x[c], w + 16 * C, 8);
-        std::memcpy(&b->slope_y[c], w + 24 * C, 8);
-        std::memcpy(&b->top_slope[c], w + 32 * C, 8);
-        std::memcpy(&b->left_slope[c], w + 40 * C, 8);
+        std::memcpy(&b->corner[c], p + sizeof h + 8 * std::size_t(c), 8);
         b->shift[c] = h.shift[c] & 63u;
         b->edge_bits[c] = std::clamp<unsigned>(h.edge_bits[c], 1, fmt::RBLK_MAX_EDGE_BITS);
         b->local_bits[c] = std::clamp<unsigned>(h.local_bits[c], 1, fmt::RBLK_MAX_LOCAL_BITS);
@@ -111,7 +132,6 @@ bool RasterBlocked::load_block(int bx, int by, Block* b) const {
     }
     b->edge_stride = eo;
     b->local_stride = lo;
-    b->bits = p + header;
     return true;
 }
 

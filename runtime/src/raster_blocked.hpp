@@ -135,6 +135,7 @@ class RasterBlocked {
     const std::uint8_t* m_data = nullptr;
     std::uint64_t m_data_size = 0;
     int m_width = 0, m_height = 0, m_channels = 0, m_blocks_x = 0, m_blocks_y = 0;
+    std::uint32_t m_layout = 0;  ///< RasterBlockedRecord::layout (SPEC.md 3.6.2)
     double m_unit = 0, m_texel_area = 0, m_bytes_per_texel = 0;
     RasterSat m_axes;  ///< texel splitting only (its table is never read)
 };

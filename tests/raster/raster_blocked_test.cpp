@@ -10,6 +10,8 @@
 // double, and sums over rectangles equal the sums of the texels read back, exactly.
 #include "blocked_test_util.hpp"
 
+#include <areal/format/rblk_reader.hpp>
+
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
@@ -161,6 +163,55 @@ TEST(FixedGridCases, BytesPerTexel) {
     std::printf("bytes per texel and channel: noise %.3f, smooth %.3f\n", noisy, gentle);
     EXPECT_LT(noisy, 3.5);
     EXPECT_LT(gentle, noisy);
+}
+
+/// Layout 1 (bit-packed predictors, written since issue 11) and layout 0 (the first RBLK
+/// files' i64 predictor arrays, SPEC.md 3.6.2) store the same values: both pass the reader,
+/// every whole-texel sum equals the brute-force table (fixed grid) or the other layout's
+/// (per-block grids) bit for bit, integrals are identical, and layout 1 is smaller.
+TEST(Layouts, WordsLayoutStillReadsTheSame) {
+    std::mt19937 rng(8);
+    for (const int c : {1, 2, 3, 4})
+        for (const bool shifted : {false, true}) {
+            const Image im = shifted ? random_image(45, 37, c, 30u + unsigned(c), -2.0, 20.0)
+                                     : random_image(45, 37, c, 40u + unsigned(c));
+            packer::BlockedGrid grid;
+            if (shifted) grid = packer::blocked_grid_for(fmt::SourceFormat::half, 45 * 37, 20.0);
+            packer::BlockedGrid words = grid;
+            words.layout = fmt::RBLK_LAYOUT_WORDS;
+            const Section a(build(im, grid).section), b(build(im, words).section);
+            std::string error;
+            ASSERT_TRUE(fmt::check_rblk(a.data(), a.size, 0, &error)) << error;
+            ASSERT_TRUE(fmt::check_rblk(b.data(), b.size, 0, &error)) << error;
+            EXPECT_EQ(fmt::rblk_record(a.data()).layout, fmt::RBLK_LAYOUT_PACKED);
+            EXPECT_EQ(fmt::rblk_record(b.data()).layout, fmt::RBLK_LAYOUT_WORDS);
+            EXPECT_LT(a.size, b.size);
+            const detail::RasterBlocked va = a.view(), vb = b.view();
+            const ExactTable exact(im, 16);
+            for (int n = 0; n < 300; ++n) {
+                int i0 = int(rng() % 46), i1 = int(rng() % 46), j0 = int(rng() % 38),
+                    j1 = int(rng() % 38);
+                if (i0 > i1) std::swap(i0, i1);
+                if (j0 > j1) std::swap(j0, j1);
+                std::int64_t sa[4], sb[4];
+                ASSERT_TRUE(va.block_sums(i0, j0, i1, j1, sa));
+                ASSERT_TRUE(vb.block_sums(i0, j0, i1, j1, sb));
+                for (int k = 0; k < c; ++k) {
+                    ASSERT_EQ(sa[k], sb[k]) << c << " channels, shifted " << shifted;
+                    if (!shifted) {
+                        ASSERT_EQ(sa[k], exact.sum(i0, j0, i1, j1, k));
+                    }
+                }
+                const double u0 = double(rng() % 1000) / 1000, u1 = u0 + double(rng() % 1000) / 4000;
+                const double v0 = double(rng() % 1000) / 1000, v1 = v0 + double(rng() % 1000) / 4000;
+                const Rgba ra = va.integrate({u0, v0, std::min(u1, 1.0), std::min(v1, 1.0)});
+                const Rgba rb = vb.integrate({u0, v0, std::min(u1, 1.0), std::min(v1, 1.0)});
+                ASSERT_EQ(ra.r, rb.r);
+                ASSERT_EQ(ra.g, rb.g);
+                ASSERT_EQ(ra.b, rb.b);
+                ASSERT_EQ(ra.a, rb.a);
+            }
+        }
 }
 
 /// Per-block shift grids: HDR and negative values (half: locals <= 24 bits, float <= 32).

@@ -61,9 +61,14 @@ TEST(RblkReader, EveryTruncationFails) {
 }
 
 /// Every byte of the record, directory and block headers flipped in turn: rejected, or (a
-/// value field) accepted with a view that stays in bounds.
-TEST(RblkReader, MutationsAreRejectedOrHarmless) {
-    const std::vector<std::uint8_t> bytes = build(random_image(37, 23, 3, 3)).section;
+/// value field) accepted with a view that stays in bounds. Both block layouts (SPEC.md
+/// 3.6.2: bit-packed predictors, and the first files' i64 arrays).
+class RblkLayouts : public ::testing::TestWithParam<std::uint32_t> {};
+
+TEST_P(RblkLayouts, MutationsAreRejectedOrHarmless) {
+    packer::BlockedGrid grid;
+    grid.layout = GetParam();
+    const std::vector<std::uint8_t> bytes = build(random_image(37, 23, 3, 3), grid).section;
     std::mt19937_64 rng(17);
     int rejected = 0, accepted = 0;
     for (std::size_t at = 0; at < bytes.size(); at += (at < 400 ? 1 : 7)) {
@@ -83,6 +88,50 @@ TEST(RblkReader, MutationsAreRejectedOrHarmless) {
     }
     std::printf("mutations: %d rejected, %d accepted (value fields)\n", rejected, accepted);
     EXPECT_GT(rejected, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothLayouts, RblkLayouts,
+                         ::testing::Values(fmt::RBLK_LAYOUT_PACKED, fmt::RBLK_LAYOUT_WORDS));
+
+/// Layout 1's own fields: the record's layout number, predictor widths (used channels
+/// 1..57, unused 0) and the zero bits after the predictor fields; a layout-0 section that
+/// claims layout 1 (its widths are 0) and a layout-1 section read as layout 0 (widths not 0).
+TEST(RblkReader, HostilePredictorFieldsFail) {
+    // An image whose first block's predictor fields end inside a byte (5 sum(p) mod 8 != 0),
+    // so that the padding check has bits to see.
+    std::vector<std::uint8_t> bytes;
+    const std::size_t h = 64 + 8 * 6;  // 37 x 23: 3 x 2 blocks; block 0 starts the data area
+    for (std::uint64_t seed = 4; bytes.empty() && seed < 64; ++seed) {
+        std::vector<std::uint8_t> b = build(random_image(37, 23, 2, seed)).section;
+        if ((5 * (unsigned(b[h + 12]) + b[h + 13])) % 8 != 0) bytes = b;
+    }
+    ASSERT_FALSE(bytes.empty());
+    auto mutated = [&](std::size_t at, std::uint64_t value, std::size_t width) {
+        std::vector<std::uint8_t> m = bytes;
+        std::memcpy(m.data() + at, &value, width);
+        return Section(m);
+    };
+    std::string error;
+    ASSERT_TRUE(check(Section(bytes), &error)) << error;
+    EXPECT_FALSE(check(mutated(36, 2, 4), &error));
+    EXPECT_NE(error.find("layout 2"), std::string::npos) << error;
+    EXPECT_FALSE(check(mutated(36, 0, 4), &error)) << "layout 1 read as layout 0";
+    EXPECT_FALSE(check(mutated(h + 12, 0, 1), &error));
+    EXPECT_NE(error.find("predictor bits 0"), std::string::npos) << error;
+    EXPECT_FALSE(check(mutated(h + 12, 58, 1), &error));
+    EXPECT_FALSE(check(mutated(h + 13, 255, 1), &error));
+    EXPECT_FALSE(check(mutated(h + 14, 3, 1), &error)) << "an unused channel's predictor width";
+    const unsigned sum = unsigned(bytes[h + 12]) + bytes[h + 13];
+    const std::size_t last = h + 16 + 8 * 2 + (5 * sum + 7) / 8 - 1;  // last predictor byte
+    EXPECT_FALSE(check(mutated(last, std::uint64_t(bytes[last]) | 0x80u, 1), &error));
+    EXPECT_NE(error.find("padding"), std::string::npos) << error;
+
+    packer::BlockedGrid words;
+    words.layout = fmt::RBLK_LAYOUT_WORDS;
+    std::vector<std::uint8_t> old = build(random_image(37, 23, 2, 4), words).section;
+    const std::uint32_t packed = fmt::RBLK_LAYOUT_PACKED;
+    std::memcpy(old.data() + 36, &packed, 4);
+    EXPECT_FALSE(check(Section(old), &error)) << "layout 0 read as layout 1";
 }
 
 TEST(RblkReader, HostileDirectoryAndWidthsFail) {
