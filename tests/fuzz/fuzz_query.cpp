@@ -30,6 +30,7 @@
 #include <areal/areal.hpp>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -217,9 +218,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             // Bounding fragments: the claimed error is the reported areas' (eq. 5), to
             // rounding. Balanced ones: the cover's area exceeds the quad's by E - D, with
             // 0 <= E - D <= E, and the claim is E / S_PP (fragment_cover.hpp, CoverShape).
+            // Rounding: the claim (closed form) and the areas (fragment by fragment) are
+            // computed in double at coordinates up to M = max(1, |corner|) (periodic and
+            // mirror quads are shifted by a whole period, so one straddling 0 is integrated
+            // near 1), so each is exact to about eps M per unit of perimeter P, relative to
+            // the area S: tolerance 1e-6 + 64 eps M P / S (a 6e-5 x 2e-11 sliver at 0: 3e-3,
+            // where the two differed by 2.7e-6; a unit square: 1e-6).
+            double mag = 1, perimeter = 0;
+            for (int k = 0; k < 4; ++k) {
+                mag = std::fmax(mag, std::fmax(std::fabs(q[k].x), std::fabs(q[k].y)));
+                perimeter += std::hypot(q[(k + 1) % 4].x - q[k].x, q[(k + 1) % 4].y - q[k].y);
+            }
+            const double tol = 1e-6 + 64 * DBL_EPSILON * mag * perimeter / r.area;
             const double err = std::fabs(r.cover_area - r.area) / r.area;
-            if (balanced) AREAL_FUZZ_CHECK(err <= r.stats.area_error * (1 + 1e-6) + 1e-12);
-            else AREAL_FUZZ_CHECK(std::fabs(err - r.stats.area_error) <= 1e-6 * (1 + err));
+            if (balanced) AREAL_FUZZ_CHECK(err <= r.stats.area_error + tol * (1 + err) + 1e-12);
+            else AREAL_FUZZ_CHECK(std::fabs(err - r.stats.area_error) <= tol * (1 + err));
         }
     }
     // query: the exact calls skip quads between WORK_CAP and WORK_REFUSED, which the fuzzer
