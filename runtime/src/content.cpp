@@ -31,26 +31,36 @@ Content::Content(const format::TextureView& view)
         m_edge_v = 1.0 / double(blocked.height());
         m_work_u = double(blocked.width());
         m_work_v = double(blocked.height());
-        m_blocked_root = m_nodes[0].first_child == 0 &&
-                         format::payload_kind(m_nodes[0].payload) ==
-                             format::PayloadKind::raster_blocked;
+        m_blocked_root = m_nodes[0].first_child == 0 && format::payload_kind(m_nodes[0].payload) ==
+                                                            format::PayloadKind::raster_blocked;
     }
+    m_band_clamp = view.vector_geometry.leaves == nullptr;
+    // Without a constant band the width only marks clamp's outside tiles (the profile is
+    // asked instead); it must stay below 1 for that, also for a one-leaf tree.
+    if (!m_band_clamp) m_edge_u = m_edge_v = std::min(m_edge_u, 0.5);
     // Exact for a raster root (the table's total), the node means otherwise.
     m_total = integrate_rect(UnitRect{0, 0, 1, 1}, nullptr);
 }
 
 Rgba Content::integrate_rect_walk(const UnitRect& r, std::uint64_t* nodes_visited) const {
-    if (m_nodes == nullptr || m_node_count == 0) return {};
-    RectRegion region;
-    region.r = {std::max(r.u0, 0.0), std::max(r.v0, 0.0), std::min(r.u1, 1.0),
-                std::min(r.v1, 1.0)};
-    if (!(region.r.u1 > region.r.u0) || !(region.r.v1 > region.r.v0)) return {};
     const WalkOptions options;
     WalkTally tally;
-    const Rgba sum =
-        TreeWalk(m_nodes, m_node_count, m_payloads, options, &tally).node(0, 0, {}, region);
+    const Rgba sum = integrate_rect(r, options, &tally);
     if (nodes_visited != nullptr) *nodes_visited += tally.visited;
     return sum;
+}
+
+Rgba Content::integrate_rect(const UnitRect& r, const WalkOptions& options,
+                             WalkTally* tally) const {
+    if (m_nodes == nullptr || m_node_count == 0) return {};
+    if (m_raster_root || m_blocked_root) {
+        ++tally->visited;
+        return m_payloads.leaf_rect(m_nodes[0], 0, LeafSquare{}, r);
+    }
+    RectRegion region;
+    region.r = {std::max(r.u0, 0.0), std::max(r.v0, 0.0), std::min(r.u1, 1.0), std::min(r.v1, 1.0)};
+    if (!(region.r.u1 > region.r.u0) || !(region.r.v1 > region.r.v0)) return {};
+    return TreeWalk(m_nodes, m_node_count, m_payloads, options, tally).node(0, 0, {}, region);
 }
 
 Rgba Content::integrate_polygon(const Vec2* points, std::size_t count, const WalkOptions& options,
@@ -80,6 +90,26 @@ Rgba Content::integrate_polygon(const Vec2* points, std::size_t count, const Wal
         area += a;
     }
     return area < 0 ? scaled(sum, -1.0) : sum;
+}
+
+Rgba Content::edge_rect(int side, double t0, double t1, const WalkOptions& options,
+                        WalkTally* tally) const {
+    if (m_nodes == nullptr || m_node_count == 0) return {};
+    EdgeRegion region{side, std::max(t0, 0.0), std::min(t1, 1.0)};
+    if (!(region.t1 > region.t0)) return {};
+    return TreeWalk(m_nodes, m_node_count, m_payloads, options, tally).node(0, 0, {}, region);
+}
+
+Rgba Content::edge_polygon(int side, const Vec2* points, int count, const WalkOptions& options,
+                           WalkTally* tally) const {
+    if (m_nodes == nullptr || m_node_count == 0 || count < 3) return {};
+    EdgeBandRegion region;
+    region.side = side;
+    for (int i = 0; i < count; ++i) push(&region.p, points[i]);
+    close_poly(&region.p);
+    if (region.p.n < 3) return {};
+    if (region.p.overflow) tally->overflow = true;
+    return TreeWalk(m_nodes, m_node_count, m_payloads, options, tally).node(0, 0, {}, region);
 }
 
 Rgba Content::point(double u, double v) const {

@@ -31,11 +31,29 @@ class Content {
         return integrate_rect_walk(r, nodes_visited);
     }
 
+    /// The same through the walk with its options (WalkOptions::approx_level), counting into
+    /// *tally.
+    Rgba integrate_rect(const UnitRect& r, const WalkOptions& options, WalkTally* tally) const;
+
     /// Integral over a simple polygon inside [0,1]^2 (either orientation, any vertex count;
     /// the result is for the enclosed region, positive). Counts into *tally (nodes, the
     /// approximation's error area, capacity overflow).
     Rgba integrate_polygon(const Vec2* points, std::size_t count, const WalkOptions& options,
                            WalkTally* tally) const;
+
+    /// Wrap::clamp's profile along side `side` of the unit texture (0: u = 0, 1: u = 1,
+    /// 2: v = 0, 3: v = 1), integrated from t0 to t1 along it (tree_walk.hpp's EdgeRegion).
+    Rgba edge_rect(int side, double t0, double t1, const WalkOptions& options,
+                   WalkTally* tally) const;
+    /// ... and over a polygon of the band beside that side (EdgeBandRegion's coordinates, at
+    /// most POLYGON_CAPACITY vertices).
+    Rgba edge_polygon(int side, const Vec2* points, int count, const WalkOptions& options,
+                      WalkTally* tally) const;
+
+    /// True when the colour is constant across the edge band (edge_width_u/v) along every
+    /// side, so clamp may stretch that band: raster and uniform content. Vector leaves vary
+    /// inside the finest squares; their clamp goes through edge_rect / edge_polygon.
+    bool band_clamp() const { return m_band_clamp; }
 
     /// The colour at a point of [0,1]^2 (clamped into it): the leaf it falls in, asked.
     Rgba point(double u, double v) const;
@@ -57,8 +75,9 @@ class Content {
     bool blocked_root() const { return m_blocked_root; }
 
     /// True when the whole unit texture is one uniform leaf.
-    bool uniform_root() const { return m_nodes != nullptr && m_nodes[0].first_child == 0 &&
-                                       m_nodes[0].payload == 0; }
+    bool uniform_root() const {
+        return m_nodes != nullptr && m_nodes[0].first_child == 0 && m_nodes[0].payload == 0;
+    }
 
     /// Estimated cost of an exact polygon integral per unit of boundary length in texture
     /// widths, per axis (the payloads' work over their extent: texel lines for raster).
@@ -79,6 +98,7 @@ class Content {
     double m_work_u = 0, m_work_v = 0;
     bool m_raster_root = false;
     bool m_blocked_root = false;
+    bool m_band_clamp = true;
 };
 
 }  // namespace areal::detail

@@ -56,7 +56,49 @@ Rgba UniformPayload::edge_integral(std::uint32_t index, const LeafSquare&, int, 
     return scaled(mean(index), t1 - t0);
 }
 
+Rgba UniformPayload::edge_polygon(std::uint32_t index, const LeafSquare&, int, const Vec2* pts,
+                                  std::size_t n) const {
+    return scaled(mean(index), std::fabs(signed_area(pts, int(n))));
+}
+
 double UniformPayload::work(std::uint32_t) const { return 1.0; }
+
+// ---------------------------------------------------------------------------------------
+// Clamp's band for payloads constant across a texel at the texture's sides.
+
+namespace {
+
+template <class Payload>
+Rgba squeezed_edge_polygon(const Payload& payload, std::uint32_t index, const LeafSquare& sq,
+                           int side, const Vec2* pts, std::size_t n, double band_u, double band_v) {
+    if (n < 3 || n > std::size_t(POLYGON_CAPACITY)) return {};
+    const bool across_x = side < 2;  // sides 0 and 1 squeeze u, 2 and 3 squeeze v
+    const double band = std::min(across_x ? band_u : band_v, sq.size);
+    if (!(band > 0)) return {};
+    double lo = across_x ? pts[0].x : pts[0].y;
+    for (std::size_t i = 1; i < n; ++i) lo = std::min(lo, across_x ? pts[i].x : pts[i].y);
+    const double start = (side == 0 || side == 2) ? 0.0 : 1.0 - band;
+    Vec2 squeezed[POLYGON_CAPACITY];
+    for (std::size_t i = 0; i < n; ++i) {
+        squeezed[i] = pts[i];
+        double& s = across_x ? squeezed[i].x : squeezed[i].y;
+        s = std::min(start + ((across_x ? pts[i].x : pts[i].y) - lo) * band, start + band);
+    }
+    return scaled(payload.integrate_polygon(index, sq, squeezed, n), 1.0 / band);
+}
+
+}  // namespace
+
+Rgba edge_polygon_in_band(const RasterPayload& payload, std::uint32_t index, const LeafSquare& sq,
+                          int side, const Vec2* pts, std::size_t n, double band_u, double band_v) {
+    return squeezed_edge_polygon(payload, index, sq, side, pts, n, band_u, band_v);
+}
+
+Rgba edge_polygon_in_band(const RasterBlockedPayload& payload, std::uint32_t index,
+                          const LeafSquare& sq, int side, const Vec2* pts, std::size_t n,
+                          double band_u, double band_v) {
+    return squeezed_edge_polygon(payload, index, sq, side, pts, n, band_u, band_v);
+}
 
 // ---------------------------------------------------------------------------------------
 // The raster payload.
@@ -83,9 +125,10 @@ Rgba RasterPayload::integrate_polygon(std::uint32_t, const LeafSquare& sq, const
     double area = 0;
     const Vec2 o{local(pts[0].x, sq.x0, sq.size), local(pts[0].y, sq.y0, sq.size)};
     for (std::size_t i = 1; i + 1 < n; ++i) {
-        const Vec2 t[3] = {o,
-                           {local(pts[i].x, sq.x0, sq.size), local(pts[i].y, sq.y0, sq.size)},
-                           {local(pts[i + 1].x, sq.x0, sq.size), local(pts[i + 1].y, sq.y0, sq.size)}};
+        const Vec2 t[3] = {
+            o,
+            {local(pts[i].x, sq.x0, sq.size), local(pts[i].y, sq.y0, sq.size)},
+            {local(pts[i + 1].x, sq.x0, sq.size), local(pts[i + 1].y, sq.y0, sq.size)}};
         add(&sum, green_raster(m_sat, t, 3));
         area += signed_area(t, 3);
     }
@@ -120,6 +163,13 @@ Rgba RasterPayload::edge_integral(std::uint32_t, const LeafSquare& sq, int side,
     const Rgba strip = vertical ? m_sat.integrate_axes(across, m_sat.axis_v(a, b))
                                 : m_sat.integrate_axes(m_sat.axis_u(a, b), across);
     return scaled(strip, double(n_across) * sq.size);
+}
+
+Rgba RasterPayload::edge_polygon(std::uint32_t index, const LeafSquare& sq, int side,
+                                 const Vec2* pts, std::size_t n) const {
+    if (!valid()) return {};
+    return edge_polygon_in_band(*this, index, sq, side, pts, n, sq.size / double(m_sat.width()),
+                                sq.size / double(m_sat.height()));
 }
 
 double RasterPayload::work(std::uint32_t) const {

@@ -24,6 +24,11 @@
 //       u = x0 + size, 2 = top v = y0, 3 = bottom v = y0 + size) from t0 to t1 along it
 //       (unit-texture coordinates, inside the side): the profile that Wrap::clamp extends to
 //       infinity.
+//   Rgba edge_polygon(std::uint32_t index, const LeafSquare& sq, int side,
+//                     const Vec2* pts, std::size_t n) const;
+//       The same profile over a polygon of clamp's band beside that side (tree_walk.hpp's
+//       EdgeBandRegion: the along-side coordinate inside the side, the across coordinate in
+//       plane units): the integral of profile(t) ds dt over the enclosed region.
 //   double work(std::uint32_t index) const;
 //       The cost of integrating one polygon that spans the whole leaf, in units of the
 //       walk's per-piece cost (raster: texel-line crossings of the leaf's boundary; vector:
@@ -66,6 +71,8 @@ class UniformPayload {
     Rgba point(std::uint32_t index, const LeafSquare& sq, double u, double v) const;
     Rgba edge_integral(std::uint32_t index, const LeafSquare& sq, int side, double t0,
                        double t1) const;
+    Rgba edge_polygon(std::uint32_t index, const LeafSquare& sq, int side, const Vec2* pts,
+                      std::size_t n) const;
     double work(std::uint32_t index) const;
 
   private:
@@ -95,6 +102,8 @@ class RasterPayload {
     Rgba point(std::uint32_t index, const LeafSquare& sq, double u, double v) const;
     Rgba edge_integral(std::uint32_t index, const LeafSquare& sq, int side, double t0,
                        double t1) const;
+    Rgba edge_polygon(std::uint32_t index, const LeafSquare& sq, int side, const Vec2* pts,
+                      std::size_t n) const;
     double work(std::uint32_t index) const;
 
   private:
@@ -103,12 +112,24 @@ class RasterPayload {
     RasterSat m_sat;
 };
 
+/// edge_polygon for a payload whose colour is constant across a band of `band_u` x
+/// `band_v` (unit-texture widths: a texel) along each side of the unit texture: the polygon
+/// squeezed into the band beside the side, integrated there by the payload and scaled back.
+/// (A piece of one plane tile spans at most 1 across, so the squeezed piece fits the band.)
+Rgba edge_polygon_in_band(const RasterPayload& payload, std::uint32_t index, const LeafSquare& sq,
+                          int side, const Vec2* pts, std::size_t n, double band_u, double band_v);
+Rgba edge_polygon_in_band(const RasterBlockedPayload& payload, std::uint32_t index,
+                          const LeafSquare& sq, int side, const Vec2* pts, std::size_t n,
+                          double band_u, double band_v);
+
 /// Every payload of one texture, and the dispatch by tag.
 class Payloads {
   public:
     Payloads() = default;
     explicit Payloads(const format::TextureView& view)
-        : m_uniform(view), m_raster(view), m_vector(view),
+        : m_uniform(view),
+          m_raster(view),
+          m_vector(view),
           m_blocked(view.raster_blocked, view.raster_blocked_size) {}
 
     Rgba leaf_rect(const format::Node& node, std::uint32_t node_index, const LeafSquare& sq,
@@ -159,6 +180,21 @@ class Payloads {
             case format::PayloadKind::none: break;
         }
         return m_uniform.edge_integral(node_index, sq, side, t0, t1);
+    }
+
+    Rgba leaf_edge_polygon(const format::Node& node, std::uint32_t node_index, const LeafSquare& sq,
+                           int side, const Vec2* pts, std::size_t n) const {
+        const std::uint32_t i = format::payload_index(node.payload);
+        switch (format::payload_kind(node.payload)) {
+            case format::PayloadKind::raster: return m_raster.edge_polygon(i, sq, side, pts, n);
+            case format::PayloadKind::vector: return m_vector.edge_polygon(i, sq, side, pts, n);
+            case format::PayloadKind::raster_blocked:
+                return edge_polygon_in_band(m_blocked, i, sq, side, pts, n,
+                                            1.0 / double(m_blocked.table().width()),
+                                            1.0 / double(m_blocked.table().height()));
+            case format::PayloadKind::none: break;
+        }
+        return m_uniform.edge_polygon(node_index, sq, side, pts, n);
     }
 
     double leaf_work(const format::Node& node, std::uint32_t node_index) const {

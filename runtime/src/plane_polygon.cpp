@@ -195,6 +195,13 @@ class PlaneIntegrator {
             ++m_tally.visited;
             return;
         }
+        if (!m_content.band_clamp()) {
+            // Colour varying across the band (vector leaves): the edge's profile itself, over
+            // the piece (mapped has EdgeBandRegion's coordinates).
+            const int side = sx ? (mx.offset > 0 ? 1 : 0) : (my.offset > 0 ? 3 : 2);
+            add(&m_sum, m_content.edge_polygon(side, mapped, n, m_walk_options, &m_tally));
+            return;
+        }
         // Tree content: squeeze the piece into the band from its own smallest coordinate
         // along the squeezed axis (a piece lies in one tile, so its extent there is <= 1 and
         // the squeezed piece <= the band), integrate it there and scale back.
@@ -207,8 +214,10 @@ class PlaneIntegrator {
             if (sx) band[i].x = std::min(mx.offset + (mapped[i].x - lo_x) * mx.scale, 1.0);
             if (sy) band[i].y = std::min(my.offset + (mapped[i].y - lo_y) * my.scale, 1.0);
         }
-        const Rgba c = m_content.integrate_polygon(band, std::size_t(n), m_walk_options, &m_tally);
+        WalkTally tally;
+        const Rgba c = m_content.integrate_polygon(band, std::size_t(n), m_walk_options, &tally);
         add_scaled(&m_sum, c, 1.0 / (mx.scale * my.scale));  // the band is `scale` narrower
+        merge(tally, 1.0 / (mx.scale * my.scale));
     }
 
     /// Whole tiles [a, b] of the current row.
@@ -235,14 +244,35 @@ class PlaneIntegrator {
             return;
         }
         Rgba tile;
+        WalkTally tally;  // one tile's; the run stands for `count` of them
         if (mx.scale == 1.0 && my.scale == 1.0) {
             tile = m_content.total();
+        } else if (!m_content.band_clamp()) {
+            // Content varying across the band: the corner's colour, or the edge's profile
+            // over the whole side, per tile (of area 1).
+            if (mx.squeezed() && my.squeezed()) {
+                tile = m_content.point(mx.offset > 0 ? 1.0 : 0.0, my.offset > 0 ? 1.0 : 0.0);
+                ++tally.visited;
+            } else if (mx.squeezed()) {
+                tile = m_content.edge_rect(mx.offset > 0 ? 1 : 0, 0.0, 1.0, m_walk_options, &tally);
+            } else {
+                tile = m_content.edge_rect(my.offset > 0 ? 3 : 2, 0.0, 1.0, m_walk_options, &tally);
+            }
+            merge(tally, count);
         } else {
             tile = m_content.integrate_rect(UnitRect{mx.lo(), my.lo(), mx.hi(), my.hi()},
-                                            &m_tally.visited);
+                                            m_walk_options, &tally);
             tile = scaled(tile, 1.0 / (mx.scale * my.scale));
+            merge(tally, count / (mx.scale * my.scale));
         }
         add_scaled(&m_sum, tile, count);
+    }
+
+    /// Adds a piece's tally, its error area standing for `copies` of it in the plane.
+    void merge(const WalkTally& t, double copies) {
+        m_tally.visited += t.visited;
+        m_tally.approx_area += t.approx_area * copies;
+        m_tally.overflow = m_tally.overflow || t.overflow;
     }
 
     const Content& m_content;

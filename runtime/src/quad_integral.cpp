@@ -358,7 +358,7 @@ bool patch_integral(const detail::RasterSat& raster, const QuadGeometry& g, doub
 /// Integrates the planned cover: eq. (3) per child fragment, eq. (4) for the colour.
 void cover_integral(const detail::Content& content, const QuadGeometry& g,
                     const detail::CoverAxis axes[2], const detail::CoverPlan& plan,
-                    const SampleOptions& options, QuadResult* r) {
+                    const SampleOptions& options, const detail::WalkOptions& walk, QuadResult* r) {
     detail::WalkCounters counters;
     Rgba sum;
     double cover_area = 0;
@@ -399,10 +399,14 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
             if (in_one_tile(x0, x1, options.wrap_u, content.edge_width_u(), &local.u0, &local.u1) &&
                 in_one_tile(y0, y1, options.wrap_v, content.edge_width_v(), &local.v0, &local.v1)) {
                 ++counters.child_fragments;
-                add(&sum, content.integrate_rect(local, &counters.nodes_visited));
+                detail::WalkTally tally;
+                add(&sum, content.integrate_rect(local, walk, &tally));
+                counters.nodes_visited += tally.visited;
+                counters.approx_area += tally.approx_area;
                 return;
             }
-            add(&sum, detail::integrate_plane_rect(content, x0, y0, x1, y1, options, &counters));
+            add(&sum,
+                detail::integrate_plane_rect(content, x0, y0, x1, y1, options, &counters, walk));
         });
     }
     r->integral = sum;
@@ -416,8 +420,46 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
     r->stats.child_fragments += counters.child_fragments;
     r->stats.nodes_visited += counters.nodes_visited;
     r->stats.refinements = plan.refinements;
-    r->stats.area_error = plan.area_error;
+    // The walk's approximation (walk_approximation) adds its tallied error area.
+    r->stats.area_error = plan.area_error + counters.approx_area / g.area;
     if (plan.capped) r->stats.flags |= QUAD_LEVEL_CAPPED;
+}
+
+/// The tree walk's approximation for a cover on tree content (tree_walk.hpp, WalkOptions):
+/// the cost trap of deep trees is a fragment whose boundary crosses many fine nodes (and each
+/// vector leaf costs its segments). Nodes at level L or deeper that a fragment only partly
+/// covers contribute mean * overlap, with an error area of at most half a node per node
+/// its boundary crosses: about P * 2^-L / 2 over a cover of total fragment perimeter P
+/// (P = 2 N w + 2 S_fr / w for N strips of width w). The cover is planned for delta / 2 and
+/// L chosen so that this is at most (delta / 2) S_PP, one level finer for margin; the
+/// walk's tally is the rigorous bound, checked after (cover_with_walk). -1: no
+/// approximation (raster roots, the article's cover_only, or L at or below the tree's
+/// depth anyway).
+int walk_approximation(const detail::Content& content, const QuadGeometry& g,
+                       const detail::CoverPlan& plan, double delta, int tree_depth) {
+    if (content.raster_root() || content.blocked_root() || content.uniform_root()) return -1;
+    const double w = std::ldexp(1.0, -plan.level);
+    const double perimeter = 2.0 * plan.strips * w + 2.0 * plan.cover_area / w;
+    const double ratio = perimeter / (0.5 * delta * g.area);
+    if (!(ratio > 0) || !std::isfinite(ratio)) return -1;
+    const int level = std::max(0, int(std::ceil(std::log2(ratio))) + 1);
+    return level < tree_depth ? level : -1;
+}
+
+/// Integrates the cover with the walk's approximation when it pays (walk_approximation),
+/// within the delta the caller asked for: the approximated integral is kept when the cover's
+/// bound plus the walk's tallied error area stays within delta, else the cover is walked
+/// exactly. `plan` was made for delta / 2 when approx_level >= 0.
+void cover_with_walk(const detail::Content& content, const QuadGeometry& g,
+                     const detail::CoverAxis axes[2], const detail::CoverPlan& plan,
+                     const QuadOptions& options, int approx_level, QuadResult* r) {
+    detail::WalkOptions walk;
+    walk.approx_level = approx_level;
+    const QuadResult before = *r;
+    cover_integral(content, g, axes, plan, options, walk, r);
+    if (approx_level < 0 || r->stats.area_error <= options.delta) return;
+    *r = before;
+    cover_integral(content, g, axes, plan, options, detail::WalkOptions{}, r);
 }
 
 Status too_much_work(Error* error, const char* where, const QuadGeometry& g) {
@@ -465,7 +507,21 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
             (options.fragment_shape == FragmentShape::automatic && options.cover_only);
         const detail::CoverShape shape =
             bounding ? detail::CoverShape::bounding : detail::CoverShape::balanced;
-        detail::CoverPlan plan = detail::plan_cover(g, axes, options.delta, cap, budget, shape);
+        // On tree content the walk may approximate below the cover's level (cover_with_walk):
+        // the cover then gets half of delta and the walk the other half. Not for the
+        // article's cover_only, whose fragments are integrated exactly as published.
+        const bool tree = !impl.content.raster_root() && !impl.content.blocked_root() &&
+                          !impl.content.uniform_root() && !options.cover_only;
+        int approx_level = -1;
+        detail::CoverPlan plan;
+        if (tree) {
+            plan = detail::plan_cover(g, axes, 0.5 * options.delta, cap, budget, shape);
+            if (plan.build && !plan.capped)
+                approx_level =
+                    walk_approximation(impl.content, g, plan, options.delta, impl.info.tree_depth);
+        }
+        // Without the approximation the cover takes all of delta.
+        if (approx_level < 0) plan = detail::plan_cover(g, axes, options.delta, cap, budget, shape);
         r.stats.level_eq9 = plan.level_eq9;
         if (!plan.build) {
             // Work bound: the cover eq. (5) needs is over max_fragments (or, for a concave
@@ -483,7 +539,7 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
             plan.level_eq9 = eq9;
             if (!plan.build) return too_much_work(error, where, g);
         }
-        cover_integral(impl.content, g, axes, plan, options, &r);
+        cover_with_walk(impl.content, g, axes, plan, options, approx_level, &r);
         *out = r;
         return Status::ok;
     }

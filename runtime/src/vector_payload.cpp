@@ -3,10 +3,13 @@
 // size), integrated there, and scaled back by size^2 (area) or size (length).
 #include "vector_payload.hpp"
 
+#include "polygon_clip.hpp"
+
 #include <areal/format/vgeo.hpp>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace areal::detail {
@@ -72,6 +75,22 @@ class LocalPolygon {
     std::size_t m_n;
 };
 
+/// Signed area and first moment of y (the integral of y dA) of a polygon, relative to its
+/// first vertex (precision for small pieces), the moment then moved back.
+void area_and_moment_y(const Poly& p, double* area, double* moment) {
+    double a = 0, m = 0;
+    const Vec2 o = p.v[0];
+    for (int i = 1; i + 1 < p.n; ++i) {
+        const double x1 = p.v[i].x - o.x, y1 = p.v[i].y - o.y;
+        const double x2 = p.v[i + 1].x - o.x, y2 = p.v[i + 1].y - o.y;
+        const double cross = x1 * y2 - x2 * y1;  // a fan triangle (o, i, i+1), twice its area
+        a += cross;
+        m += cross * (y1 + y2);  // its centroid's y (relative) is (0 + y1 + y2) / 3
+    }
+    *area = 0.5 * a;
+    *moment = m / 6.0 + o.y * *area;
+}
+
 }  // namespace
 
 VectorPayload::VectorPayload(const format::TextureView& view) : m_geo(view.vector_geometry) {}
@@ -98,8 +117,7 @@ Rgba VectorPayload::integrate_rect(std::uint32_t index, const LeafSquare& sq,
             const double area = format::segment_rect(s, a, b, c, d);
             if (area != 0.0) add_weighted(&sum, w, area);
         } else {
-            add_affine(&sum, affine(segs[i], sq), format::segment_rect_moments(s, a, b, c, d),
-                       1.0);
+            add_affine(&sum, affine(segs[i], sq), format::segment_rect_moments(s, a, b, c, d), 1.0);
         }
     }
     return scaled(sum, sq.size * sq.size);
@@ -165,8 +183,7 @@ Rgba VectorPayload::edge_integral(std::uint32_t index, const LeafSquare& sq, int
             } else {
                 // An affine weight along x = 0 or 1: its mean over [c, h] is its value at
                 // the middle (it is linear in y there).
-                add_affine_at(&sum, affine(segs[i], sq), side == 0 ? 0.0 : 1.0, 0.5 * (c + h),
-                              len);
+                add_affine_at(&sum, affine(segs[i], sq), side == 0 ? 0.0 : 1.0, 0.5 * (c + h), len);
             }
         }
     } else {
@@ -193,11 +210,90 @@ Rgba VectorPayload::edge_integral(std::uint32_t index, const LeafSquare& sq, int
             const double len = q - p;
             if (!(len > 0)) continue;
             if (const double* w = weight(segs[i])) add_weighted(&sum, w, len);
-            else add_affine_at(&sum, affine(segs[i], sq), 0.5 * (p + q), side == 3 ? 1.0 : 0.0,
-                               len);
+            else
+                add_affine_at(&sum, affine(segs[i], sq), 0.5 * (p + q), side == 3 ? 1.0 : 0.0, len);
         }
     }
     return scaled(sum, sq.size);
+}
+
+Rgba VectorPayload::edge_polygon(std::uint32_t index, const LeafSquare& sq, int side,
+                                 const Vec2* pts, std::size_t n) const {
+    // The profile along the side is what edge_integral integrates: each segment that counts
+    // there adds its weight on an interval of the side. Over a polygon of the band, a
+    // segment adds its weight times the polygon's area over that interval (its moment along
+    // the side too, for an affine weight, which is linear along it).
+    if (n < 3 || n > std::size_t(POLYGON_CAPACITY)) return {};
+    const bool vertical = side == 0 || side == 1;  // the side runs along v
+    const double inv = 1.0 / sq.size;
+    const double origin = vertical ? sq.y0 : sq.x0;
+    const double s0 = vertical ? pts[0].x : pts[0].y;
+    // Leaf-local along the side (y here), plane differences across it (x here).
+    Poly local;
+    double along_lo = HUGE_VAL, along_hi = -HUGE_VAL;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double across = (vertical ? pts[i].x : pts[i].y) - s0;
+        const double along = ((vertical ? pts[i].y : pts[i].x) - origin) * inv;
+        push(&local, {across, along});
+        along_lo = std::min(along_lo, along);
+        along_hi = std::max(along_hi, along);
+    }
+    close_poly(&local);
+    if (local.n < 3) return {};
+    double whole_area = 0, whole_moment = 0;
+    area_and_moment_y(local, &whole_area, &whole_moment);
+    if (whole_area == 0.0) return {};
+    const double sign = whole_area > 0 ? 1.0 : -1.0;
+
+    std::uint32_t count = 0;
+    const format::VgeoSegment* segs = segments(index, &count);
+    Rgba sum;
+    for (std::uint32_t i = 0; i < count; ++i) {
+        const format::LocalSegment s = format::local_segment(segs[i]);
+        // The interval [p, q] of the side (leaf-local) where the segment counts.
+        double p = along_lo, q = along_lo;
+        if (vertical) {
+            const bool counts = side == 0 ? s.x0 == 0.0 : s.x1 == 1.0;
+            if (!counts) continue;
+            q = std::min(side == 0 ? s.y0 : s.y1, along_hi);  // below its height there
+        } else {
+            const double lo = std::max(along_lo, s.x0), hi = std::min(along_hi, s.x1);
+            if (!(hi > lo)) continue;
+            p = q = lo;
+            if (side == 3) {
+                if (s.y0 == 1.0 && s.y1 == 1.0) q = hi;
+            } else {
+                const double ylo = s.at(lo), yhi = s.at(hi);
+                if (ylo > 0 && yhi > 0) q = hi;
+                else if (ylo > 0) q = lo + (hi - lo) * ylo / (ylo - yhi);
+                else if (yhi > 0) p = hi - (hi - lo) * yhi / (yhi - ylo), q = hi;
+            }
+        }
+        if (!(q > p)) continue;
+        double area = whole_area, moment = whole_moment;
+        if (p > along_lo || q < along_hi) {
+            Poly part;
+            clip_band(local, &part, true, p, q);
+            if (part.n < 3) continue;
+            area_and_moment_y(part, &area, &moment);
+        }
+        if (const double* w = weight(segs[i])) {
+            add_weighted(&sum, w, area);
+        } else {
+            // Along the side the affine weight is a + b * along (the fixed coordinate's term
+            // folded into a).
+            const format::LocalAffine f = affine(segs[i], sq);
+            const double fixed = (side == 1 || side == 3) ? 1.0 : 0.0;
+            double v[4];
+            for (int c = 0; c < 4; ++c) {
+                const double a = f.a[c] + (vertical ? f.bx[c] : f.by[c]) * fixed;
+                const double b = vertical ? f.by[c] : f.bx[c];
+                v[c] = a * area + b * moment;
+            }
+            add_weighted(&sum, v, 1.0);
+        }
+    }
+    return scaled(sum, sign * sq.size);
 }
 
 double VectorPayload::work(std::uint32_t index) const {

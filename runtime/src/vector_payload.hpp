@@ -26,6 +26,8 @@ class VectorPayload {
     Rgba point(std::uint32_t index, const LeafSquare& sq, double u, double v) const;
     Rgba edge_integral(std::uint32_t index, const LeafSquare& sq, int side, double t0,
                        double t1) const;
+    Rgba edge_polygon(std::uint32_t index, const LeafSquare& sq, int side, const Vec2* pts,
+                      std::size_t n) const;
     double work(std::uint32_t index) const;
 
   private:

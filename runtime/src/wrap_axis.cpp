@@ -125,9 +125,16 @@ AxisPieces clamp(double a, double b, double edge_width) {
         add(&out, std::max(a, 0.0), std::min(b, 1.0), 1.0);
         return out;
     }
-    if (a < 0.0) add(&out, 0.0, w, (std::min(b, 0.0) - a) / w);
+    if (a < 0.0) {
+        add(&out, 0.0, w, (std::min(b, 0.0) - a) / w);
+        if (out.count > 0) out.piece[out.count - 1].edge = 0;
+    }
     add(&out, std::max(a, 0.0), std::min(b, 1.0), 1.0);
-    if (b > 1.0) add(&out, 1.0 - w, 1.0, (b - std::max(a, 1.0)) / w);
+    if (b > 1.0) {
+        const int before = out.count;
+        add(&out, 1.0 - w, 1.0, (b - std::max(a, 1.0)) / w);
+        if (out.count > before) out.piece[out.count - 1].edge = 1;
+    }
     return out;
 }
 

@@ -95,6 +95,10 @@ struct AxisPiece {
     double weight = 1;      ///< copies of this piece (whole tiles; clamp's stretched edge band)
     /// Wrap::border: this piece lies outside the texture (length weight * (hi - lo)).
     bool outside = false;
+    /// Wrap::clamp outside [0,1]: the edge band [0, w] (edge 0) or [1 - w, 1] (edge 1)
+    /// stretched over the plane length weight * (hi - lo); -1 elsewhere. Content whose colour
+    /// varies across the band takes the edge's profile instead (Content::band_clamp).
+    int edge = -1;
     /// Periodic pieces in tile -1: the tile-local coordinate 1 + x of -1/2 < x < 0 is not a
     /// double, so lo and hi are rounded (up to 2^-54 off) and weight restores the length.
     /// Consumers that can take it use the exact form instead: the piece is precisely

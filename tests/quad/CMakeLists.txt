@@ -27,3 +27,11 @@ find_package(Threads REQUIRED)
 target_link_libraries(quad_test PRIVATE areal::areal areal_format_writer GTest::gtest_main
   Threads::Threads areal_warnings)
 gtest_discover_tests(quad_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quad)
+
+# Quads and polygons on vector content packed by the vector packer (vector_art.hpp): clamp's
+# edge profile against the ordinary walks on a squeezed region, and the cover with the walk's
+# approximation against the exact mode.
+add_executable(vector_quad_test clamp_profile_test.cpp vector_cover_test.cpp)
+target_link_libraries(vector_quad_test PRIVATE areal_packer areal::areal GTest::gtest_main
+  areal_warnings)
+gtest_discover_tests(vector_quad_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quad)

@@ -1,0 +1,44 @@
+// Test support: SVG art (a string) packed by the vector packer into an in-memory texture.
+#pragma once
+
+#include <areal/areal.hpp>
+#include <areal/packer/vector_pack.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace areal {
+
+struct VectorArt {
+    std::vector<std::uint64_t> words;  ///< the packed bytes, 8-byte aligned
+    std::shared_ptr<const Texture> texture;
+    packer::VectorPackSummary summary;
+};
+
+/// Packs `svg` with the finest level `max_level`; throws on failure.
+inline VectorArt pack_art(const char* svg, int max_level) {
+    const std::string path =
+        ::testing::TempDir() + "areal_vector_art_" + std::to_string(max_level) + ".svg";
+    std::ofstream(path) << svg;
+    packer::VectorPackOptions o;
+    o.max_level = max_level;
+    VectorArt r;
+    const std::vector<std::uint8_t> bytes = packer::pack_vector_to_memory(path, o, &r.summary);
+    std::remove(path.c_str());
+    r.words.resize((bytes.size() + 7) / 8);
+    std::copy(bytes.begin(), bytes.end(), reinterpret_cast<std::uint8_t*>(r.words.data()));
+    Error err;
+    r.texture = Texture::open_memory(r.words.data(), bytes.size(), &err);
+    if (!r.texture) throw std::runtime_error(err.message);
+    return r;
+}
+
+}  // namespace areal
