@@ -18,6 +18,7 @@ add_library(areal::view_camera ALIAS areal_view_camera)
 add_library(areal_view_core STATIC
   src/bitmap_font.cpp
   src/cells.cpp
+  src/exact_pieces.cpp
   src/heatmap.cpp
   src/image_io.cpp
   src/mesh.cpp

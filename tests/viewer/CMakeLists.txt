@@ -5,9 +5,10 @@ add_executable(viewer_test
   geometry_test.cpp
   scene_file_test.cpp
   render_test.cpp
-  refused_test.cpp)
+  refused_test.cpp
+  horizon_test.cpp)
 target_include_directories(viewer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(viewer_test PRIVATE areal_view_core areal_format_writer GTest::gtest_main
+target_link_libraries(viewer_test PRIVATE areal_view_core areal_format_writer GTest::gtest_main TBB::tbb
   areal_warnings)
 gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer)
 target_compile_definitions(viewer_test PRIVATE AREAL_VIEW_SAMPLES="${PROJECT_SOURCE_DIR}/samples/scenes")

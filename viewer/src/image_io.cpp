@@ -94,4 +94,15 @@ Frame read_frame(const std::string& path) {
     return f;
 }
 
+std::uint64_t image_texel_channels(const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        (void)OIIO::geterror();  // clear it: not an error for the caller
+        return 0;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    return std::uint64_t(std::max(0, spec.width)) * std::uint64_t(std::max(0, spec.height)) *
+           std::uint64_t(std::max(0, spec.nchannels));
+}
+
 }  // namespace areal::view

@@ -22,4 +22,8 @@ void write_frame(const Frame& frame, const std::string& path);
 /// Reads an image written by write_frame (or any RGB image) back as linear RGB.
 Frame read_frame(const std::string& path);
 
+/// Texels times channels of an image file, from its header alone; 0 when OpenImageIO cannot
+/// read it as an image (an SVG, say).
+std::uint64_t image_texel_channels(const std::string& path);
+
 }  // namespace areal::view

@@ -1,6 +1,7 @@
 #include "render.hpp"
 
 #include "cells.hpp"
+#include "exact_pieces.hpp"
 
 #include <tbb/parallel_for.h>
 
@@ -19,10 +20,9 @@ double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/// Estimated cost of a footprint, in cover fragments at `delta` (eq. 9 gives the strip width
-/// l(k) ~ 2 delta S / P; the cheaper strip set has about min(extent) / l(k) strips), or for
-/// delta == 0 in texel-line crossings of the exact integral.
-double estimated_work(const QuadJob& j, double delta, int tree_depth) {
+/// Estimated cost of a footprint, in cover fragments at `delta` > 0 (eq. 9 gives the strip
+/// width l(k) ~ 2 delta S / P; the cheaper strip set has about min(extent) / l(k) strips).
+double estimated_work(const QuadJob& j, double delta) {
     double x0 = j.corners[0].x, x1 = x0, y0 = j.corners[0].y, y1 = y0, perimeter = 0, a2 = 0;
     for (std::size_t k = 0; k < 4; ++k) {
         const Vec2 p = j.corners[k], q = j.corners[(k + 1) % 4];
@@ -33,51 +33,119 @@ double estimated_work(const QuadJob& j, double delta, int tree_depth) {
     }
     const double area = std::fabs(a2) / 2;
     if (!(area > 0)) return 0;  // a point sample
-    if (delta == 0) return 2 * (x1 - x0 + y1 - y0) * std::ldexp(1.0, tree_depth);
     return std::min(x1 - x0, y1 - y0) * perimeter / (2 * delta * area);
 }
 
 struct GroupResult {
-    std::uint64_t relaxed = 0;
+    std::uint64_t relaxed = 0, capped = 0, pieces = 0;
     double relaxed_delta_max = 0;
 };
 
-/// Integrates one object's jobs of a row: one batch call for the ordinary footprints, one call
-/// each for those over the work bound (at a relaxed delta). A batch the runtime refuses is
-/// redone quad by quad so that only the refused quads lose their colour (counted, drawn in
-/// REFUSED_RGB), never the frame.
+/// How one footprint is integrated (docs/VIEWER.md "Integration").
+enum class Path : char {
+    batch,    ///< within the work bound: one integrate_quads batch, as asked
+    relaxed,  ///< over it: the article's cover at the delta the budget reaches (<= 1)
+    capped,   ///< so far over that even delta 1 is out of reach: the runtime's finest
+              ///< cover within CAPPED_FRAGMENTS (QuadOptions::max_fragments)
+    pieces,   ///< exact mode, over the runtime's exact bound: exact_in_pieces
+};
+
+/// The exact mode's capped footprints (over EXACT_TOTAL_WORK): the cover at this delta within
+/// this many fragments, 128 times the areal mode's, as befits the reference.
+constexpr double EXACT_CAPPED_DELTA = 1e-3;
+constexpr std::uint64_t EXACT_CAPPED_FRAGMENTS = 4096;
+/// Quads per integrate_quads call: rows are split so that a row of expensive footprints
+/// (the horizon's) spreads over every core instead of holding one.
+constexpr std::size_t BATCH_CHUNK = 128;
+
+/// Integrates one object's jobs of a row: the ordinary footprints in batches, those over the
+/// work bound one call each (Path). A batch the runtime refuses is redone quad by quad so
+/// that only the refused quads lose their colour (counted, drawn in REFUSED_RGB), never the
+/// frame. The work is spread over the cores (nested in the rows' parallel loop); each result
+/// has its own slot, so the output does not depend on the thread count.
 GroupResult integrate_group(const Texture& texture, const QuadOptions& options, double budget,
                             const std::vector<const QuadJob*>& jobs, std::vector<Vec2>& corners,
                             std::vector<QuadResult>& results, std::vector<char>& ok) {
     GroupResult out;
     const int depth = texture.info().tree_depth;
+    const bool exact = options.delta == 0;
     std::vector<std::size_t> normal, heavy;
-    for (std::size_t i = 0; i < jobs.size(); ++i)
-        (estimated_work(*jobs[i], options.delta, depth) > budget ? heavy : normal).push_back(i);
+    std::vector<Path> path(jobs.size(), Path::batch);
+    std::vector<double> used_delta(jobs.size(), options.delta);
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        if (exact) {
+            // A boundary longer than one runtime call should walk is cut into pieces; one too
+            // long even for that (a corner ray a hair below the horizon) gets a capped cover.
+            const double work = exact_work(jobs[i]->corners, depth);
+            if (work > EXACT_PIECE_WORK)
+                path[i] = work <= EXACT_TOTAL_WORK && convex_quad(jobs[i]->corners) ? Path::pieces
+                                                                                    : Path::capped;
+            used_delta[i] = path[i] == Path::capped ? EXACT_CAPPED_DELTA : 0.0;
+        } else {
+            const double work = estimated_work(*jobs[i], options.delta);
+            if (work > budget) {
+                // Capped only where the runtime's exact fallback is out of its reach too
+                // (its bound is EXACT_PIECE_WORK): below that, a capped call would take the
+                // exact integral, up to ~1 ms, where the relaxed cover takes ~50 us.
+                const double relaxed = options.delta * work / budget;
+                path[i] = relaxed <= 1 || exact_work(jobs[i]->corners, depth) <= EXACT_PIECE_WORK
+                              ? Path::relaxed
+                              : Path::capped;
+                used_delta[i] = std::min(1.0, relaxed);
+            }
+        }
+        (path[i] == Path::batch ? normal : heavy).push_back(i);
+    }
     results.assign(jobs.size(), QuadResult{});
     ok.assign(jobs.size(), 1);
     corners.clear();
     for (const std::size_t i : normal)
         corners.insert(corners.end(), jobs[i]->corners.begin(), jobs[i]->corners.end());
-    std::vector<QuadResult> batch(normal.size());
-    if (texture.integrate_quads(corners.data(), normal.size(), options, batch.data()) ==
-        Status::ok) {
-        for (std::size_t n = 0; n < normal.size(); ++n) results[normal[n]] = batch[n];
-    } else {
-        for (std::size_t n = 0; n < normal.size(); ++n)
-            ok[normal[n]] =
-                texture.integrate_quad(&corners[4 * n], options, &results[normal[n]]) == Status::ok;
-    }
+    const std::size_t chunks = (normal.size() + BATCH_CHUNK - 1) / BATCH_CHUNK;
+    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+        const std::size_t first = c * BATCH_CHUNK;
+        const std::size_t count = std::min(BATCH_CHUNK, normal.size() - first);
+        std::vector<QuadResult> batch(count);
+        const Vec2* at = &corners[4 * first];
+        if (texture.integrate_quads(at, count, options, batch.data()) == Status::ok) {
+            for (std::size_t n = 0; n < count; ++n) results[normal[first + n]] = batch[n];
+            return;
+        }
+        for (std::size_t n = 0; n < count; ++n)
+            ok[normal[first + n]] =
+                texture.integrate_quad(&at[4 * n], options, &results[normal[first + n]]) ==
+                Status::ok;
+    });
+    tbb::parallel_for(std::size_t(0), heavy.size(), [&](std::size_t h) {
+        const std::size_t i = heavy[h];
+        QuadOptions o = options;
+        Status s = Status::ok;
+        switch (path[i]) {
+            case Path::relaxed:
+                o.cover_only = true;
+                o.delta = std::max(used_delta[i], options.delta);
+                s = texture.integrate_quad(jobs[i]->corners.data(), o, &results[i]);
+                break;
+            case Path::capped:
+                o.cover_only = false;
+                o.delta = std::max(options.delta, exact ? EXACT_CAPPED_DELTA : 0.0);
+                o.max_fragments = exact ? EXACT_CAPPED_FRAGMENTS : CAPPED_FRAGMENTS;
+                s = texture.integrate_quad(jobs[i]->corners.data(), o, &results[i]);
+                break;
+            case Path::pieces:
+                s = exact_in_pieces(texture, jobs[i]->corners, o, depth, &results[i]);
+                break;
+            case Path::batch: break;
+        }
+        ok[i] = s == Status::ok;
+    });
     for (const std::size_t i : heavy) {
-        QuadOptions relaxed = options;
-        relaxed.cover_only = true;
-        const double at_delta = options.delta > 0 ? options.delta : 1e-3;
-        relaxed.delta =
-            std::min(1.0, at_delta * estimated_work(*jobs[i], at_delta, depth) / budget);
-        relaxed.delta = std::max(relaxed.delta, at_delta);
-        ok[i] = texture.integrate_quad(jobs[i]->corners.data(), relaxed, &results[i]) == Status::ok;
-        ++out.relaxed;
-        out.relaxed_delta_max = std::max(out.relaxed_delta_max, relaxed.delta);
+        if (path[i] == Path::pieces) {
+            ++out.pieces;
+            continue;
+        }
+        ++(path[i] == Path::relaxed ? out.relaxed : out.capped);
+        out.relaxed_delta_max = std::max(out.relaxed_delta_max, used_delta[i]);
     }
     return out;
 }
@@ -118,7 +186,7 @@ namespace {
 /// Stage 3 for one row: the runtime integrates each object's jobs, then the row is
 /// composited over the background (colours are premultiplied).
 struct RowResult {
-    std::uint64_t refused = 0, relaxed = 0;
+    std::uint64_t refused = 0, relaxed = 0, capped = 0, pieces = 0;
     double relaxed_delta_max = 0;
 };
 
@@ -152,6 +220,8 @@ RowResult integrate_row(const SceneDescription& scene, TextureSet& textures,
         const GroupResult g = integrate_group(tex, options_for(o, options), options.fragment_budget,
                                               group, corners, results, ok);
         rr.relaxed += g.relaxed;
+        rr.capped += g.capped;
+        rr.pieces += g.pieces;
         rr.relaxed_delta_max = std::max(rr.relaxed_delta_max, g.relaxed_delta_max);
         for (std::size_t i = 0; i < group.size(); ++i) {
             double* px = &rgb[3 * std::size_t(group[i]->pixel)];
@@ -306,6 +376,8 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
     for (const RowResult& r : row_results) {
         st.refused += r.refused;
         st.relaxed += r.relaxed;
+        st.capped += r.capped;
+        st.exact_pieces += r.pieces;
         st.relaxed_delta_max = std::max(st.relaxed_delta_max, r.relaxed_delta_max);
     }
     st.total_wall = seconds_since(t_start);

@@ -38,11 +38,13 @@ struct RenderOptions {
     /// many times (so into cells of 1/2^depth pixel); a cell still mixed at the last level
     /// takes the point sample at its centre.
     int silhouette_depth = 3;
-    /// Work bound per footprint, in cover fragments. Footprints that reach to the horizon of an
-    /// infinite plane have unbounded anisotropy, and the cover eq. (9) asks for grows with it
-    /// (about anisotropy / delta fragments), as does the exact integral's cost; such a footprint
-    /// gets the cover at the delta that this many fragments reach (the runtime's achieved
-    /// error is then at most that delta), and is counted in FrameStats::relaxed.
+    /// Work bound per footprint, in cover fragments (areal mode). Footprints that reach to the
+    /// horizon of an infinite plane have unbounded anisotropy, and the cover eq. (9) asks for
+    /// grows with it (about anisotropy / delta fragments); such a footprint gets the cover at
+    /// the delta that this many fragments reach (the runtime's achieved error is then at most
+    /// that delta), counted in FrameStats::relaxed; one for which even delta 1 is out of reach
+    /// gets the runtime's finest cover within a few dozen fragments (FrameStats::capped). The
+    /// exact mode cuts a long footprint into exact pieces instead (exact_pieces.hpp).
     double fragment_budget = 512;
 };
 
@@ -62,6 +64,8 @@ struct FrameStats {
     std::uint64_t pole_polygons = 0;      ///< last-level cells around a pole: band polygons
     std::uint64_t relaxed = 0;            ///< footprints over the work bound (see fragment_budget)
     double relaxed_delta_max = 0;         ///< the largest delta they were integrated at
+    std::uint64_t capped = 0;             ///< footprints given a capped cover (fragment_budget)
+    std::uint64_t exact_pieces = 0;       ///< exact mode: footprints integrated in pieces
     std::vector<FinestFootprint> finest;  ///< per texture (areal and exact modes)
 };
 
@@ -76,6 +80,15 @@ struct Frame {
         return &rgb[3 * (std::size_t(y) * std::size_t(width) + std::size_t(x))];
     }
 };
+
+/// Fragments a capped footprint may cost (RenderOptions::fragment_budget). Such footprints are
+/// the slivers next to an infinite plane's horizon (an eighth of a pixel wide, thousands of
+/// tiles long): the bounding cover at delta 1 still needs thousands of strips across
+/// thousands of tiles (~0.5 ms each, 80% of the horizon frame's time), while their mean over
+/// that many tiles is within 1e-4 of their exact integral (measured against exact_in_pieces
+/// on plane_checker; horizon_test.cpp); the runtime's cover of 32 fragments at a negative
+/// level gets the same 1e-4 in ~6 us.
+constexpr std::uint64_t CAPPED_FRAGMENTS = 32;
 
 /// Progress: rows done of rows total; return false to cancel the frame.
 using Progress = std::function<bool(int done, int total)>;

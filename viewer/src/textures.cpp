@@ -1,5 +1,7 @@
 #include "textures.hpp"
 
+#include "image_io.hpp"
+
 #include <areal/packer/pack.hpp>
 
 #include <unistd.h>
@@ -13,6 +15,9 @@ namespace areal::view {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// See on_the_fly_payload: 64 MiB, a 2048^2 RGBA image.
+constexpr std::uint64_t EXACT64_MAX_BYTES = std::uint64_t(64) << 20;
 
 // The packer's depth options (PackOptions::finest_footprint) and in-memory entry point
 // (pack_to_memory) arrive from other work in progress; these overloads use them when the
@@ -55,6 +60,18 @@ std::shared_ptr<const Texture> pack_via_file(const std::string& input,
     return texture;
 }
 
+/// The exact 64-bit table for images whose table is small: the quad integral's raster fast
+/// paths (one-texel patches, quads inside one tile) read it directly, and on the blocked
+/// payload (RBLK) every footprint takes the general tree walk instead, ~6x slower per quad on
+/// the horizon frame (median 460 vs 2,865 ns, docs/VIEWER.md). The blocked payload, a third
+/// of the bytes or less, above EXACT64_MAX_BYTES.
+packer::RasterPayloadChoice on_the_fly_payload(const std::string& path) {
+    const std::uint64_t table_bytes = 8 * image_texel_channels(path);
+    return table_bytes > 0 && table_bytes <= EXACT64_MAX_BYTES
+               ? packer::RasterPayloadChoice::exact64
+               : packer::RasterPayloadChoice::blocked;
+}
+
 }  // namespace
 
 bool TextureSet::loaded(int i) const {
@@ -81,6 +98,7 @@ const LoadedTexture& TextureSet::get(int i, double finest_footprint) {
         t->texture = Texture::open(src.path, &err);
     } else {
         packer::PackOptions options;
+        options.payload = on_the_fly_payload(src.path);
         if (finest_footprint > 0 && !m_full_depth)
             t->depth_limited = set_finest_footprint(options, finest_footprint, 0);
         t->packed_here = true;
