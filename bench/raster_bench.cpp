@@ -2,6 +2,7 @@
 // (RSAT), on the same image packed both ways (issue 11).
 //
 // Usage: areal_raster_bench BLOCKED.areal EXACT64.areal [QUERIES]
+//        areal_raster_bench --depth FULL.areal KEPT.areal X [N]   (depth_error below)
 // Rectangles: log-uniform sides from 1/1000 texel to 1000 tiles, anywhere in [-3, 3]^2,
 // periodic wrap; the same rectangles for both files, timed in batches of 64 calls (the clock
 // costs more than a call), batches interleaved between the files so machine load hits both
@@ -35,9 +36,60 @@ Stats stats(std::vector<double> v) {
 
 }  // namespace
 
+/// --depth FULL KEPT X [N]: the error a depth limit adds (packer/src/raster_depth.hpp):
+/// N rectangles of sides X..4X (unit-texture units) at random angles inside [0, 1]^2, each
+/// integrated exactly (integrate_quad_exact, clamp) on the full-resolution file and on the
+/// file packed with --finest-footprint X (or --max-level); prints the largest, mean and p99
+/// difference of the means over all channels, and the largest for widths below 1.25 X.
+int depth_error(const char* full_path, const char* kept_path, double X, int n) {
+    areal::Error error;
+    const auto full = areal::Texture::open(full_path, &error);
+    if (!full) return std::fprintf(stderr, "%s: %s\n", full_path, error.message.c_str()), 1;
+    const auto kept = areal::Texture::open(kept_path, &error);
+    if (!kept) return std::fprintf(stderr, "%s: %s\n", kept_path, error.message.c_str()), 1;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u01(0, 1);
+    areal::SampleOptions o;
+    o.wrap_u = o.wrap_v = areal::Wrap::clamp;
+    std::vector<double> errors;
+    double near_x = 0;
+    for (int k = 0; k < n; ++k) {
+        const double a = X * (1 + 3 * u01(rng)), b = X * (1 + 3 * u01(rng));
+        const double th = 3.14159265358979 * u01(rng), c = std::cos(th), s = std::sin(th);
+        const double hx = (std::fabs(a * c) + std::fabs(b * s)) / 2;
+        const double hy = (std::fabs(a * s) + std::fabs(b * c)) / 2;
+        const double u = hx + (1 - 2 * hx) * u01(rng), v = hy + (1 - 2 * hy) * u01(rng);
+        areal::Vec2 q[4];
+        const int su[4] = {-1, 1, 1, -1}, sv[4] = {-1, -1, 1, 1};
+        for (int i = 0; i < 4; ++i) {
+            const double du = su[i] * a / 2, dv = sv[i] * b / 2;
+            q[i] = {u + du * c - dv * s, v + du * s + dv * c};
+        }
+        areal::QuadResult x, y;
+        if (full->integrate_quad_exact(q, o, &x) != areal::Status::ok ||
+            kept->integrate_quad_exact(q, o, &y) != areal::Status::ok)
+            return std::fprintf(stderr, "integrate_quad_exact failed\n"), 1;
+        const double e = std::max({std::fabs(x.color.r - y.color.r), std::fabs(x.color.g - y.color.g),
+                                   std::fabs(x.color.b - y.color.b), std::fabs(x.color.a - y.color.a)});
+        errors.push_back(e);
+        if (std::min(a, b) < 1.25 * X) near_x = std::max(near_x, e);
+    }
+    const Stats e = stats(errors);
+    std::printf("depth error, %d footprints %.6g..%.6g wide (kept %ux%u of %ux%u): max %.4g, mean "
+                "%.4g, median %.4g, p99 %.4g; widths < 1.25X: max %.4g\n",
+                n, X, 4 * X, kept->info().source_width, kept->info().source_height,
+                full->info().source_width, full->info().source_height, *std::max_element(errors.begin(), errors.end()), e.mean, e.median, e.p99, near_x);
+    return 0;
+}
+
 int main(int argc, char** argv) {
+    if (argc >= 5 && std::string(argv[1]) == "--depth")
+        return depth_error(argv[2], argv[3], std::atof(argv[4]), argc > 5 ? std::atoi(argv[5]) : 2000);
     if (argc < 3) {
-        std::fprintf(stderr, "usage: %s BLOCKED.areal EXACT64.areal [QUERIES]\n", argv[0]);
+        std::fprintf(stderr,
+                     "usage: %s BLOCKED.areal EXACT64.areal [QUERIES]\n"
+                     "       %s --depth FULL.areal KEPT.areal X [N]\n",
+                     argv[0], argv[0]);
         return 2;
     }
     const int queries = argc > 3 ? std::atoi(argv[3]) : 200000;

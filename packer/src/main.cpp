@@ -96,7 +96,8 @@ int main(int argc, char** argv) {
     pack->add_option("--finest-footprint", finest_footprint,
                      "the texture-plane width of the smallest pixel footprint the scene will "
                      "produce, in unit-texture units (areal-view prints it): no level finer "
-                     "than it is kept, ceil(log2(1/X)) (SVG and raster inputs)")
+                     "than it is kept: level ceil(log2(1/X)) for SVG, one finer for raster "
+                     "(texels at most X/2 wide, each the exact box average of the source)")
         ->check(CLI::Range(1e-9, 1.0));
     bool strict = false;
     pack->add_flag("--strict", strict,

@@ -69,9 +69,14 @@ std::uint32_t raster_kept_level(const PackOptions& options, int width, int heigh
         if (!(options.finest_footprint > 0) || !(options.finest_footprint <= 1))
             throw PackError("--finest-footprint " + format_number(options.finest_footprint) +
                             " is not in (0, 1] (unit-texture units)");
-        // The first level whose squares are no wider than the footprint (the SVG rule,
-        // vector_pack.cpp); the 1e-12 keeps an exact power of two from rounding up a level.
-        const double level = std::ceil(std::log2(1.0 / options.finest_footprint) - 1e-12);
+        // One level finer than the first whose squares are no wider than the footprint (the
+        // SVG rule, vector_pack.cpp, keeps exact geometry in its finest leaves; a raster's
+        // kept texels are averages, so they get half the footprint's width: measured on the
+        // 8-octave noise at 4096^2, footprints X..4X wide then stay within 0.004 of full
+        // resolution, against 0.015 at the SVG rule; docs/BENCHMARKS.md). The 1e-12 keeps
+        // an exact power of two from rounding up a level.
+        const double level =
+            std::ceil(std::log2(1.0 / options.finest_footprint) - 1e-12) + RASTER_FOOTPRINT_MARGIN;
         return std::min(full, std::uint32_t(std::max(0.0, level)));
     }
     return full;

@@ -30,9 +30,14 @@ namespace areal::packer {
 /// a texel (SPEC.md 3.1 tree_depth).
 std::uint32_t raster_full_level(int width, int height);
 
-/// The finest level a raster keeps: options.max_level when given (>= 0), else the first
-/// level whose squares are no wider than options.finest_footprint (unit-texture units:
-/// ceil(log2(1 / X)), the SVG rule), else the full level; never deeper than the full level.
+/// Levels a raster keeps beyond the first whose squares are no wider than the finest
+/// footprint: its kept texels are at most half the footprint's width.
+inline constexpr int RASTER_FOOTPRINT_MARGIN = 1;
+
+/// The finest level a raster keeps: options.max_level when given (>= 0), else one level
+/// finer than the first whose squares are no wider than options.finest_footprint X
+/// (unit-texture units: ceil(log2(1 / X)) + RASTER_FOOTPRINT_MARGIN; the SVG rule has no
+/// margin), else the full level; never deeper than the full level.
 /// Throws PackError naming the option when a value is out of range (max_level 0..48,
 /// finest_footprint in (0, 1]).
 std::uint32_t raster_kept_level(const PackOptions& options, int width, int height);

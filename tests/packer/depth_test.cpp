@@ -139,7 +139,7 @@ PackOptions level(int max_level, double footprint, RasterPayloadChoice payload) 
     return o;
 }
 
-// Expected: max_level wins over finest_footprint; a footprint X keeps level ceil(log2(1/X));
+// Expected: max_level wins over finest_footprint; a footprint X keeps level ceil(log2(1/X)) + 1;
 // the kept image is min(side, 2^L) per side (both sides of the square unit texture), never
 // finer than the source; INFO describes the kept raster; bad values are refused by name.
 // Each level dropped is a quarter of the table (RSAT: its size is exact; RBLK: within 20% on
@@ -152,9 +152,10 @@ TEST(Depth, KeptLevelAndSize) {
         double footprint;
         std::uint32_t w, h;
     };
-    for (const Case& k : {Case{-1, 0, 256, 128}, Case{5, 0, 32, 32}, Case{-1, 1.0 / 32, 32, 32},
-                          Case{-1, 0.03, 64, 64}, Case{7, 0, 128, 128}, Case{12, 0, 256, 128},
-                          Case{3, 1.0 / 1024, 8, 8}, Case{-1, 1.0, 1, 1}}) {
+    for (const Case& k : {Case{-1, 0, 256, 128}, Case{5, 0, 32, 32}, Case{-1, 1.0 / 32, 64, 64},
+                          Case{-1, 0.03, 128, 128}, Case{7, 0, 128, 128}, Case{12, 0, 256, 128},
+                          Case{3, 1.0 / 1024, 8, 8}, Case{-1, 1.0, 2, 2}, Case{0, 0, 1, 1},
+                          Case{-1, 1.0 / 2048, 256, 128}}) {
         SCOPED_TRACE(std::to_string(k.max_level) + " " + std::to_string(k.footprint));
         const InMemory m(dir / "n.png",
                          level(k.max_level, k.footprint, RasterPayloadChoice::exact64));
@@ -234,7 +235,7 @@ TEST(Depth, WholeKeptTexelsIntegrateExactly) {
 }
 
 // Expected: for footprints at least X wide (rectangles of sides X..4X at random angles; X =
-// 1/16 on a 128 x 128 image, kept 16 x 16: each kept texel averages 8 x 8 source texels),
+// 1/16 on a 128 x 128 image, kept 32 x 32: each kept texel averages 4 x 4 source texels),
 // the kept texture's mean differs from the full-resolution mean by at most raster_depth.hpp's
 // bound, range tx ty (2 (Bx / tx + By / ty) + 4) / (4 S), plus the grid. Random codes are
 // the worst content for it (every texel independent, full range). The full-depth pack is the
@@ -248,8 +249,8 @@ TEST(Depth, FootprintErrorWithinBound) {
     const double X = 1.0 / 16;
     const InMemory kept(dir / "r.png", level(-1, X, RasterPayloadChoice::blocked));
     const InMemory full(dir / "r.png", level(-1, 0, RasterPayloadChoice::blocked));
-    ASSERT_EQ(kept.summary.kept_width, 16u);
-    const double tx = 1.0 / 16, ty = 1.0 / 16, grid = std::ldexp(1.0, -17) + 1e-12;
+    ASSERT_EQ(kept.summary.kept_width, 32u);
+    const double tx = 1.0 / 32, ty = 1.0 / 32, grid = std::ldexp(1.0, -17) + 1e-12;
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> unit(0, 1);
     double worst = 0, worst_share = 0, at_x = 0;
@@ -281,7 +282,7 @@ TEST(Depth, FootprintErrorWithinBound) {
         }
     }
     std::printf(
-        "[depth] 150 footprints X..4X wide, random codes 128^2 kept 16^2: max error %.4f "
+        "[depth] 150 footprints X..4X wide, random codes 128^2 kept 32^2: max error %.4f "
         "(%.4f for widths < 1.25X), at most %.2f of the bound\n",
         worst, at_x, worst_share);
     EXPECT_GT(worst, 0.0);  // the reduction did change something

@@ -48,11 +48,12 @@ struct PackOptions {
     /// The finest tree level kept (-1: automatic; --max-level) and the narrowest footprint
     /// the scene will sample, in unit-texture units (0: not given; --finest-footprint), for
     /// SVG and raster inputs alike. max_level wins; a footprint X gives the first level whose
-    /// squares are no wider, ceil(log2(1 / X)). A raster keeps min(W, 2^L) x min(H, 2^L)
-    /// texels, each the exact box average of the source over its square of the unit texture
-    /// (whole texel blocks when 2^L divides the side): a region of whole kept texels
-    /// integrates as at full resolution; the error elsewhere is bounded in raster_depth.hpp
-    /// (docs/BENCHMARKS.md has it measured). Never finer than the image itself.
+    /// squares are no wider, ceil(log2(1 / X)), and for a raster one level finer than that
+    /// (its texels are averages: at most half the footprint's width). A raster keeps
+    /// min(W, 2^L) x min(H, 2^L) texels, each the exact box average of the source over its
+    /// square of the unit texture (whole texel blocks when 2^L divides the side): a region of
+    /// whole kept texels integrates as at full resolution; the error elsewhere is bounded in
+    /// raster_depth.hpp (docs/BENCHMARKS.md has it measured). Never finer than the image.
     int max_level = -1;
     double finest_footprint = 0;
     /// SVG inputs: content the vector packer cannot represent (text, filters, masks, ...) is
