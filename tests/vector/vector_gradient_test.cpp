@@ -540,5 +540,56 @@ TEST(VectorGradient, LinearRgbFromSvgText) {
     EXPECT_LT(lin->summary.segments * 4, srgb->summary.segments);
 }
 
+/// Radial sectors come in rings, wider towards the focus (gradient_cut.cpp, "Rings"). Across
+/// a ring boundary the inner ring's chord meets the outer ring's narrower sectors, and
+/// between the two the outer piece's chord is extrapolated: the bound must hold there too.
+/// Dense sampling of that band (t from T (1 - 2^-5) to T (1 + 2^-5) around every boundary T,
+/// 720 directions from the focus x 16 values of t) against the reference's SVG colour, for
+/// a reflect radial like gradients.svg's (sRGB) and a linearRGB one; and the rings must be there.
+TEST(VectorGradient, RadialRingBoundariesKeepTheBound) {
+    for (const bool linear_light : {false, true}) {
+        VectorScene sc;
+        add_shape(sc, {rect_ring(0.0, 0.0, 1.0, 1.0)}, premul(0, 0, 0, 1));
+        SceneGradient g;
+        g.kind = SceneGradient::Kind::radial;
+        g.cx = 0.5, g.cy = 0.5, g.r = 0.175, g.fx = 0.43, g.fy = 0.43;
+        g.spread = SceneSpread::reflect;
+        g.stops = {{0.0, premul(1, 1, 1, 1)}, {1.0, premul(1, 0.533, 0, 1)}};
+        if (linear_light) g = linear_rgb(g);
+        const std::vector<ScenePoint> ring = {
+            {0.28, 0.28}, {0.72, 0.28}, {0.72, 0.72}, {0.28, 0.72}};
+        add_gradient_shape(sc, {ring}, g);
+        const packer::vector::GradientCut cut(g, {0.28, 0.28, 0.72, 0.72}, ring);
+        const std::vector<double> rings = cut.ring_boundaries();
+        EXPECT_GE(rings.size(), 2u) << linear_light;
+        auto p = pack(sc);
+        EXPECT_TRUE(p->summary.warnings.empty());
+        double worst = 0;
+        const double e = 1e-8;
+        for (double T : rings)
+            for (int a = 0; a < 720; ++a) {
+                const double th = 2 * 3.14159265358979 * (a + 0.5) / 720;
+                const double wx = g.cx - g.fx + g.r * std::cos(th),
+                             wy = g.cy - g.fy + g.r * std::sin(th);
+                for (int k = 0; k < 16; ++k) {
+                    const double t = T * (1 + (k - 7.5) / 7.5 / 32);
+                    const double u = g.fx + t * wx, v = g.fy + t * wy;
+                    if (!(u > 0.281 && u < 0.719 && v > 0.281 && v < 0.719)) continue;
+                    const Rgba got = rect_integral(*p->texture, u, v, u + e, v + e);
+                    const Col want = point_color(sc, u + e / 2, v + e / 2);
+                    worst = std::max({worst, std::fabs(got.r / (e * e) - double(want.r)),
+                                      std::fabs(got.g / (e * e) - double(want.g)),
+                                      std::fabs(got.b / (e * e) - double(want.b))});
+                }
+            }
+        std::printf(
+            "radial rings (%s): %zu boundaries, max error at them %.3g (tolerance %.3g), "
+            "%llu bytes\n",
+            linear_light ? "linearRGB" : "sRGB", rings.size(), worst,
+            packer::vector::RADIAL_TOLERANCE, (unsigned long long)p->summary.packed_bytes);
+        EXPECT_LE(worst, packer::vector::RADIAL_TOLERANCE);
+    }
+}
+
 }  // namespace
 }  // namespace areal::vtest

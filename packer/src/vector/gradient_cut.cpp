@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace areal::packer::vector {
 namespace {
@@ -437,14 +438,15 @@ void GradientCut::cut_radial(const Box& box, const std::vector<ScenePoint>& poin
         m_ok = false;
         return;
     }
-    auto fits = [&](double theta, double d) {
+    auto fits_within = [&](double theta, double d, double qq) {
         const double mid = theta + d / 2;
         const double dist = g.r * std::cos(d / 2) + ex * std::cos(mid) + ey * std::sin(mid);
-        return dist > 0 && g.r * (1 - std::cos(d / 2)) <= q * dist;
+        return dist > 0 && g.r * (1 - std::cos(d / 2)) <= qq * dist;
     };
-    m_theta.clear();
+    auto fits = [&](double theta, double d) { return fits_within(theta, d, q); };
+    std::vector<double> theta_outer;
     for (double theta = 0; theta < 2 * PI;) {
-        m_theta.push_back(theta);
+        theta_outer.push_back(theta);
         double lo = std::min(d_min, PI / 4), hi = lo;
         while (hi < PI / 4 && fits(theta, std::min(2 * hi, PI / 4))) hi = std::min(2 * hi, PI / 4);
         if (hi > lo) {
@@ -458,38 +460,136 @@ void GradientCut::cut_radial(const Box& box, const std::vector<ScenePoint>& poin
         theta += lo;
         if (2 * PI - theta < 0.25 * lo) break;  // a sliver left: the last sector takes it
     }
-    m_theta.push_back(2 * PI);
-    m_sectors = int(m_theta.size()) - 1;
+    theta_outer.push_back(2 * PI);
+    m_sectors = int(theta_outer.size()) - 1;
     // Chord parameters exceed t by the factor rho <= 1 + sag / dist <= 1 + q.
     const double t_reach = m_tmax * (1 + std::min(q, 1.0));
     m_treach = t_reach;
     std::vector<double> s = stop_breaks(g, RADIAL_DECODE_TOLERANCE);
-    std::vector<double> breaks;
-    if (g.spread == SceneSpread::pad) {
-        breaks = s;
-    } else {
-        s.push_back(0);
-        s.push_back(1);
-        const double period = g.spread == SceneSpread::reflect ? 2.0 : 1.0;
-        // Checked before enumerating so a tiny period cannot run away.
-        if (!((t_reach / period + 2) * double(s.size()) <= double(GRADIENT_MAX_CUTS))) {
-            m_ok = false;
-            return;
+    const double period = g.spread == SceneSpread::reflect ? 2.0 : 1.0;
+    // Values of s over every period up to t_reach (pad: s itself).
+    auto over_periods = [&](std::vector<double> base) {
+        std::vector<double> out;
+        if (g.spread == SceneSpread::pad) {
+            out = std::move(base);
+        } else {
+            base.push_back(0);
+            base.push_back(1);
+            for (double b0 = 0; b0 <= t_reach; b0 += period)
+                for (double b : base) {
+                    out.push_back(b0 + b);
+                    if (g.spread == SceneSpread::reflect) out.push_back(b0 + 2 - b);
+                }
         }
-        for (double base = 0; base <= t_reach; base += period)
-            for (double b : s) {
-                breaks.push_back(base + b);
-                if (g.spread == SceneSpread::reflect) breaks.push_back(base + 2 - b);
-            }
+        std::vector<double> kept;
+        for (double t : out)
+            if (t > 0 && t < t_reach) kept.push_back(t);
+        std::sort(kept.begin(), kept.end());
+        kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+        return kept;
+    };
+    // Checked before enumerating so a tiny period cannot run away.
+    if (g.spread != SceneSpread::pad &&
+        !((t_reach / period + 2) * double(s.size() + 2) <= double(GRADIENT_MAX_CUTS))) {
+        m_ok = false;
+        return;
     }
-    for (double t : breaks)
-        if (t > 0 && t < t_reach) m_breaks.push_back(t);
-    std::sort(m_breaks.begin(), m_breaks.end());
-    m_breaks.erase(std::unique(m_breaks.begin(), m_breaks.end()), m_breaks.end());
+    m_breaks = over_periods(s);
     if (double(m_breaks.size() + 1) * m_sectors > double(GRADIENT_MAX_CUTS)) {
         m_ok = false;
         return;
     }
+    // Rings. The arc error t (rho - 1) grows with t, so a sector can be wider where t is
+    // smaller: inside a ring boundary T (a chord line) the sectors only need
+    // q_T = RADIAL_ANGLE_TOLERANCE / (slope min(T, t_eff)), and the outer ring's sectors,
+    // merged greedily while they fit q_T, are used there (nested, so every outer ray
+    // continues an inner one or starts on the boundary chord). The pieces are sectors x
+    // chords, so fewer sectors inside cut the pieces and the segments bounding them (the
+    // reflect circle of gradients.svg: 167 sectors outside, 36 in the innermost of 6 rings,
+    // 4.10 -> 2.08 MB). A ring boundary is a
+    // chord of the inner ring's sectors at a break T where the colour is smooth (not a stop
+    // offset, its repeat or reflection: between the inner chord and the outer sectors' arcs
+    // the outer piece's chord is extrapolated by at most T q_T along t), with the breaks
+    // around it farther than 8 T q_T (so the extrapolation stays within the piece's chord
+    // bound); how far apart the rings are: below.
+    const std::vector<double> kinks = over_periods([&] {
+        std::vector<double> o;
+        for (const auto& st : g.stops) o.push_back(std::clamp(st.offset, 0.0, 1.0));
+        return o;
+    }());
+    const double slope = need > 0 ? need / t_eff : 0.0;
+    auto ring_q = [&](double T) {
+        const double need_t = slope * std::min(T, t_eff);
+        return need_t > 0 ? RADIAL_ANGLE_TOLERANCE / need_t : 1.0;
+    };
+    struct Layout {
+        std::vector<RadialRing> rings;
+        std::vector<double> ring_q, breaks;
+    };
+    // One layout: each ring boundary the smooth break nearest to `target` x the ring above
+    // within [lo, hi] x it, or with `add_breaks` a new break there when none qualifies.
+    auto layout = [&](double lo, double hi, double target, bool add_breaks) {
+        Layout out;
+        out.breaks = m_breaks;
+        out.rings.push_back({0.0, std::numeric_limits<double>::infinity(), theta_outer});
+        std::vector<double>& br = out.breaks;
+        // Whether a boundary at T keeps 8 T q_T clear of the breaks next to it.
+        auto clear = [&](double T) {
+            const double gap = 8 * T * std::min(ring_q(T), 1.0);
+            const auto above = std::upper_bound(br.begin(), br.end(), T);
+            const auto below = std::lower_bound(br.begin(), br.end(), T);
+            if (below != br.begin() && !(*(below - 1) < T - gap)) return false;
+            return above == br.end() || *above > T + gap;
+        };
+        for (double upper = m_tmax; out.rings.size() < 16;) {
+            const std::vector<double>& outer_theta = out.rings.front().theta;
+            double best = -1;
+            for (double T : br) {
+                if (!(T >= upper * lo && T <= upper * hi)) continue;
+                if (std::binary_search(kinks.begin(), kinks.end(), T) || !clear(T)) continue;
+                if (best < 0 || std::fabs(T - upper * target) < std::fabs(best - upper * target))
+                    best = T;
+            }
+            if (best < 0 && add_breaks) {
+                // A new break (a chord more per sector inside; a piece cut in two stays
+                // within its chord bound).
+                for (double f : {1.0, 0.9, 1.1, 0.8, 1.2}) {
+                    const double T = upper * target * f;
+                    if (T > 0 && !std::binary_search(kinks.begin(), kinks.end(), T) && clear(T)) {
+                        br.insert(std::upper_bound(br.begin(), br.end(), T), T);
+                        best = T;
+                        break;
+                    }
+                }
+            }
+            if (best < 0) break;
+            const double qt = ring_q(best);
+            std::vector<double> merged{outer_theta.front()};
+            for (std::size_t k = 1; k + 1 < outer_theta.size(); ++k) {
+                const double d = outer_theta[k + 1] - merged.back();
+                if (d > PI / 4 || !fits_within(merged.back(), d, qt))
+                    merged.push_back(outer_theta[k]);
+            }
+            merged.push_back(2 * PI);
+            if (merged.size() >= outer_theta.size()) break;  // no wider sectors: no gain
+            out.rings.front().t_in = best;
+            out.rings.insert(out.rings.begin(), {0.0, best, std::move(merged)});
+            out.ring_q.insert(out.ring_q.begin(), qt);
+            upper = best;
+        }
+        return out;
+    };
+    // Ring boundaries at existing breaks halving t (the sectors are uneven, so some merge at
+    // every step); failing that, at breaks quartering t, new ones where needed (even sectors
+    // merge in pairs only when q_T is 4x); else no rings. Measured (bytes of the packed test
+    // scenes: gradients.svg's reflect circle, RadialWithinToleranceOfSvgColour's two
+    // circles, LinearRgbTranslucentWithinTolerance's radial): no rings 4.10 / 6.62 / 3.87 MB,
+    // halving 2.08 / 3.34 / (no rings found), quartering 2.37 / 3.63 / 2.36 MB.
+    Layout chosen = layout(1.0 / 3, 1 / 1.5, 0.5, false);
+    if (chosen.rings.size() == 1) chosen = layout(1.0 / 6, 1.0 / 3, 0.25, true);
+    m_rings = std::move(chosen.rings);
+    m_ring_q = std::move(chosen.ring_q);
+    m_breaks = std::move(chosen.breaks);
     auto add = [&](double gx0, double gy0, double gx1, double gy1) {
         double u0, v0, u1, v1;
         to_texture(gx0, gy0, &u0, &v0);
@@ -498,21 +598,36 @@ void GradientCut::cut_radial(const Box& box, const std::vector<ScenePoint>& poin
         if (clip_to_box(box, u0, v0, u1, v1, &l)) m_lines.push_back(l);
     };
     const double far = t_reach + 1;
-    for (int j = 0; j < m_sectors; ++j) {
-        const double wx = ex + g.r * std::cos(m_theta[std::size_t(j)]);
-        const double wy = ey + g.r * std::sin(m_theta[std::size_t(j)]);
-        const double vx = ex + g.r * std::cos(m_theta[std::size_t(j) + 1]);
-        const double vy = ey + g.r * std::sin(m_theta[std::size_t(j) + 1]);
-        add(g.fx, g.fy, g.fx + far * wx, g.fy + far * wy);
-        // A chord's ends lie on the two rays only up to rounding: overshoot by 2^-24 of its
-        // length so it crosses them (ending a rounding short would leave it dangling and
-        // merge two pieces into one face). The overshoot is an antenna inside the
-        // neighbouring piece, which changes no face.
-        const double o = std::ldexp(1.0, -24);
-        const double ax = wx - o * (vx - wx), ay = wy - o * (vy - wy);
-        const double bx = vx + o * (vx - wx), by = vy + o * (vy - wy);
-        for (double t : m_breaks) add(g.fx + t * ax, g.fy + t * ay, g.fx + t * bx, g.fy + t * by);
+    for (std::size_t r = 0; r < m_rings.size(); ++r) {
+        const RadialRing& ring = m_rings[r];
+        const std::vector<double>& th = ring.theta;
+        // A ray new in this ring starts inside the ring below (an antenna there, which
+        // changes no face) so that it crosses the boundary chord: at T / (1 + 2 q_T).
+        const std::vector<double>* inner = r > 0 ? &m_rings[r - 1].theta : nullptr;
+        const double start = r > 0 ? ring.t_in / (1 + 2 * std::min(m_ring_q[r - 1], 1.0)) : 0.0;
+        for (std::size_t j = 0; j + 1 < th.size(); ++j) {
+            const double wx = ex + g.r * std::cos(th[j]), wy = ey + g.r * std::sin(th[j]);
+            const double vx = ex + g.r * std::cos(th[j + 1]), vy = ey + g.r * std::sin(th[j + 1]);
+            if (!inner || !std::binary_search(inner->begin(), inner->end(), th[j]))
+                add(g.fx + start * wx, g.fy + start * wy, g.fx + far * wx, g.fy + far * wy);
+            // A chord's ends lie on the two rays only up to rounding: overshoot by 2^-24 of
+            // its length so it crosses them (ending a rounding short would leave it dangling
+            // and merge two pieces into one face). The overshoot is an antenna inside the
+            // neighbouring piece, which changes no face.
+            const double o = std::ldexp(1.0, -24);
+            const double ax = wx - o * (vx - wx), ay = wy - o * (vy - wy);
+            const double bx = vx + o * (vx - wx), by = vy + o * (vy - wy);
+            for (double t : m_breaks)
+                if (t > ring.t_in && t <= ring.t_out)
+                    add(g.fx + t * ax, g.fy + t * ay, g.fx + t * bx, g.fy + t * by);
+        }
     }
+}
+
+std::vector<double> GradientCut::ring_boundaries() const {
+    std::vector<double> out;
+    for (std::size_t r = 1; r < m_rings.size(); ++r) out.push_back(m_rings[r].t_in);
+    return out;
 }
 
 GradientPiece GradientCut::radial_piece(double u, double v) const {
@@ -522,25 +637,36 @@ GradientPiece GradientCut::radial_piece(double u, double v) const {
     const double ex = g.cx - g.fx, ey = g.cy - g.fy;
     // The sector: the angle theta with g - f = t w(theta).
     const double t = gradient_parameter(g, u, v);
-    int j = 0;
+    double th = 0;
     if (t > 0) {
         const double theta = std::atan2((gy - g.fy) / t - ey, (gx - g.fx) / t - ex);
-        const double th = theta < 0 ? theta + 2 * PI : theta;
-        j = int(std::upper_bound(m_theta.begin(), m_theta.end(), th) - m_theta.begin()) - 1;
-        j = std::clamp(j, 0, m_sectors - 1);
+        th = theta < 0 ? theta + 2 * PI : theta;
     }
-    const double wx = ex + g.r * std::cos(m_theta[std::size_t(j)]);
-    const double wy = ey + g.r * std::sin(m_theta[std::size_t(j)]);
-    const double vx = ex + g.r * std::cos(m_theta[std::size_t(j) + 1]);
-    const double vy = ey + g.r * std::sin(m_theta[std::size_t(j) + 1]);
-    const double nx = -(vy - wy), ny = vx - wx;
-    const double den = nx * wx + ny * wy;
-    // t~ as an affine function of the texture point.
-    const double pu = (nx * m[0] + ny * m[1]) / den, pv = (nx * m[2] + ny * m[3]) / den;
-    const double p0 = (nx * (m[4] - g.fx) + ny * (m[5] - g.fy)) / den;
-    const double tt = pu * u + pv * v + p0;
+    // The ring: the innermost whose chord parameter at the point is below its outer
+    // boundary (the boundary is that ring's chord).
+    double pu = 0, pv = 0, p0 = 0, tt = 0;
+    std::size_t r = 0;
+    for (;; ++r) {
+        const std::vector<double>& theta = m_rings[r].theta;
+        int j = int(std::upper_bound(theta.begin(), theta.end(), th) - theta.begin()) - 1;
+        j = std::clamp(j, 0, int(theta.size()) - 2);
+        const double wx = ex + g.r * std::cos(theta[std::size_t(j)]);
+        const double wy = ey + g.r * std::sin(theta[std::size_t(j)]);
+        const double vx = ex + g.r * std::cos(theta[std::size_t(j) + 1]);
+        const double vy = ey + g.r * std::sin(theta[std::size_t(j) + 1]);
+        const double nx = -(vy - wy), ny = vx - wx;
+        const double den = nx * wx + ny * wy;
+        // t~ as an affine function of the texture point.
+        pu = (nx * m[0] + ny * m[1]) / den, pv = (nx * m[2] + ny * m[3]) / den;
+        p0 = (nx * (m[4] - g.fx) + ny * (m[5] - g.fy)) / den;
+        tt = pu * u + pv * v + p0;
+        if (r + 1 == m_rings.size() || tt < m_rings[r].t_out) break;
+    }
+    // Between the inner ring's boundary chord and this ring's arcs t~ may be below t_in:
+    // that sliver belongs to the piece beginning at t_in (no chord of this ring there).
+    const double key = std::max(tt, m_rings[r].t_in);
     const std::size_t k =
-        std::size_t(std::upper_bound(m_breaks.begin(), m_breaks.end(), tt) - m_breaks.begin());
+        std::size_t(std::upper_bound(m_breaks.begin(), m_breaks.end(), key) - m_breaks.begin());
     const double lo = k == 0 ? 0.0 : m_breaks[k - 1];
     // Every break below t_reach is kept, so [lo, t_reach] holds none: one affine piece.
     const double hi = k == m_breaks.size() ? std::max(m_treach, lo + 1e-9) : m_breaks[k];

@@ -17,7 +17,8 @@
 // distance from the focus along every ray. The plane is cut into sectors about the focus; in
 // each the circles are replaced by their chords, which makes the sector a linear gradient
 // (gradient_cut.cpp says how and bounds the error: RADIAL_TOLERANCE, half for the sRGB
-// chord and half for the arcs, per channel in linear light).
+// chord and half for the arcs, per channel in linear light). The arcs' error grows with t, so
+// the sectors are grouped in rings, wider towards the focus.
 #pragma once
 
 #include <areal/packer/vector_scene.hpp>
@@ -75,6 +76,9 @@ class GradientCut {
     const std::vector<CutLine>& lines() const { return m_lines; }
     /// The piece containing (u, v) (a point of the shape's face; on a cut line either side).
     GradientPiece piece_at(double u, double v) const;
+    /// Radial: the values of t where a ring of wider sectors ends (innermost first; none for
+    /// linear gradients or a single ring).
+    std::vector<double> ring_boundaries() const;
 
   private:
     GradientPiece linear_piece(double u, double v) const;
@@ -91,9 +95,15 @@ class GradientCut {
     double m_tmin = 0, m_tmax = 0;
     // radial: the sectors about the focus (m_breaks then holds chord parameters) and the
     // inverse of to_gradient's linear part.
-    int m_sectors = 0;
-    std::vector<double> m_theta;  ///< sector boundaries, 0 .. 2 pi, increasing
-    double m_treach = 0;          ///< chord parameters over the shape stay below it
+    /// A ring of sectors: chord parameters in [t_in, t_out) (gradient_cut.cpp, "Rings").
+    struct RadialRing {
+        double t_in, t_out;
+        std::vector<double> theta;  ///< sector boundaries, 0 .. 2 pi, increasing
+    };
+    int m_sectors = 0;                ///< the outermost ring's
+    std::vector<RadialRing> m_rings;  ///< innermost first; the last is unbounded outwards
+    std::vector<double> m_ring_q;     ///< each inner ring's q (sag / dist bound)
+    double m_treach = 0;              ///< chord parameters over the shape stay below it
     double m_inv[4] = {1, 0, 0, 1};
 };
 
