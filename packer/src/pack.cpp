@@ -134,8 +134,10 @@ void finish(const std::string& input, const std::vector<RowStats>& stats, Built&
     double v[4] = {0, 0, 0, 0};
     if (uniform) {
         for (int c = 0; c < C; ++c)
-            v[c] = load_double(t.table() + t.row + std::size_t(C) + std::size_t(c));
+            v[c] = t.quantised() ? t.first[c]
+                                 : load_double(t.table() + t.row + std::size_t(C) + std::size_t(c));
         t.words.reset();
+        t.q32.reset();
         t.word_count = 0;
         b.root.payload = 0;
         b.summary.fraction_bits = -1;
@@ -204,8 +206,10 @@ Built build(const std::string& input, const PackOptions& options, bool assembled
         const StderrFilter filter;
         Source src = open_source(input, options, assembled_copy);
         const SourceLayout& l = src.layout;
-        b.table = allocate_table(l.width, l.height, l.stored,
-                                 "the summed-area table of '" + input + "'");
+        b.table = l.quantised ? allocate_quantised(l.width, l.height, l.stored,
+                                                   "the decoded texels of '" + input + "'")
+                              : allocate_table(l.width, l.height, l.stored,
+                                               "the summed-area table of '" + input + "'");
         std::vector<RowStats> stats;
         decode_into_table(src, input, b.table, stats);
         // Depth limit (raster_depth.hpp): the kept image replaces the decoded one. A

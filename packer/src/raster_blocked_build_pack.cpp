@@ -109,6 +109,9 @@ class RasterTreeBuilder {
     }
 
     std::int64_t q(int i, int j, int c) const {
+        if (m_q32)  // decoded onto the grid already (RasterTable::q32)
+            return m_q32[(std::size_t(j) * std::size_t(m_W) + std::size_t(i)) * std::size_t(m_C) +
+                         std::size_t(c)];
         const std::int64_t* slot = m_t.table() + std::size_t(j + 1) * m_t.row +
                                    std::size_t(i + 1) * std::size_t(m_C) + std::size_t(c);
         return round_half_away(load_double(slot) * 65536.0);  // SPEC.md 3.6 fixed grid
@@ -152,17 +155,19 @@ class RasterTreeBuilder {
     }
 
     const RasterTable& m_t;
+    const std::int32_t* m_q32 = m_t.q32.get();
     int m_W, m_H, m_C;
     std::uint32_t m_max_level;
     int m_bw, m_bh;
 };
 
-/// Returns the whole pages of `table`'s buffer in [*released, end) to the system
-/// (madvise(MADV_DONTNEED): their contents are not needed again) and advances *released.
-void release_pages(const RasterTable& table, std::size_t end, std::size_t* released) {
+/// Returns the whole pages of the decoded buffer (`total` bytes at `buffer`) in
+/// [*released, end) to the system (madvise(MADV_DONTNEED): their contents are not needed
+/// again) and advances *released.
+void release_pages(const void* buffer, std::size_t total, std::size_t end, std::size_t* released) {
     static const std::size_t page = std::size_t(::sysconf(_SC_PAGESIZE));
-    const auto base = reinterpret_cast<std::uintptr_t>(table.words.get());
-    end = std::min(end, std::size_t(table.bytes()));
+    const auto base = reinterpret_cast<std::uintptr_t>(buffer);
+    end = std::min(end, total);
     const std::uintptr_t first = (base + *released + page - 1) / page * page;
     const std::uintptr_t last = (base + end) / page * page;
     if (last >= first + (std::size_t(1) << 20)) {  // in steps of at least 1 MiB
@@ -183,7 +188,8 @@ bool pack_blocked(const std::string& input, const PackOptions& options,
                   const std::vector<RowStats>& stats, RasterTable& table,
                   fmt::SourceFormat source_format, fmt::BuildNode* root,
                   std::vector<std::uint8_t>* section, PackSummary* summary) {
-    if (options.payload != RasterPayloadChoice::blocked || !table.words) return false;
+    if (options.payload != RasterPayloadChoice::blocked || (!table.words && !table.q32))
+        return false;
     double max_abs = 0;
     bool uniform = true;
     for (const RowStats& s : stats) {
@@ -204,14 +210,23 @@ bool pack_blocked(const std::string& input, const PackOptions& options,
     image.channels = C;
     std::size_t released = 0;  // bytes at the table's start already given back
     image.row = [&table, &released, W, C](int j, double* out) {
-        // Pass 1 stored texel (i, j) as a double in slot F[j+1][i+1] (raster_source.hpp).
-        const std::int64_t* slots = table.table() + std::size_t(j + 1) * table.row + std::size_t(C);
-        std::memcpy(out, slots, std::size_t(W) * std::size_t(C) * sizeof(double));
+        const std::size_t n = std::size_t(W) * std::size_t(C);
         // Rows are asked for once each, in order, so the pages before the next row are done
         // with: give them back as the section grows (peak memory about one table, not a
         // table plus the output). The table is freed whole afterwards.
-        release_pages(table, (std::size_t(j + 2) * table.row + 8) * sizeof(std::int64_t),
-                      &released);
+        if (table.q32) {
+            // q / 2^16 is exact, and the builder's rounding gives q back (SPEC.md 3.6).
+            const std::int32_t* q = table.q32.get() + std::size_t(j) * n;
+            for (std::size_t k = 0; k < n; ++k) out[k] = std::ldexp(double(q[k]), -16);
+            release_pages(table.q32.get(), std::size_t(table.quantised_bytes()),
+                          (std::size_t(j) + 1) * n * sizeof(std::int32_t), &released);
+            return;
+        }
+        // Pass 1 stored texel (i, j) as a double in slot F[j+1][i+1] (raster_source.hpp).
+        const std::int64_t* slots = table.table() + std::size_t(j + 1) * table.row + std::size_t(C);
+        std::memcpy(out, slots, n * sizeof(double));
+        release_pages(table.words.get(), std::size_t(table.bytes()),
+                      (std::size_t(j + 2) * table.row + 8) * sizeof(std::int64_t), &released);
     };
     // The tree of uniform and detailed squares (fixed grid: one quantisation everywhere).
     std::vector<std::uint8_t> present;
@@ -224,6 +239,7 @@ bool pack_blocked(const std::string& input, const PackOptions& options,
         if (!tree.children.empty() && tb.payload_leaves == 0) {
             // Every leaf is uniform (a checkerboard of flat squares): no table at all.
             table.words.reset();
+            table.q32.reset();
             table.word_count = 0;
             section->clear();
             *root = std::move(tree);
@@ -240,6 +256,7 @@ bool pack_blocked(const std::string& input, const PackOptions& options,
         throw PackError("'" + input + "': " + e.what());
     }
     table.words.reset();
+    table.q32.reset();
     table.word_count = 0;
     *section = std::move(built.section);
     const double* v = built.mean;

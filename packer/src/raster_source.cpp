@@ -5,6 +5,7 @@
 
 #include "memory_budget.hpp"
 #include "one_line.hpp"
+#include "raster_blocked_build.hpp"
 #include "raster_depth.hpp"
 
 #include <areal/format/rblk_layout.hpp>
@@ -176,16 +177,30 @@ struct Decoder {
 };
 
 /// One row: raw samples -> linear premultiplied doubles in table row j+1.
+/// Where decoded texels go: doubles in the table's slots, or (q32 non-null, the blocked
+/// payload's fixed grid) q = round(v 2^16) as int32, row after row without the table's zero
+/// row and column.
+struct Destination {
+    std::int64_t* table = nullptr;
+    std::int32_t* q32 = nullptr;
+};
+
 template <class T>
 void convert_row(const SourceLayout& l, int width, const Decoder<T>& dec, const T* raw, int j,
-                 std::int64_t* table, const double* reference, RowStats* stats) {
+                 Destination dst, const double* reference, RowStats* stats) {
     // `width` is the row's texel count: l.width, or 1 for the reference texel (a copy of the
     // layout with width 1 trips GCC 12's -Wmaybe-uninitialized at -O3).
     const int C = l.stored;
     const std::size_t row = std::size_t(width + 1) * std::size_t(C);
-    std::int64_t* out = table + std::size_t(j + 1) * row;
-    for (int c = 0; c < C; ++c) out[c] = 0;  // column 0 of the table
-    out += C;
+    std::int64_t* out = nullptr;
+    std::int32_t* q = nullptr;
+    if (dst.q32) {
+        q = dst.q32 + std::size_t(j) * std::size_t(width) * std::size_t(C);
+    } else {
+        out = dst.table + std::size_t(j + 1) * row;
+        for (int c = 0; c < C; ++c) out[c] = 0;  // column 0 of the table
+        out += C;
+    }
     const bool has_alpha = l.alpha_index >= 0;
     for (int i = 0; i < width; ++i) {
         const T* px = raw + std::size_t(i) * std::size_t(l.file_channels);
@@ -219,14 +234,18 @@ void convert_row(const SourceLayout& l, int width, const Decoder<T>& dec, const 
             }
             stats->max_abs = std::max(stats->max_abs, std::fabs(v[c]));
             if (reference && v[c] != reference[c]) stats->uniform = false;
-            store_double(out + std::size_t(i) * std::size_t(C) + std::size_t(c), v[c]);
+            const std::size_t at = std::size_t(i) * std::size_t(C) + std::size_t(c);
+            // Integer sources decode into [-1, 1]: q fits int32 (SPEC.md 3.6's fixed grid, the
+            // rounding the builder itself applies, so the section is the same either way).
+            if (q) q[at] = std::int32_t(round_half_away(std::ldexp(v[c], 16)));
+            else store_double(out + at, v[c]);
         }
     }
 }
 
 template <class T>
 void read_and_convert(OIIO::ImageInput& in, const SourceLayout& l, const std::string& input,
-                      std::int64_t* table, std::vector<RowStats>& stats) {
+                      Destination table, double* first, std::vector<RowStats>& stats) {
     const Decoder<T> dec(l.srgb);
     const std::size_t row_samples = std::size_t(l.width) * std::size_t(l.file_channels);
     // Strips of about 16 MiB of source samples (at least one row).
@@ -266,8 +285,10 @@ void read_and_convert(OIIO::ImageInput& in, const SourceLayout& l, const std::st
             // A 1x1 table: row 1 starts at slot 2C, texel (0, 0) at slot 3C.
             const std::size_t C = std::size_t(l.stored);
             std::vector<std::int64_t> tmp(4 * C, 0);
-            convert_row<T>(l, 1, dec, raw.data(), 0, tmp.data(), nullptr, &s0);
+            convert_row<T>(l, 1, dec, raw.data(), 0, Destination{tmp.data(), nullptr}, nullptr,
+                           &s0);
             for (std::size_t c = 0; c < C; ++c) reference[c] = load_double(tmp.data() + 3 * C + c);
+            for (std::size_t c = 0; c < C; ++c) first[c] = reference[c];
             have_reference = true;
         }
         tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& r) {
@@ -309,7 +330,9 @@ struct PayloadCost {
 
 PayloadCost payload_cost(const SourceLayout& l, RasterPayloadChoice payload) {
     PayloadCost c;
-    c.decoded_bytes = raster_table_bytes(l.width, l.height, l.stored);
+    c.decoded_bytes = l.quantised ? 4 * std::uint64_t(l.width) * std::uint64_t(l.height) *
+                                        std::uint64_t(l.stored)
+                                  : raster_table_bytes(l.width, l.height, l.stored);
     if (l.reduced()) c.kept_bytes = raster_table_bytes(l.kept_width, l.kept_height, l.stored);
     const std::uint64_t rsat = raster_table_bytes(l.kept_width, l.kept_height, l.stored);
     c.blocked = payload == RasterPayloadChoice::blocked;
@@ -361,6 +384,8 @@ Source open_source(const std::string& input, const PackOptions& options, bool as
     // OpenImageIO 2.4's PNG reader decodes the whole image into its own buffer on the first
     // read, whatever rows are asked for.
     if (lower(src.image->format_name()) == "png") l.decoder_bytes = l.source_bytes;
+    l.quantised = options.payload == RasterPayloadChoice::blocked && !l.reduced() &&
+                  l.format != fmt::SourceFormat::half && l.format != fmt::SourceFormat::f32;
     const PayloadCost cost = payload_cost(l, options.payload);
     if (cost.output_floor > options.max_output_bytes)
         throw PackError("'" + input + "': the packed file would be " +
@@ -391,12 +416,17 @@ void decode_into_table(Source& source, const std::string& input, RasterTable& ta
     const SourceLayout& l = source.layout;
     stats.assign(std::size_t(l.height), RowStats{});
     OIIO::ImageInput& in = *source.image;
-    std::int64_t* t = table.table();
+    const Destination t{table.quantised() ? nullptr : table.table(), table.q32.get()};
+    double* first = table.first;
     switch (l.read_type.basetype) {
-        case OIIO::TypeDesc::UINT8: read_and_convert<std::uint8_t>(in, l, input, t, stats); break;
-        case OIIO::TypeDesc::UINT16: read_and_convert<std::uint16_t>(in, l, input, t, stats); break;
-        case OIIO::TypeDesc::FLOAT: read_and_convert<float>(in, l, input, t, stats); break;
-        default: read_and_convert<double>(in, l, input, t, stats); break;
+        case OIIO::TypeDesc::UINT8:
+            read_and_convert<std::uint8_t>(in, l, input, t, first, stats);
+            break;
+        case OIIO::TypeDesc::UINT16:
+            read_and_convert<std::uint16_t>(in, l, input, t, first, stats);
+            break;
+        case OIIO::TypeDesc::FLOAT: read_and_convert<float>(in, l, input, t, first, stats); break;
+        default: read_and_convert<double>(in, l, input, t, first, stats); break;
     }
     in.close();
 }

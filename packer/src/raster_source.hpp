@@ -37,6 +37,9 @@ struct SourceLayout {
     std::uint32_t kept_level = 0;
     int kept_width = 0, kept_height = 0;
     bool reduced() const { return kept_width != width || kept_height != height; }
+    /// Decode straight onto the blocked payload's fixed 2^-16 grid as int32
+    /// (RasterTable::q32): the blocked payload, an integer source, no depth limit.
+    bool quantised = false;
 };
 
 /// An opened source image whose header passed every limit.
@@ -65,8 +68,10 @@ struct RowStats {
 };
 
 /// Reads every row of `source` and stores texel (i, j)'s linear premultiplied value as a
-/// double in table slot F[j+1][i+1][c] (row 0 and column 0 are set to zero), one RowStats per
-/// row. Throws PackError naming the rows that could not be read.
+/// double in table slot F[j+1][i+1][c] (row 0 and column 0 are set to zero), or, for a
+/// quantised table (allocate_quantised), as round(v 2^16) in q32; one RowStats per row, and
+/// texel (0, 0)'s doubles in table.first. Throws PackError naming the rows that could not be
+/// read.
 void decode_into_table(Source& source, const std::string& input, RasterTable& table,
                        std::vector<RowStats>& stats);
 

@@ -41,6 +41,20 @@ RasterTable allocate_table(int width, int height, int channels, const std::strin
     return t;
 }
 
+RasterTable allocate_quantised(int width, int height, int channels, const std::string& what) {
+    RasterTable t;
+    t.width = width;
+    t.height = height;
+    t.channels = channels;
+    try {
+        t.q32.reset(new std::int32_t[std::size_t(width) * std::size_t(height) *
+                                     std::size_t(channels)]);  // not touched
+    } catch (const std::bad_alloc&) {
+        throw_out_of_memory(what, t.quantised_bytes(), "--max-memory");
+    }
+    return t;
+}
+
 void store_double(std::int64_t* slot, double v) { std::memcpy(slot, &v, sizeof v); }
 double load_double(const std::int64_t* slot) {
     double v;

@@ -15,10 +15,20 @@ struct RasterTable {
     std::size_t row = 0;                      ///< slots per table row: (W + 1) * C
     std::unique_ptr<std::int64_t[]> words;    ///< RSAT record (8 words), then the table
     std::size_t word_count = 0;
+    /// Quantised mode instead (the blocked payload's fixed 2^-16 grid, SPEC.md 3.6: integer
+    /// sources): q = round(v 2^16) of texel (i, j), channel c at (j W + i) C + c, half the
+    /// doubles' memory; `first` keeps texel (0, 0)'s decoded doubles (a uniform image's colour
+    /// is that exactly). words is then empty.
+    std::unique_ptr<std::int32_t[]> q32;
+    double first[4] = {0, 0, 0, 0};
 
     std::int64_t* table() { return words.get() + 8; }
     const std::int64_t* table() const { return words.get() + 8; }
     std::uint64_t bytes() const { return std::uint64_t(word_count) * 8; }
+    bool quantised() const { return q32 != nullptr; }
+    std::uint64_t quantised_bytes() const {
+        return 4 * std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(channels);
+    }
 };
 
 /// Bytes of the RSAT section (record + table) for a W x H x C image.
@@ -29,6 +39,10 @@ std::uint64_t raster_table_bytes(int width, int height, int channels);
 /// not after writing gigabytes of zeros. A failed allocation throws PackError saying how much
 /// was asked for `what`.
 RasterTable allocate_table(int width, int height, int channels, const std::string& what);
+
+/// The quantised-mode buffer (RasterTable::q32) for a W x H x C image, untouched as
+/// allocate_table's; throws PackError as it does.
+RasterTable allocate_quantised(int width, int height, int channels, const std::string& what);
 
 void store_double(std::int64_t* slot, double v);
 double load_double(const std::int64_t* slot);

@@ -375,7 +375,7 @@ std::string png_bomb(const std::string& path, std::uint32_t w, std::uint32_t h,
 }
 
 // Expected: a tiny PNG claiming 13000 x 13000 fails in about the time it takes to read its
-// body, without touching the 3.8 GiB its table would need (before the fix: the table was
+// body, without touching the 1.9 GiB its decoded texels would need (before the fix: the table was
 // zero-filled first, 4.1 GB peak and 34 s). Under a budget smaller than the table it is refused
 // from the header alone, saying how much it needs and which option sets the budget.
 TEST(Faults, HeaderBombFailsFastWithoutTheMemory) {
@@ -399,7 +399,9 @@ TEST(Faults, HeaderBombFailsFastWithoutTheMemory) {
     EXPECT_LT(r.seconds, 10.0);
     EXPECT_LT(r.max_rss_kib, 400 << 10) << r.message;
     EXPECT_TRUE(contains(r.message, "13000x13000")) << r.message;
-    EXPECT_TRUE(contains(r.message, "3.78 GiB")) << r.message;
+    // The blocked default decodes an 8-bit source onto its 2^-16 grid as int32: 13000^2 x 3
+    // x 4 bytes (the 64-bit table's doubles would be 3.78 GiB).
+    EXPECT_TRUE(contains(r.message, "a 1.89 GiB (2028000000 bytes) decoded table")) << r.message;
     EXPECT_TRUE(contains(r.message, "more than the budget of 256 MiB")) << r.message;
     EXPECT_TRUE(contains(r.message, "--max-memory")) << r.message;
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"bomb.png"});
@@ -482,6 +484,30 @@ TEST(Faults, OutputAndMemoryChecksUseTheChosenPayload) {
     } catch (const PackError& e) {
         EXPECT_TRUE(contains(e.what(), "--max-memory")) << e.what();
     }
+}
+
+// Expected: an integer source packed to the blocked payload is decoded straight onto its
+// 2^-16 grid as int32 (4 bytes per texel and channel, not the 8 of a double table): on a
+// 2048^2 RGB PNG (a 96 MiB double table) its peak memory is at least 32 MiB below the
+// exact64 pack's, which holds the double table (before the change the two were within a few
+// MiB). The bytes are the double path's (checked on the samples and the 4096^2 noise with
+// cmp, docs/BENCHMARKS.md), and the values against the colour reference (PackFormats).
+TEST(Faults, BlockedIntegerSourcesDecodeToHalfTheMemory) {
+    TempDir dir;
+    RawImage img = random_raw(2048, 2048, 3, OIIO::TypeDesc::UINT8, 3);
+    for (int j = 0; j < 2048; ++j)
+        for (int i = 0; i < 2048; ++i)
+            for (int c = 0; c < 3; ++c) img.at(i, j, c) = double((i / 8 + j / 9 + 50 * c) % 256);
+    write_image(dir / "g.png", img);
+    const ChildResult blocked =
+        in_child([&] { pack_file(dir / "g.png", dir / "b.areal", one_thread()); });
+    const ChildResult exact =
+        in_child([&] { pack_file(dir / "g.png", dir / "e.areal", exact64(one_thread())); });
+    ASSERT_EQ(blocked.code, 0) << blocked.message;
+    ASSERT_EQ(exact.code, 0) << exact.message;
+    std::printf("peak RSS: blocked %ld KiB, exact64 %ld KiB\n", blocked.max_rss_kib,
+                exact.max_rss_kib);
+    EXPECT_LT(blocked.max_rss_kib + (32 << 10), exact.max_rss_kib);
 }
 
 // Expected: when the budget allows a pack but the system refuses the memory (here an address
