@@ -369,5 +369,25 @@ TEST(Footprints, FinestFootprintMatchesTheClosedForm) {
     EXPECT_NEAR(f.stats.finest[0].finest_minor(), expected, expected * 0.01);
 }
 
+TEST(Footprints, SilhouetteCellsCountAtTheirPixelsScale) {
+    // The same view with a sphere's silhouette across the plane: its sub-pixel cells (1/8
+    // pixel at depth 3) are measured at their pixel's scale, so the finest footprint is
+    // still the plane's pixel under the eye (within the 1% of the closed form above), not
+    // an eighth of it. Depth 0 (no sub-cells) gives the same.
+    TestScene t;
+    const int tex = t.add_texture(test::checker_image(16, 2));
+    SceneObject& o = t.add(PrimitiveKind::plane, tex);
+    o.uv_transform = Affine2::compose(0.25, 0.25, 0, 0, 0);
+    t.add(PrimitiveKind::sphere, t.add_texture(test::uniform_image(0.5, 0.5, 0.5)),
+          Affine3::compose({0.3, 0.3, 0.3}, {}, {0.2, 0.5, 0.1}));
+    const Rig rig(t);
+    const double h = 3, v = 40 * PI / 180;
+    const Camera cam = Camera::look_at({0, h, 0}, {0, 0, 0}, {0, 0, -1}, 40, 32, 32);
+    const Frame f = rig.render(cam, mode(Mode::areal));
+    EXPECT_GT(f.stats.mixed_pixels, 0u);
+    const double expected = h * 2 * std::tan(v / 2) / 32 * 0.25;
+    EXPECT_NEAR(f.stats.finest[0].finest_minor(), expected, expected * 0.01);
+}
+
 }  // namespace
 }  // namespace areal::view

@@ -10,6 +10,12 @@ Vec2 CellBuilder::texture_point(const SurfaceHit& hit) const {
     return {p.x, p.y};
 }
 
+QuadMeasure per_pixel(QuadMeasure m, double cell) {
+    m.area /= cell * cell;
+    m.width /= cell, m.minor /= cell, m.major /= cell;
+    return m;
+}
+
 bool CellBuilder::coherent(const std::array<SurfaceHit, 4>& c, bool* winds_axis,
                            double cell) const {
     *winds_axis = false;
@@ -135,7 +141,7 @@ void CellBuilder::cell(double x0, double y0, double size, int depth,
         const int tex = m_scene.objects[std::size_t(c[0].object)].texture;
         Quad2 q;
         for (std::size_t k = 0; k < 4; ++k) q[k] = {job.corners[k].x, job.corners[k].y};
-        row.finest[std::size_t(tex)].add(measure(q));
+        row.finest[std::size_t(tex)].add(per_pixel(measure(q), size));
         row.jobs.push_back(job);
         return;
     }

@@ -55,6 +55,13 @@ constexpr double SELF_OCCLUSION_RATIO = 8;
 /// predicts from the 3D step is a seam (allows UV maps stretched up to about 16:1).
 constexpr double UV_SEAM_RATIO = 4;
 
+/// A cell's footprint measure scaled to its pixel's (`cell`: its side in pixels), for the
+/// finest footprint a view needs: a silhouette's sub-pixel cell stands for 1/4^d of its pixel,
+/// whose colour is anyway only as good as the silhouette's last-level point samples, so the
+/// texture needs to resolve the pixel's footprint, not the cell's (one 1/8-pixel cell along
+/// an edge otherwise made every view ask for 8x the texels, i.e. 3 levels deeper).
+QuadMeasure per_pixel(QuadMeasure measure, double cell);
+
 class CellBuilder {
   public:
     CellBuilder(const SceneDescription& scene, const Tracer& tracer, const Camera& camera,

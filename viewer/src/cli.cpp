@@ -42,6 +42,8 @@ const char* USAGE =
     "  --cover-only          areal mode: always the article's cover (no exact shortcut)\n"
     "  --size WxH            override the scene camera's resolution\n"
     "  --depth N             silhouette subdivision depth, 0..6 (default 3)\n"
+    "  --budget N            areal mode: cover fragments per footprint before its delta is\n"
+    "                        relaxed (horizon rows), 8..65536 (default 512)\n"
     "  --heatmap             write |frame - exact| as a heat-map with its scale\n"
     "  --heat-scale X        fixed heat-map scale (default: the frame's maximum)\n"
     "  --quiet               no timings, footprints or progress bar\n"
@@ -112,7 +114,9 @@ Args parse_args(int argc, char** argv) {
                 w <= 0 || h <= 0 || w > 16384 || h > 16384)
                 usage_error(std::string("--size: expected WxH (1..16384), got '") + s + "'");
             a.width = w, a.height = h;
-        } else if (arg == "--depth")
+        } else if (arg == "--budget")
+            a.render.fragment_budget = parse_int(value(i, "--budget"), "--budget", 8, 65536);
+        else if (arg == "--depth")
             a.render.silhouette_depth = parse_int(value(i, "--depth"), "--depth", 0, 6);
         else if (arg == "--heatmap") a.heatmap = true;
         else if (arg == "--heat-scale") {

@@ -6,9 +6,12 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numeric>
+
+#include <time.h>
 
 namespace areal::view {
 
@@ -18,6 +21,13 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// CPU time of the whole process (all threads), seconds.
+double process_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 /// Estimated cost of a footprint, in cover fragments at `delta` > 0 (eq. 9 gives the strip
@@ -64,8 +74,8 @@ constexpr std::size_t BATCH_CHUNK = 128;
 /// frame. The work is spread over the cores (nested in the rows' parallel loop); each result
 /// has its own slot, so the output does not depend on the thread count.
 GroupResult integrate_group(const Texture& texture, const QuadOptions& options, double budget,
-                            const std::vector<const QuadJob*>& jobs, std::vector<Vec2>& corners,
-                            std::vector<QuadResult>& results, std::vector<char>& ok) {
+                            const std::vector<const QuadJob*>& jobs, std::vector<Rgba>& colours,
+                            std::vector<char>& ok) {
     GroupResult out;
     const int depth = texture.info().tree_depth;
     const bool exact = options.delta == 0;
@@ -96,48 +106,50 @@ GroupResult integrate_group(const Texture& texture, const QuadOptions& options, 
         }
         (path[i] == Path::batch ? normal : heavy).push_back(i);
     }
-    results.assign(jobs.size(), QuadResult{});
+    colours.assign(jobs.size(), Rgba{});
     ok.assign(jobs.size(), 1);
-    corners.clear();
-    for (const std::size_t i : normal)
-        corners.insert(corners.end(), jobs[i]->corners.begin(), jobs[i]->corners.end());
+    // Per chunk, corners and results live on the worker's stack (~25 KB): a frame's worth of
+    // QuadResults (~150 bytes each) allocated per row cost more in page faults than the
+    // runtime spends on the quads of the frame's ordinary rows.
     const std::size_t chunks = (normal.size() + BATCH_CHUNK - 1) / BATCH_CHUNK;
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         const std::size_t first = c * BATCH_CHUNK;
         const std::size_t count = std::min(BATCH_CHUNK, normal.size() - first);
-        std::vector<QuadResult> batch(count);
-        const Vec2* at = &corners[4 * first];
-        if (texture.integrate_quads(at, count, options, batch.data()) == Status::ok) {
-            for (std::size_t n = 0; n < count; ++n) results[normal[first + n]] = batch[n];
-            return;
-        }
+        std::array<Vec2, 4 * BATCH_CHUNK> corners;
+        std::array<QuadResult, BATCH_CHUNK> batch;
         for (std::size_t n = 0; n < count; ++n)
-            ok[normal[first + n]] =
-                texture.integrate_quad(&at[4 * n], options, &results[normal[first + n]]) ==
-                Status::ok;
+            std::copy(jobs[normal[first + n]]->corners.begin(),
+                      jobs[normal[first + n]]->corners.end(), &corners[4 * n]);
+        if (texture.integrate_quads(corners.data(), count, options, batch.data()) != Status::ok)
+            for (std::size_t n = 0; n < count; ++n)
+                ok[normal[first + n]] =
+                    texture.integrate_quad(&corners[4 * n], options, &batch[n]) == Status::ok;
+        for (std::size_t n = 0; n < count; ++n) colours[normal[first + n]] = batch[n].color;
     });
     tbb::parallel_for(std::size_t(0), heavy.size(), [&](std::size_t h) {
         const std::size_t i = heavy[h];
         QuadOptions o = options;
+        QuadResult result;
         Status s = Status::ok;
         switch (path[i]) {
             case Path::relaxed:
                 o.cover_only = true;
                 o.delta = std::max(used_delta[i], options.delta);
-                s = texture.integrate_quad(jobs[i]->corners.data(), o, &results[i]);
+                s = texture.integrate_quad(jobs[i]->corners.data(), o, &result);
                 break;
             case Path::capped:
                 o.cover_only = false;
                 o.delta = std::max(options.delta, exact ? EXACT_CAPPED_DELTA : 0.0);
                 o.max_fragments = exact ? EXACT_CAPPED_FRAGMENTS : CAPPED_FRAGMENTS;
-                s = texture.integrate_quad(jobs[i]->corners.data(), o, &results[i]);
+                s = texture.integrate_quad(jobs[i]->corners.data(), o, &result);
                 break;
             case Path::pieces:
-                s = exact_in_pieces(texture, jobs[i]->corners, o, depth, &results[i]);
+                s = exact_in_pieces(texture, jobs[i]->corners, o, depth, &result);
                 break;
             case Path::batch: break;
         }
         ok[i] = s == Status::ok;
+        colours[i] = result.color;
     });
     for (const std::size_t i : heavy) {
         if (path[i] == Path::pieces) {
@@ -207,8 +219,7 @@ RowResult integrate_row(const SceneDescription& scene, TextureSet& textures,
             rgb[3 * std::size_t(x) + std::size_t(k)] = row.background[std::size_t(x)] * bg[k];
     RowResult rr;
     std::vector<const QuadJob*> group;
-    std::vector<Vec2> corners;
-    std::vector<QuadResult> results;
+    std::vector<Rgba> colours;
     std::vector<char> ok;
     for (std::size_t obj = 0; obj < scene.objects.size(); ++obj) {
         group.clear();
@@ -218,7 +229,7 @@ RowResult integrate_row(const SceneDescription& scene, TextureSet& textures,
         const SceneObject& o = scene.objects[obj];
         const Texture& tex = *textures.get(o.texture).texture;
         const GroupResult g = integrate_group(tex, options_for(o, options), options.fragment_budget,
-                                              group, corners, results, ok);
+                                              group, colours, ok);
         rr.relaxed += g.relaxed;
         rr.capped += g.capped;
         rr.pieces += g.pieces;
@@ -231,7 +242,7 @@ RowResult integrate_row(const SceneDescription& scene, TextureSet& textures,
                 for (int k = 0; k < 3; ++k) px[k] += w * REFUSED_RGB[k];
                 continue;
             }
-            composite(results[i].color, bg, w, px);
+            composite(colours[i], bg, w, px);
         }
     }
     for (const PolygonJob& p : row.polygons) {
@@ -259,6 +270,7 @@ RowResult integrate_row(const SceneDescription& scene, TextureSet& textures,
 bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame* frame,
                       const Progress& progress) const {
     const auto t_start = Clock::now();
+    const double cpu_start = process_cpu_seconds();
     const int W = camera.width(), H = camera.height();
     frame->width = W;
     frame->height = H;
@@ -277,14 +289,17 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
     const bool areal_like = options.mode == Mode::areal || options.mode == Mode::exact;
 
     // Stage 1: the (W+1)(H+1) corner rays, each shared by the four pixels around it.
+    // One vector per row of corners, allocated (and first touched) by the thread tracing it:
+    // one frame-sized vector was zeroed and paged in by a single thread.
     const CornerIndex index{W, H};
-    std::vector<SurfaceHit> grid;
+    std::vector<std::vector<SurfaceHit>> grid;
     if (areal_like) {
         const auto t0 = Clock::now();
-        grid.resize(index.count());
+        grid.resize(std::size_t(H) + 1);
         tbb::parallel_for(0, H + 1, [&](int j) {
-            for (int i = 0; i <= W; ++i)
-                grid[index(i, j)] = m_tracer.trace(camera.corner_ray(i, j));
+            std::vector<SurfaceHit>& row = grid[std::size_t(j)];
+            row.reserve(std::size_t(W) + 1);
+            for (int i = 0; i <= W; ++i) row.push_back(m_tracer.trace(camera.corner_ray(i, j)));
         });
         st.rays = index.count();
         st.rays_wall = seconds_since(t0);
@@ -308,11 +323,14 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
         if (cancelled.load(std::memory_order_relaxed)) return;
         RowWork& row = rows[std::size_t(j)];
         const auto r0 = Clock::now();
+        if (areal_like) row.jobs.reserve(std::size_t(W));
         for (int i = 0; i < W; ++i) {
             if (areal_like) {
+                const std::vector<SurfaceHit>& top = grid[std::size_t(j)];
+                const std::vector<SurfaceHit>& bottom = grid[std::size_t(j) + 1];
                 builder.pixel(i, j,
-                              {grid[index(i, j)], grid[index(i + 1, j)], grid[index(i + 1, j + 1)],
-                               grid[index(i, j + 1)]},
+                              {top[std::size_t(i)], top[std::size_t(i) + 1],
+                               bottom[std::size_t(i) + 1], bottom[std::size_t(i)]},
                               row);
                 continue;
             }
@@ -360,7 +378,7 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
 
     // Textures packed on the fly are packed now, as deep as this view's finest footprint.
     for (std::size_t t = 0; t < texture_count; ++t)
-        (void)m_textures.get(int(t), st.finest[t].finest_minor());
+        (void)m_textures.get(int(t), st.finest[t].finest_minor() * options.pack_footprint_scale);
 
     // Stage 3: the runtime.
     const auto t2 = Clock::now();
@@ -381,6 +399,7 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
         st.relaxed_delta_max = std::max(st.relaxed_delta_max, r.relaxed_delta_max);
     }
     st.total_wall = seconds_since(t_start);
+    st.total_cpu = process_cpu_seconds() - cpu_start;
     return !cancelled;
 }
 

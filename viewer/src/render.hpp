@@ -46,6 +46,10 @@ struct RenderOptions {
     /// gets the runtime's finest cover within a few dozen fragments (FrameStats::capped). The
     /// exact mode cuts a long footprint into exact pieces instead (exact_pieces.hpp).
     double fragment_budget = 512;
+    /// Textures packed on the fly during this frame are packed for its finest footprint times
+    /// this (the window's coarse preview: its size over the full view's, so the texture suits
+    /// the full view).
+    double pack_footprint_scale = 1;
 };
 
 /// Where the time went and what happened. Times in seconds: `*_wall` for the stages that run
@@ -55,6 +59,10 @@ struct FrameStats {
     double quads_wall = 0;      ///< quads, seams, silhouette subdivision (its rays too)
     double integrate_wall = 0;  ///< the runtime
     double total_wall = 0;
+    /// CPU seconds of the process over the frame, all threads: on a shared machine the wall
+    /// time depends on the load, this much less (total_cpu / cores is the unloaded wall time
+    /// when the frame keeps every core busy).
+    double total_cpu = 0;
     std::uint64_t rays = 0;
     std::uint64_t quads = 0;              ///< quads (and point samples) handed to the runtime
     std::uint64_t refused = 0;            ///< quads the runtime refused (drawn magenta)

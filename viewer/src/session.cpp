@@ -54,14 +54,15 @@ void print_footprints(const Session& session, const FrameStats& stats, std::FILE
 
 void print_timings(const FrameStats& st, const RenderOptions& o, std::FILE* out) {
     std::fprintf(out,
-                 "frame: mode %s%s, %.3f s wall: rays %.3f s, quads %.3f s, integration %.3f s; "
+                 "frame: mode %s%s, %.3f s wall (%.3f s CPU): rays %.3f s, quads %.3f s, "
+                 "integration %.3f s; "
                  "%" PRIu64 " rays, %" PRIu64 " quads, %" PRIu64 " mixed pixels, %" PRIu64
                  " refused, %" PRIu64 " over the work bound (delta up to %.3g), %" PRIu64
                  " capped, %" PRIu64 " exact in pieces\n",
                  mode_name(o.mode), o.mode == Mode::areal && o.cover_only ? " (cover only)" : "",
-                 st.total_wall, st.rays_wall, st.quads_wall, st.integrate_wall, st.rays, st.quads,
-                 st.mixed_pixels, st.refused, st.relaxed, st.relaxed_delta_max, st.capped,
-                 st.exact_pieces);
+                 st.total_wall, st.total_cpu, st.rays_wall, st.quads_wall, st.integrate_wall,
+                 st.rays, st.quads, st.mixed_pixels, st.refused, st.relaxed, st.relaxed_delta_max,
+                 st.capped, st.exact_pieces);
 }
 
 }  // namespace areal::view

@@ -115,7 +115,11 @@ class Worker {
             return m_generation == gen && !m_quit;
         };
         Frame frame;
-        if (!m_session.renderer->render(cam, v.render, &frame, stale)) return false;
+        // The coarse frame's pixels are the full view's times the size ratio: scale its
+        // footprints back so that a texture packed on the fly for it suits the full view.
+        RenderOptions options = v.render;
+        options.pack_footprint_scale = double(cam.height()) / double(v.camera.height());
+        if (!m_session.renderer->render(cam, options, &frame, stale)) return false;
         Shown s;
         s.stats = frame.stats;
         if (v.heat) {
