@@ -214,6 +214,14 @@ def scenes():
             "uv_transform": {"scale": 2}}],
           comment="A Draco mesh (torus, UVs), a sphere and a finite quad: silhouettes between "
                   "objects and against the background.")
+    scene("poster_far.json",
+          {"position": [0.5, 0.5, 20], "look_at": [0.5, 0.4, 0], "fov_y": 45,
+           "resolution": [1024, 768]},
+          [{"name": "poster", "primitive": "quad", "texture": "textures/photo.png",
+            "transform": {"rotate": [90, 0, 0], "scale": [1, 1, 0.5]}, "wrap": "clamp"}],
+          comment="The photo on a poster 20 units away, about 64 pixels wide at 1024x768: the "
+                  "view resolves an eighth of the texels across, so the viewer packs the texture "
+                  "for it two levels coarser (docs/VIEWER.md, Model only what a scene needs).")
     scene("quad_vector.json",
           {"position": [0.4, 1.5, 2.0], "look_at": [0, 0, 0], "fov_y": 45,
            "resolution": [800, 600]},

@@ -15,7 +15,7 @@ target_compile_definitions(viewer_test PRIVATE AREAL_VIEW_SAMPLES="${PROJECT_SOU
 
 # Golden frames of the sample scenes, and the window under Xvfb (skipped without xvfb-run;
 # its input test also without xdotool).
-set(VIEWER_SCENES plane_checker plane_lines cylinder_text sphere_photo torus_mesh quad_vector)
+set(VIEWER_SCENES plane_checker plane_lines cylinder_text sphere_photo torus_mesh quad_vector poster_far)
 foreach(scene ${VIEWER_SCENES})
   add_test(NAME viewer_golden_${scene}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.sh $<TARGET_FILE:areal-view>
