@@ -12,8 +12,10 @@ add_executable(areal_quad_bench quad_bench.cpp)
 # The test fixture packs an in-memory image straight through the format writer, so the
 # texture the bench measures is exact and independent of the packer and of image I/O.
 target_include_directories(areal_quad_bench SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# --payload blocked packs the textures with the packer library (RBLK, areal-pack's default).
 target_link_libraries(areal_quad_bench PRIVATE
-  areal::areal areal::format_writer areal::view_camera OpenImageIO::OpenImageIO areal_warnings)
+  areal::areal areal::format_writer areal::view_camera areal_packer OpenImageIO::OpenImageIO
+  areal_warnings)
 
 # integrate_rect of the blocked raster payload beside the 64-bit table (issue 11; H6).
 add_executable(areal_raster_bench raster_bench.cpp)

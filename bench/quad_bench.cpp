@@ -35,6 +35,7 @@
 #include <algorithm>
 
 #include <areal/areal.hpp>
+#include <areal/packer/pack.hpp>
 #include <areal/view/camera.hpp>
 #include <areal/view/footprint.hpp>
 
@@ -440,6 +441,34 @@ bool make_oiio_texture(const areal::test::Image& img, const fs::path& dir, const
         return false;
     }
     *tx_path = tx;
+    return true;
+}
+
+/// Replaces the texture with the EXR make_oiio_texture wrote packed by the packer library
+/// with the blocked payload (RBLK: texels on the 2^-16 grid; the reference is that texture's
+/// own exact mode, so the errors are the method's, not the quantisation's).
+bool pack_blocked(const fs::path& dir, const std::string& name, areal::test::PackedTexture* out) {
+    areal::packer::PackOptions o;
+    o.payload = areal::packer::RasterPayloadChoice::blocked;
+    const std::string exr = (dir / (name + ".exr")).string();
+    std::vector<std::uint8_t> bytes;
+    try {
+        bytes = areal::packer::pack_to_memory(exr, o);
+    } catch (const std::exception& e) {
+        std::cerr << "areal_quad_bench: packing " << exr << ": " << e.what() << "\n";
+        return false;
+    }
+    areal::test::PackedTexture p;
+    p.size = bytes.size();
+    p.storage.resize((bytes.size() + 7) / 8);
+    std::memcpy(p.storage.data(), bytes.data(), bytes.size());
+    areal::Error err;
+    p.texture = areal::Texture::open_memory(p.storage.data(), p.size, &err);
+    if (!p.texture) {
+        std::cerr << "areal_quad_bench: " << exr << " packed: " << err.message << "\n";
+        return false;
+    }
+    *out = std::move(p);
     return true;
 }
 
@@ -1254,6 +1283,10 @@ struct Options {
     bool issue10 = false;          ///< issue 10's harness (see Preset)
     int rounds = 3;
     std::string note;
+    /// The packed textures' raster payload: exact64 (the RSAT fixture, straight from the
+    /// format writer) or blocked (RBLK, areal-pack's default, packed from the EXR by the
+    /// packer library).
+    std::string payload = "exact64";
 };
 
 /// What a run measures: its footprint sets and methods.
@@ -1330,13 +1363,21 @@ bool parse_args(int argc, char** argv, Options* opt) {
             const char* v = value("a text");
             if (!v) return false;
             opt->note = v;
+        } else if (a == "--payload") {
+            const char* v = value("exact64 or blocked");
+            if (!v) return false;
+            opt->payload = v;
+            if (opt->payload != "exact64" && opt->payload != "blocked") {
+                std::cerr << "areal_quad_bench: --payload " << v << ": want exact64 or blocked\n";
+                return false;
+            }
         } else if (a == "--quick") {
             opt->width = 64;
             opt->height = 48;
         } else if (a == "--help" || a == "-h") {
             std::cout << "usage: areal_quad_bench [--out-dir DIR] [--data-dir DIR] [--width W] "
                          "[--height H] [--quick] [--issue10] [--rounds N] [--note TEXT] "
-                         "[--footprints]\n"
+                         "[--footprints] [--payload exact64|blocked]\n"
                          "  --out-dir   where quad_table.md and quad_results.csv go (default .)\n"
                          "  --data-dir  where the EXR and .tx textures go (default "
                          "areal_quad_bench_data)\n"
@@ -1347,7 +1388,9 @@ bool parse_args(int argc, char** argv, Options* opt) {
                          "  --rounds N  timing rounds per quad (default 3)\n"
                          "  --note TEXT written into quad_table.md (e.g. the commit measured)\n"
                          "  --footprints  print each footprint set's quad count and corner "
-                         "checksum, then stop\n";
+                         "checksum, then stop\n"
+                         "  --payload   the textures' raster payload: exact64 (default; the 64-bit "
+                         "table) or blocked (RBLK, areal-pack's default, packed from the EXR)\n";
             std::exit(0);
         } else {
             std::cerr << "areal_quad_bench: unknown argument '" << a << "' (try --help)\n";
@@ -1382,7 +1425,9 @@ int main(int argc, char** argv) {
     Preset preset;
     preset.name = "default";
     if (opt.issue10) preset = issue10_preset();
-    info.preset = preset.name;
+    info.preset = preset.name + (opt.payload == "blocked"
+                                     ? ", raster payload blocked (RBLK, packed from the EXR)"
+                                     : ", raster payload exact64 (RSAT)");
 
     std::vector<Scene> scenes;
     scenes.push_back(make_plane_scene(opt.width, opt.height, preset.plane));
@@ -1423,6 +1468,7 @@ int main(int argc, char** argv) {
             return 1;
         }
         if (!make_oiio_texture(t.image, opt.data_dir, t.name, &t.tx_path)) return 1;
+        if (opt.payload == "blocked" && !pack_blocked(opt.data_dir, t.name, &t.packed)) return 1;
     }
 
     std::cout << "timer overhead " << strf("%.0f", info.overhead_ns) << " ns (subtracted)\n\n";

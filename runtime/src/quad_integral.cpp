@@ -197,7 +197,7 @@ bool exact_integral(const detail::Content& content, const QuadGeometry& g,
 /// for the cover). Uniform content is always cheaper exactly (mean * area).
 bool exact_is_cheaper(const detail::Content& content, const QuadGeometry& g, double delta) {
     if (content.uniform_root()) return true;
-    if (!content.raster_root()) return false;
+    if (!content.raster_root() && !content.blocked_root()) return false;
     const double w = content.work_per_length_u(), h = content.work_per_length_v();
     const double ex = g.x_max - g.x_min, ey = g.y_max - g.y_min;
     // Texel-line crossings of the boundary: at most 2 per texel column and row it spans.
@@ -247,8 +247,10 @@ constexpr int PATCH_TEXELS = 1024;
 /// cancels; the colour sum then rounds once per texel where the per-fragment path rounds
 /// once per block of each fragment: the same accuracy. Returns false (nothing done) when
 /// the quad does not qualify.
-template <class Fragments>
-bool patch_integral(const detail::RasterSat& raster, const QuadGeometry& g, double strips,
+/// Table: RasterSat (RSAT) or RasterBlocked (RBLK), which split axes identically and both
+/// sum weighted texel blocks exactly (integrate_weighted).
+template <class Table, class Fragments>
+bool patch_integral(const Table& raster, const QuadGeometry& g, double strips,
                     Fragments&& fragments, Rgba* sum, double* cover_area, std::uint64_t* count) {
     const int tw = raster.width(), th = raster.height();
     const bool pow2 = (tw & (tw - 1)) == 0 && (th & (th - 1)) == 0;
@@ -363,9 +365,6 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
     Rgba sum;
     double cover_area = 0;
     std::uint64_t fragments = 0;
-    // A raster file is a single root node, a payload leaf (SPEC.md 3.2): the walk of a child
-    // fragment visits that one node and asks the summed-area table, O(1) for any size.
-    const bool raster_root = content.raster_root();
     const detail::CoverAxis& axis = axes[plan.axis == detail::StripAxis::columns ? 0 : 1];
     auto each_fragment = [&](auto&& f) {
         detail::for_each_fragment(axis, plan.level, plan.axis, f, plan.shape);
@@ -373,21 +372,24 @@ void cover_integral(const detail::Content& content, const QuadGeometry& g,
     // Inside tile 0 (reduced coordinates), which every wrap mode maps to itself, every
     // fragment is its own single child fragment at its own coordinates (Fig. 2d).
     const bool tile0 = g.x_min >= 0.0 && g.x_max <= 1.0 && g.y_min >= 0.0 && g.y_max <= 1.0;
-    if (raster_root && tile0 &&
-        patch_integral(content.raster(), g, plan.strips, each_fragment, &sum, &cover_area,
-                       &fragments)) {
+    // A raster file is a single root node, a payload leaf (SPEC.md 3.2, 3.6): the walk of a
+    // child fragment visits that one node and asks its table, O(1) for any size.
+    auto raster_tile0 = [&](const auto& raster) {
+        if (!patch_integral(raster, g, plan.strips, each_fragment, &sum, &cover_area, &fragments)) {
+            each_fragment([&](double x0, double y0, double x1, double y1) {
+                ++fragments;
+                cover_area += (x1 - x0) * (y1 - y0);
+                add(&sum, raster.integrate(detail::UnitRect{x0, y0, x1, y1}));
+            });
+        }
         // Each fragment is one child fragment, answered by the one raster node.
         counters.child_fragments = fragments;
         counters.nodes_visited = fragments;
-    } else if (raster_root && tile0) {
-        const detail::RasterSat& raster = content.raster();
-        each_fragment([&](double x0, double y0, double x1, double y1) {
-            ++fragments;
-            cover_area += (x1 - x0) * (y1 - y0);
-            add(&sum, raster.integrate(detail::UnitRect{x0, y0, x1, y1}));
-        });
-        counters.child_fragments = fragments;
-        counters.nodes_visited = fragments;
+    };
+    if (tile0 && content.raster_root()) {
+        raster_tile0(content.raster());
+    } else if (tile0 && content.blocked_root()) {
+        raster_tile0(content.payloads().raster_blocked().table());
     } else {
         each_fragment([&](double x0, double y0, double x1, double y1) {
             ++fragments;

@@ -344,6 +344,36 @@ void RasterBlocked::row_prefix(int i, int j, int tx, std::int64_t* out) const {
     for (int c = 0; c < m_channels; ++c) out[c] = std::int64_t(hi[c] - lo[c]);
 }
 
+const RasterBlocked::Block* RasterBlocked::cached_block(BlockCache* cache, int bx, int by) const {
+    for (int k = 0; k < 4; ++k)
+        if (cache->bx[k] == bx && cache->by[k] == by)
+            return cache->present[k] ? &cache->block[k] : nullptr;
+    const int k = cache->next;
+    cache->next = (k + 1) & 3;
+    cache->bx[k] = bx;
+    cache->by[k] = by;
+    cache->present[k] = load_block(bx, by, &cache->block[k]);
+    return cache->present[k] ? &cache->block[k] : nullptr;
+}
+
+void RasterBlocked::row_prefix_cached(BlockCache* cache, int i, int j, int tx,
+                                      std::int64_t* out) const {
+    // row_prefix(i, j, tx, out) with the block from the cache: both points lie in the block
+    // of texel (tx, j).
+    for (int c = 0; c < m_channels; ++c) out[c] = 0;
+    if (!valid()) return;
+    i = std::clamp(i, 0, m_width);
+    j = std::clamp(j, 0, m_height - 1);
+    tx = std::clamp(tx, std::max(i - 1, 0), std::min(i, m_width - 1));
+    const int bx = tx / SIDE, by = j / SIDE;
+    const Block* b = cached_block(cache, bx, by);
+    if (b == nullptr) return;
+    std::uint64_t lo[4], hi[4];
+    prefix(*b, i - bx * SIDE, j - by * SIDE, lo);
+    prefix(*b, i - bx * SIDE, j + 1 - by * SIDE, hi);
+    for (int c = 0; c < m_channels; ++c) out[c] = std::int64_t(hi[c] - lo[c]);
+}
+
 bool RasterBlocked::integrate_weighted(int i0, int j0, int w, int h, const double* weights,
                                        Rgba* out) const {
     if (!valid() || w < 1 || w > PATCH_MAX_WIDTH || h < 1 || i0 < 0 || j0 < 0 || i0 > m_width - w ||
@@ -425,6 +455,28 @@ Rgba RasterBlocked::integrate_polygon(const Vec2* v, int n) const {
     for (int k = 1; k < n; ++k) min_x = std::min(min_x, v[k].x);
     const int ref = std::clamp(int(std::floor(min_x * Wd)), 0, m_width - 1);
     double acc[4] = {0, 0, 0, 0};
+    BlockCache cache;
+    // The row prefixes last evaluated, by lattice point: consecutive pieces share one (a
+    // piece's right line is the next one's left) and a row's reference column is asked
+    // every piece. A prefix is an exact integer, the same from either neighbouring block.
+    struct Memo {
+        int i = -1, j = -1;
+        std::int64_t v[4] = {0, 0, 0, 0};
+    } memo[4];
+    int memo_next = 0;
+    auto prefix_at = [&](int i, int j, int tx, std::int64_t* out) {
+        for (const Memo& m : memo)
+            if (m.i == i && m.j == j) {
+                std::copy(m.v, m.v + 4, out);
+                return;
+            }
+        row_prefix_cached(&cache, i, j, tx, out);
+        Memo& m = memo[memo_next];
+        memo_next = (memo_next + 1) & 3;
+        m.i = i;
+        m.j = j;
+        std::copy(out, out + 4, m.v);
+    };
     for (int k = 0; k < n; ++k) {
         const Vec2 a = v[k], b = v[(k + 1) % n];
         const double xa = std::clamp(a.x, 0.0, 1.0) * Wd, ya = std::clamp(a.y, 0.0, 1.0) * Hd;
@@ -457,10 +509,11 @@ Rgba RasterBlocked::integrate_polygon(const Vec2* v, int n) const {
                 const int j = std::clamp(int(std::floor(ya + dy * tm)), 0, m_height - 1);
                 std::int64_t lo[4], hi[4], base[4];
                 // The texel's right line in the texel's own block (a leaf's last column:
-                // the block right of it may be absent).
-                row_prefix(i, j, lo);
-                row_prefix(i + 1, j, i, hi);
-                row_prefix(ref, j, base);
+                // the block right of it may be absent); row_prefix(i, j)'s block choice
+                // for the others.
+                prefix_at(i, j, i < m_width ? i : i - 1, lo);
+                prefix_at(i + 1, j, i, hi);
+                prefix_at(ref, j, ref < m_width ? ref : ref - 1, base);
                 const double frac = 0.5 * ((x0 - double(i)) + (x1 - double(i)));
                 for (int c = 0; c < m_channels; ++c) {
                     const double q = double(hi[c] - lo[c]), g = double(lo[c] - base[c]);

@@ -131,6 +131,20 @@ class RasterBlocked {
     /// the point on its boundary or inside): false when that block is absent.
     bool lattice(int X, int Y, int tx, int ty, std::uint64_t* out) const;
 
+    /// The last few blocks decoded, for a query that evaluates F at many points of nearby
+    /// blocks (integrate_polygon walks a boundary texel by texel, three row prefixes per
+    /// piece): each block's header is decoded once, not six times per piece.
+    struct BlockCache {
+        Block block[4];
+        int bx[4] = {-1, -1, -1, -1}, by[4] = {-1, -1, -1, -1};
+        bool present[4] = {false, false, false, false};
+        int next = 0;
+    };
+    /// Block (bx, by) from the cache, decoded into it when missing; null when absent.
+    const Block* cached_block(BlockCache* cache, int bx, int by) const;
+    /// row_prefix(i, j, tx, out) through the cache.
+    void row_prefix_cached(BlockCache* cache, int i, int j, int tx, std::int64_t* out) const;
+
     const std::uint64_t* m_directory = nullptr;
     const std::uint8_t* m_data = nullptr;
     std::uint64_t m_data_size = 0;

@@ -28,10 +28,14 @@ target_link_libraries(quad_test PRIVATE areal::areal areal_format_writer GTest::
   Threads::Threads areal_warnings)
 gtest_discover_tests(quad_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quad)
 
-# Quads and polygons on vector content packed by the vector packer (vector_art.hpp): clamp's
-# edge profile against the ordinary walks on a squeezed region, and the cover with the walk's
-# approximation against the exact mode.
-add_executable(vector_quad_test clamp_profile_test.cpp vector_cover_test.cpp)
-target_link_libraries(vector_quad_test PRIVATE areal_packer areal::areal GTest::gtest_main
+# Quads and polygons on textures the packer made: vector content (vector_art.hpp: clamp's
+# edge profile against the ordinary walks on a squeezed region, the cover with the walk's
+# approximation against the exact mode) and the blocked raster payload against the 64-bit
+# table (the raster fast paths on RBLK).
+add_executable(packed_quad_test clamp_profile_test.cpp vector_cover_test.cpp
+  blocked_quad_test.cpp)
+target_compile_definitions(packed_quad_test PRIVATE
+  AREAL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+target_link_libraries(packed_quad_test PRIVATE areal_packer areal::areal GTest::gtest_main
   areal_warnings)
-gtest_discover_tests(vector_quad_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quad)
+gtest_discover_tests(packed_quad_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quad)
