@@ -9,8 +9,12 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <new>
 #include <numeric>
+#include <type_traits>
 
+#include <sys/mman.h>
 #include <time.h>
 
 namespace areal::view {
@@ -22,6 +26,33 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+
+/// The frame's corner hits in one anonymous mapping, in 2 MiB pages where the kernel offers
+/// them (MADV_HUGEPAGE): at 1024 x 768 the grid is ~60 MB, and paging it in 4 KiB at a time
+/// cost more CPU than tracing it. Elements are constructed by the tracing threads.
+class HitGrid {
+  public:
+    explicit HitGrid(std::size_t count)
+        : m_bytes(std::max<std::size_t>(1, count) * sizeof(SurfaceHit)) {
+        static_assert(std::is_trivially_destructible<SurfaceHit>::value, "no destructors run");
+        m_data = mmap(nullptr, m_bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (m_data == MAP_FAILED) throw std::bad_alloc();
+        (void)madvise(m_data, m_bytes, MADV_HUGEPAGE);  // a hint: 4 KiB pages otherwise
+    }
+    ~HitGrid() { munmap(m_data, m_bytes); }
+    HitGrid(const HitGrid&) = delete;
+    HitGrid& operator=(const HitGrid&) = delete;
+    void set(std::size_t i, const SurfaceHit& h) {
+        new (static_cast<SurfaceHit*>(m_data) + i) SurfaceHit(h);
+    }
+    const SurfaceHit& operator[](std::size_t i) const {
+        return static_cast<const SurfaceHit*>(m_data)[i];
+    }
+
+  private:
+    std::size_t m_bytes;
+    void* m_data;
+};
 
 /// CPU time of the whole process (all threads), seconds.
 double process_cpu_seconds() {
@@ -289,17 +320,14 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
     const bool areal_like = options.mode == Mode::areal || options.mode == Mode::exact;
 
     // Stage 1: the (W+1)(H+1) corner rays, each shared by the four pixels around it.
-    // One vector per row of corners, allocated (and first touched) by the thread tracing it:
-    // one frame-sized vector was zeroed and paged in by a single thread.
     const CornerIndex index{W, H};
-    std::vector<std::vector<SurfaceHit>> grid;
+    std::unique_ptr<HitGrid> grid;
     if (areal_like) {
         const auto t0 = Clock::now();
-        grid.resize(std::size_t(H) + 1);
+        grid = std::make_unique<HitGrid>(index.count());
         tbb::parallel_for(0, H + 1, [&](int j) {
-            std::vector<SurfaceHit>& row = grid[std::size_t(j)];
-            row.reserve(std::size_t(W) + 1);
-            for (int i = 0; i <= W; ++i) row.push_back(m_tracer.trace(camera.corner_ray(i, j)));
+            for (int i = 0; i <= W; ++i)
+                grid->set(index(i, j), m_tracer.trace(camera.corner_ray(i, j)));
         });
         st.rays = index.count();
         st.rays_wall = seconds_since(t0);
@@ -326,11 +354,10 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
         if (areal_like) row.jobs.reserve(std::size_t(W));
         for (int i = 0; i < W; ++i) {
             if (areal_like) {
-                const std::vector<SurfaceHit>& top = grid[std::size_t(j)];
-                const std::vector<SurfaceHit>& bottom = grid[std::size_t(j) + 1];
+                const HitGrid& g = *grid;
                 builder.pixel(i, j,
-                              {top[std::size_t(i)], top[std::size_t(i) + 1],
-                               bottom[std::size_t(i) + 1], bottom[std::size_t(i)]},
+                              {g[index(i, j)], g[index(i + 1, j)], g[index(i + 1, j + 1)],
+                               g[index(i, j + 1)]},
                               row);
                 continue;
             }
@@ -373,8 +400,7 @@ bool Renderer::render(const Camera& camera, const RenderOptions& options, Frame*
         st.quads_wall = tr + in > 0 ? stage * tr / (tr + in) : stage;
         st.integrate_wall = stage - st.quads_wall;
     }
-    grid.clear();
-    grid.shrink_to_fit();
+    grid.reset();
 
     // Textures packed on the fly are packed now, as deep as this view's finest footprint.
     for (std::size_t t = 0; t < texture_count; ++t)
