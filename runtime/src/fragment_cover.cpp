@@ -159,9 +159,11 @@ QuadGeometry make_quad_geometry(const Vec2 corners[4], Wrap wrap_u, Wrap wrap_v)
     // Zero area: all corners equal, collinear corners, a sliver folded onto itself. The
     // shoelace of collinear corners is not exactly 0 in floating point; an area below its
     // rounding noise (16 eps E^2, E the larger extent) is taken as zero (our threshold: an
-    // anisotropy beyond ~10^14 has no meaningful area in double precision).
+    // anisotropy beyond ~10^14 has no meaningful area in double precision). Compared as
+    // S / E against 16 eps E: E^2 overflows for E beyond ~1e154, which made every such quad
+    // "degenerate" (an infinite area then read as zero).
     const double extent = std::max(g.x_max - g.x_min, g.y_max - g.y_min);
-    g.degenerate = !(extent > 0) || !(g.area > 16.0 * DBL_EPSILON * extent * extent);
+    g.degenerate = !(extent > 0) || !(g.area / extent > 16.0 * DBL_EPSILON * extent);
     if (g.degenerate) g.area = 0;
     return g;
 }

@@ -472,13 +472,23 @@ Status too_much_work(Error* error, const char* where, const QuadGeometry& g) {
                     "use integrate_quad with delta > 0");
 }
 
+/// The largest bounding-box area a quad may have (see integrate).
+constexpr double MAX_BOX_AREA = 0x1p1000;
+
 /// Both entry points: exact (delta == 0 or integrate_quad_exact) or the article's cover.
 Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOptions& options,
                  bool exact, QuadResult* out, const char* where, Error* error) {
     const QuadGeometry g = detail::make_quad_geometry(corners, options.wrap_u, options.wrap_v);
-    if (!std::isfinite(g.area) || !std::isfinite(g.perimeter))
+    // The cover's areas are sums of fragments inside the quad's bounding box; its area must
+    // leave room for them (and for their weighted colours), so a box beyond 2^1000 (about
+    // 1e301 square tile widths: sides of 1e150 tiles) is refused, as an overflowing extent
+    // is. Within it every sum the cover and the exact mode form stays finite.
+    const double box = (g.x_max - g.x_min) * (g.y_max - g.y_min);
+    if (!std::isfinite(g.area) || !std::isfinite(g.perimeter) || !(box <= MAX_BOX_AREA))
         return fail(error, Status::invalid_argument, where,
-                    "the quad's extent overflows a double (corners too far apart)");
+                    "the quad's extent overflows a double (corners too far apart: bounding box " +
+                        number(g.x_max - g.x_min) + " x " + number(g.y_max - g.y_min) +
+                        ", at most 2^1000 in area)");
     QuadResult r;
     if (g.self_intersecting) r.stats.flags |= QUAD_SELF_INTERSECTING;
     if (g.degenerate) {

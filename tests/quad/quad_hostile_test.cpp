@@ -207,3 +207,56 @@ TEST(Hostile, ExactWhereCheaperStaysWithinTheFallbackBound) {
 
 }  // namespace
 }  // namespace areal::test
+
+namespace areal::test {
+namespace {
+
+// Quads whose bounding box nears a double's range (tests/fuzz/regressions/query: three of
+// issue 9's faults, found by the fuzzers and while measuring FAULTS.md): a square of side
+// 1e162..4e307 came back ok and "degenerate" (16 eps E^2 overflowed, so its infinite area was
+// read as zero); a bow-tie whose box is 1.8e308 claimed an infinite or understated error; a
+// quad whose box overflows got a NaN colour with status ok. Now every quad whose box exceeds
+// 2^1000 in area is refused with invalid_argument, and below that bound results are finite
+// and sound (the cover's claimed error is its areas').
+TEST(Hostile, QuadsWhoseBoundingBoxNearsOverflowAreRefusedOrSound) {
+    const PackedTexture p = make_texture(random_image(8, 8, 3));
+    auto refused = [&](const Quad& q, double delta, const char* what) {
+        QuadOptions o;
+        o.delta = delta;
+        QuadResult r;
+        Error e;
+        EXPECT_EQ(p.texture->integrate_quad(q.data(), o, &r, &e), Status::invalid_argument) << what;
+        EXPECT_NE(e.message.find("overflows"), std::string::npos) << what << ": " << e.message;
+        EXPECT_EQ(p.texture->integrate_quad_exact(q.data(), o, &r, &e), Status::invalid_argument)
+            << what;
+    };
+    for (const double side : {1e151, 1e162, 1e200, 1e250, 4e307, 1e308}) {
+        const Quad q = {Vec2{0, 0}, Vec2{side, 0}, Vec2{side, side}, Vec2{0, side}};
+        refused(q, 0.05, "square");
+    }
+    refused(Quad{Vec2{-2.68e154, -6.68e153}, Vec2{-6.68e153, 1e-321}, Vec2{0, -6.68e153},
+                 Vec2{6e-312, 1e-309}},
+            0.25, "bow-tie with a 1.8e308 box");
+    refused(Quad{Vec2{-4.63e158, -4.63e158}, Vec2{-4.63e158 * (1 + 1e-15), -4.63e158},
+                 Vec2{-4.63e158, -4.63e158 * (1 + 2e-15)}, Vec2{9e-311, 0}},
+            0.05, "sliver with an overflowing box");
+    // Just inside the bound: a square of side 2^499 (box 2^998) is integrated, not degenerate,
+    // finite; so is a long thin quad whose box is small although its extent is huge.
+    for (const double side : {std::ldexp(1.0, 499), 1e100}) {
+        const Quad q = {Vec2{0, 0}, Vec2{side, 0}, Vec2{side, side}, Vec2{0, side}};
+        expect_sound_cover(*p.texture, q, 0.05);
+        QuadResult r;
+        QuadOptions o;
+        ASSERT_EQ(p.texture->integrate_quad(q.data(), o, &r), Status::ok);
+        EXPECT_FALSE(r.stats.flags & QUAD_DEGENERATE);
+        EXPECT_TRUE(std::isfinite(r.color.r) && std::isfinite(r.color.a));
+    }
+    const Quad thin = {Vec2{0, 0}, Vec2{1e200, 1e-190}, Vec2{1e200, 2e-190}, Vec2{0, 1e-190}};
+    QuadResult r;
+    QuadOptions o;
+    ASSERT_EQ(p.texture->integrate_quad(thin.data(), o, &r), Status::ok);
+    EXPECT_TRUE(std::isfinite(r.color.r) && std::isfinite(r.color.a));
+}
+
+}  // namespace
+}  // namespace areal::test
