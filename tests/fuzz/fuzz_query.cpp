@@ -164,7 +164,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // Budgets up to 2^MAX_FRAGMENTS_LOG2 fragments (the default is 2^15): a caller's budget
     // is honoured, and 2^31 of them would take minutes per input under the sanitizers (a run
     // stalled on one such input), without reaching code smaller budgets do not.
-    if (limits & 1) o.max_fragments = std::uint64_t(1) << ((limits >> 3) % (MAX_FRAGMENTS_LOG2 + 1));
+    if (limits & 1)
+        o.max_fragments = std::uint64_t(1) << ((limits >> 3) % (MAX_FRAGMENTS_LOG2 + 1));
 #ifdef AREAL_FUZZ_QUERY_SMALL
     else o.max_fragments = std::uint64_t(1) << MAX_FRAGMENTS_LOG2;
 #endif
