@@ -51,9 +51,9 @@ int run_bench(const std::string& out_dir, const std::vector<std::string>& scenes
     if (const char* s = std::getenv("AREAL_VIEW_BENCH_SIZE"))
         std::sscanf(s, "%dx%d", &width, &height);
     std::ofstream md(fs::path(out_dir) / "bench.md");
-    md << "| scene | mode | wall s | rays + quads s | integration s | quads | over bound | RMSE vs "
-          "exact |\n"
-          "|---|---|---:|---:|---:|---:|---:|---:|\n";
+    md << "| scene | mode | wall s | CPU s | rays + quads s | integration s | quads | over bound | "
+          "capped | RMSE vs exact |\n"
+          "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const std::string& path : scenes) {
         auto session = load_session(path);
         const std::string name = fs::path(path).stem().string();
@@ -79,10 +79,11 @@ int run_bench(const std::string& out_dir, const std::vector<std::string>& scenes
             const FrameStats& s = frames[i].stats;
             char line[512];
             std::snprintf(line, sizeof line,
-                          "| %s | %s | %.3f | %.3f | %.3f | %llu | %llu | %.5f |\n", name.c_str(),
-                          modes[i].label.c_str(), s.total_wall, s.rays_wall + s.quads_wall,
-                          s.integrate_wall, (unsigned long long)s.quads,
-                          (unsigned long long)s.relaxed, rmse(frames[i], exact));
+                          "| %s | %s | %.3f | %.3f | %.3f | %.3f | %llu | %llu | %llu | %.5f |\n",
+                          name.c_str(), modes[i].label.c_str(), s.total_wall, s.total_cpu,
+                          s.rays_wall + s.quads_wall, s.integrate_wall, (unsigned long long)s.quads,
+                          (unsigned long long)s.relaxed, (unsigned long long)s.capped,
+                          rmse(frames[i], exact));
             md << line;
             md.flush();
         }
