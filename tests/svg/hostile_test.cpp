@@ -79,7 +79,8 @@ TEST(SvgHostile, TenMillionPointPathHitsTheDefaultPointLimit) {
     const std::string e = error_of(HEAD + "<path d='" + d + "'/></svg>");
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_NE(e.find("limit of 2097152 points (areal-pack pack --max-svg-points N raises it"), std::string::npos)
+    EXPECT_NE(e.find("limit of 2097152 points (areal-pack pack --max-svg-points N raises it"),
+              std::string::npos)
         << e;
     EXPECT_NE(e.find("hostile.svg:1:"), std::string::npos) << e;
     EXPECT_LT(seconds, 20);
