@@ -58,7 +58,7 @@ struct Section {
     std::uint64_t size = 0;
     explicit Section(const std::vector<std::uint8_t>& bytes)
         : words((bytes.size() + 7) / 8), size(bytes.size()) {
-        std::memcpy(words.data(), bytes.data(), bytes.size());
+        if (!bytes.empty()) std::memcpy(words.data(), bytes.data(), bytes.size());
     }
     const std::uint8_t* data() const { return reinterpret_cast<const std::uint8_t*>(words.data()); }
     std::uint8_t* data() { return reinterpret_cast<std::uint8_t*>(words.data()); }
