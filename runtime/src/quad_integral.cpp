@@ -197,7 +197,10 @@ bool exact_integral(const detail::Content& content, const QuadGeometry& g,
 /// for the cover). Uniform content is always cheaper exactly (mean * area).
 bool exact_is_cheaper(const detail::Content& content, const QuadGeometry& g, double delta) {
     if (content.uniform_root()) return true;
-    if (!content.raster_root() && !content.blocked_root()) return false;
+    // Every content kind: texel-line crossings for raster (RSAT and RBLK), node-line
+    // crossings at the finest level for trees. On the vector samples (plane, interleaved
+    // A/B) the rule took medians from 3.1-3.4 to 2.2-2.3 us at delta 0.05 and from 8.4-13.7
+    // to 2.3-3.2 us at 0.01, means 1-10% lower, p99 unchanged.
     const double w = content.work_per_length_u(), h = content.work_per_length_v();
     const double ex = g.x_max - g.x_min, ey = g.y_max - g.y_min;
     // Texel-line crossings of the boundary: at most 2 per texel column and row it spans.
