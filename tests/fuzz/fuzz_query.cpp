@@ -198,25 +198,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     areal::QuadResult r;
     areal::Status s = tex.integrate_quad(q, o, &r, &e);
     check_status(s, e);
-    // An open runtime fault (regressions/query/issue9_cover_*_near_overflow): where the
-    // quad's bounding box has an area within 2^8 of overflowing a double or beyond (corners
-    // ~1e154 and up), integrate_quad's cover answers ok with a claimed error that is inf or
-    // below its areas' (0.508 for 0.557), or with a cover area of inf and a NaN colour. Not
-    // checked there until it is fixed, so that runs go on to other faults; remove this with
-    // the fix, and those regressions check it.
-    const double bx = std::fmax(std::fmax(q[0].x, q[1].x), std::fmax(q[2].x, q[3].x)) -
-                      std::fmin(std::fmin(q[0].x, q[1].x), std::fmin(q[2].x, q[3].x));
-    const double by = std::fmax(std::fmax(q[0].y, q[1].y), std::fmax(q[2].y, q[3].y)) -
-                      std::fmin(std::fmin(q[0].y, q[1].y), std::fmin(q[2].y, q[3].y));
-    const bool near_overflow = !(bx * by < 0x1p1016);
     if (s == areal::Status::ok) {
         AREAL_FUZZ_CHECK(all_finite);  // non-finite corners must be refused
-        AREAL_FUZZ_CHECK(r.area >= 0 && std::isfinite(r.area));
-        if (!near_overflow) AREAL_FUZZ_CHECK(finite(r.color) && finite(r.integral));
+        AREAL_FUZZ_CHECK(finite(r.color) && finite(r.integral) && r.area >= 0 &&
+                         std::isfinite(r.area));
         const bool cover = r.stats.set != areal::FragmentSet::none;
         if (cover && r.area > 0 && !(r.stats.flags & areal::QUAD_LEVEL_CAPPED))
             AREAL_FUZZ_CHECK(r.stats.area_error <= o.delta * (1 + 1e-9) + 1e-12);
-        if (cover && r.area > 0 && !near_overflow) {
+        if (cover && r.area > 0) {
             // Bounding fragments: the claimed error is the reported areas' (eq. 5), to
             // rounding. Balanced ones: the cover's area exceeds the quad's by E - D, with
             // 0 <= E - D <= E, and the claim is E / S_PP (fragment_cover.hpp, CoverShape).
