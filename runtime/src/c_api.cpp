@@ -124,6 +124,9 @@ bool to_cpp(const areal_quad_options* in, areal::QuadOptions* out, const char* f
         }
         out->fragment_shape = static_cast<areal::FragmentShape>(shape);
     }
+    if (holds(in->struct_size, offsetof(areal_quad_options, exact_fallback),
+              sizeof in->exact_fallback))
+        out->exact_fallback = in->exact_fallback != 0;
     return true;
 }
 
@@ -200,6 +203,7 @@ void areal_quad_options_default(areal_quad_options* options) {
     options->max_fragments = d.max_fragments;
     options->cover_only = d.cover_only ? 1 : 0;
     options->fragment_shape = static_cast<int>(d.fragment_shape);
+    options->exact_fallback = d.exact_fallback ? 1 : 0;
 }
 
 void areal_texture_info_init(areal_texture_info* info) {

@@ -542,7 +542,8 @@ Status integrate(const Texture::Impl& impl, const Vec2 corners[4], const QuadOpt
             // Work bound: the cover eq. (5) needs is over max_fragments (or, for a concave
             // quad whose cover stopped converging, over any bound). The exact integral
             // instead, whose cost is the boundary's, not the cover's.
-            if (exact_integral(impl.content, g, options, &r, detail::FALLBACK_WORK_LIMIT)) {
+            if (options.exact_fallback &&
+                exact_integral(impl.content, g, options, &r, detail::FALLBACK_WORK_LIMIT)) {
                 r.stats.flags |= QUAD_FALLBACK_EXACT;
                 *out = r;
                 return Status::ok;

@@ -5,6 +5,7 @@
 #include <areal/areal.h>
 
 #include <unistd.h>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <fstream>
@@ -452,6 +453,40 @@ TEST(CApi, OlderQuadOptionsReadTheNewFieldAsItsDefault) {
     // Smaller than the first published struct: an uninitialised struct, refused.
     old.struct_size = std::uint32_t(offsetof(areal_quad_options, fragment_shape)) - 4;
     EXPECT_EQ(run_c(old, &r), AREAL_INVALID_ARGUMENT);
+}
+
+// exact_fallback (added after fragment_shape): a quad whose cover exceeds max_fragments falls
+// back to the exact integral by default; declined, the finest cover within max_fragments is
+// built and flagged capped. A struct ending before the field reads it as 1 (the default),
+// whatever the bytes beyond hold.
+TEST(CApi, ExactFallbackCanBeDeclined) {
+    CHandle c(random_image(64, 64, 9));
+    ASSERT_NE(c.h, nullptr);
+    const areal_vec2 corners[4] = {{0.1, 0.1}, {3.9, 0.5}, {3.88, 0.52}, {0.08, 0.12}};
+    auto run = [&](areal_quad_options o, areal_quad_result* r) {
+        o.max_fragments = 8;
+        areal_quad_result_init(r);
+        return areal_integrate_quad(c.h, corners, &o, r);
+    };
+    areal_quad_options o;
+    areal_quad_options_default(&o);
+    EXPECT_EQ(o.exact_fallback, 1);
+    areal_quad_result fallback, capped, old_result;
+    ASSERT_EQ(run(o, &fallback), AREAL_OK) << areal_last_error();
+    EXPECT_TRUE(fallback.stats.flags & AREAL_QUAD_FALLBACK_EXACT);
+    EXPECT_EQ(fallback.stats.area_error, 0.0);
+    o.exact_fallback = 0;
+    ASSERT_EQ(run(o, &capped), AREAL_OK) << areal_last_error();
+    EXPECT_FALSE(capped.stats.flags & AREAL_QUAD_FALLBACK_EXACT);
+    EXPECT_TRUE(capped.stats.flags & AREAL_QUAD_LEVEL_CAPPED);
+    EXPECT_LE(capped.stats.fragments, 8u);
+    // The capped cover's colour is within its own reported bound of the exact one (value
+    // range <= 1 for random_image, premultiplied in [0,1]).
+    EXPECT_LE(std::fabs(capped.color.r - fallback.color.r), capped.stats.area_error + 1e-12);
+    areal_quad_options old = o;  // exact_fallback 0, but beyond the old struct's size
+    old.struct_size = std::uint32_t(offsetof(areal_quad_options, exact_fallback));
+    ASSERT_EQ(run(old, &old_result), AREAL_OK) << areal_last_error();
+    EXPECT_TRUE(old_result.stats.flags & AREAL_QUAD_FALLBACK_EXACT);
 }
 
 }  // namespace

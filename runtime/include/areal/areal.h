@@ -102,6 +102,10 @@ typedef struct areal_quad_options {
     int cover_only;         /* != 0: always a cover, see areal.hpp */
     /* Added in 1.1 (a struct_size without it reads as 0, automatic): */
     int fragment_shape; /* 0 automatic, 1 bounding (the article's), 2 balanced */
+    /* Added in 1.1, later (a struct_size without it reads as 1): != 0 (the default): a cover
+     * over max_fragments falls back to the exact integral within its bound; 0: the finest
+     * cover within max_fragments instead (QUAD_LEVEL_CAPPED), see areal.hpp. */
+    int exact_fallback;
 } areal_quad_options;
 
 typedef struct areal_area_integral {

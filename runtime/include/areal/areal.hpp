@@ -187,6 +187,12 @@ struct QuadOptions : SampleOptions {
     /// The cover's fragments (FragmentShape); automatic: bounding with cover_only, else
     /// balanced.
     FragmentShape fragment_shape = FragmentShape::automatic;
+    /// A cover over max_fragments falls back to the exact integral when that is within its
+    /// own bound (QUAD_FALLBACK_EXACT; up to ~1 ms). false declines it: the finest cover
+    /// within max_fragments is built instead, flagged QUAD_LEVEL_CAPPED with its achieved
+    /// error in stats.area_error, so max_fragments alone bounds the call (a viewer with a
+    /// frame budget and a small max_fragments).
+    bool exact_fallback = true;
 };
 
 /// The integral colour of a quad (article eq. 4).
