@@ -276,8 +276,13 @@ void read_and_convert(OIIO::ImageInput& in, const SourceLayout& l, const std::st
                                 l.decoder_bytes ? l.decoder_bytes : l.source_bytes, "--max-memory");
         }
         if (!ok) {
+            // Some readers (OpenImageIO's PNM) fail a short body without a message.
+            std::string why = one_line(in.geterror());
+            if (why.empty() || why == "unknown error")
+                why = "the pixel data ends early or cannot be decoded (the header claims " +
+                      std::to_string(l.width) + "x" + std::to_string(l.height) + ")";
             throw PackError("cannot read image '" + input + "' (rows " + std::to_string(y) + ".." +
-                            std::to_string(y + rows - 1) + "): " + one_line(in.geterror()));
+                            std::to_string(y + rows - 1) + "): " + why);
         }
         if (!have_reference) {
             // Texel (0, 0) decides uniformity; convert it alone first.
@@ -330,9 +335,9 @@ struct PayloadCost {
 
 PayloadCost payload_cost(const SourceLayout& l, RasterPayloadChoice payload) {
     PayloadCost c;
-    c.decoded_bytes = l.quantised ? 4 * std::uint64_t(l.width) * std::uint64_t(l.height) *
-                                        std::uint64_t(l.stored)
-                                  : raster_table_bytes(l.width, l.height, l.stored);
+    c.decoded_bytes =
+        l.quantised ? 4 * std::uint64_t(l.width) * std::uint64_t(l.height) * std::uint64_t(l.stored)
+                    : raster_table_bytes(l.width, l.height, l.stored);
     if (l.reduced()) c.kept_bytes = raster_table_bytes(l.kept_width, l.kept_height, l.stored);
     const std::uint64_t rsat = raster_table_bytes(l.kept_width, l.kept_height, l.stored);
     c.blocked = payload == RasterPayloadChoice::blocked;
@@ -344,13 +349,12 @@ PayloadCost payload_cost(const SourceLayout& l, RasterPayloadChoice payload) {
     // RBLK (SPEC.md 3.6): record and directory are fixed; every block is at most the size
     // of one with the widest fields the format allows. Uniform and absent blocks cost less,
     // so only the fixed part is a floor.
-    const std::uint64_t blocks = std::uint64_t((l.kept_width + 15) / 16) *
-                                 std::uint64_t((l.kept_height + 15) / 16);
+    const std::uint64_t blocks =
+        std::uint64_t((l.kept_width + 15) / 16) * std::uint64_t((l.kept_height + 15) / 16);
     const auto C = std::uint32_t(l.stored);
     c.output_floor = sizeof(fmt::RasterBlockedRecord) + 8 * blocks;
-    c.payload_max = c.output_floor +
-                    blocks * fmt::rblk_block_bytes(C, fmt::RBLK_MAX_EDGE_BITS * C,
-                                                   fmt::RBLK_MAX_LOCAL_BITS * C);
+    c.payload_max = c.output_floor + blocks * fmt::rblk_block_bytes(C, fmt::RBLK_MAX_EDGE_BITS * C,
+                                                                    fmt::RBLK_MAX_LOCAL_BITS * C);
     return c;
 }
 
@@ -401,8 +405,7 @@ Source open_source(const std::string& input, const PackOptions& options, bool as
                                  std::uint64_t(l.height) * sizeof(RowStats) + (2u << 20);
     check_memory("packing '" + input + "' (" + std::to_string(l.width) + "x" +
                      std::to_string(l.height) + ", " + std::to_string(l.stored) +
-                     " stored channels: a " + format_bytes(cost.decoded_bytes) +
-                     " decoded table" +
+                     " stored channels: a " + format_bytes(cost.decoded_bytes) + " decoded table" +
                      (options.payload == RasterPayloadChoice::exact64
                           ? ", the summed-area table in place"
                           : ", a blocked table of at most " + format_bytes(cost.payload_max)) +

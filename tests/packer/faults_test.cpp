@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <fstream>
 #include <functional>
 
 #include <fcntl.h>
@@ -80,7 +81,8 @@ ChildResult in_child(const std::function<void()>& f, const Limits& limits = {}) 
     ::close(fds[1]);
     ChildResult r;
     char buf[4096];
-    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) r.message.append(buf, std::size_t(n));
+    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;)
+        r.message.append(buf, std::size_t(n));
     ::close(fds[0]);
     int status = 0;
     rusage usage{};
@@ -351,8 +353,7 @@ TEST(Faults, FifoInputsAreRefusedWithoutBlocking) {
 
 /// A PNG of `size` bytes or so whose header claims w x h RGB (or RGBA) texels and whose body
 /// is a few compressed zero rows: what an attacker sends.
-std::string png_bomb(const std::string& path, std::uint32_t w, std::uint32_t h,
-                     bool rgba = false) {
+std::string png_bomb(const std::string& path, std::uint32_t w, std::uint32_t h, bool rgba = false) {
     write_image(path, random_raw(1, 1, 3, OIIO::TypeDesc::UINT8, 1));
     std::vector<std::uint8_t> b = slurp(path);
     // IHDR is the first chunk: 8-byte signature, length, "IHDR", width, height (big-endian).
@@ -369,8 +370,8 @@ std::string png_bomb(const std::string& path, std::uint32_t w, std::uint32_t h,
         for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
     }
     put32(29, ~crc);
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()),
-                                                std::streamsize(b.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
     return path;
 }
 
@@ -405,6 +406,47 @@ TEST(Faults, HeaderBombFailsFastWithoutTheMemory) {
     EXPECT_TRUE(contains(r.message, "more than the budget of 256 MiB")) << r.message;
     EXPECT_TRUE(contains(r.message, "--max-memory")) << r.message;
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"bomb.png"});
+}
+
+// Expected: the same for the other formats OpenImageIO reads (TGA, BMP, Radiance HDR, PNM):
+// a header of a few dozen bytes claiming 13000 x 13000 fails in about the time its body
+// takes to read, under 1 GiB of memory, with one line that names the file, and nothing left
+// behind. (OpenImageIO's PNM reader fails a short body with no message: the packer says
+// what the header claimed instead of "unknown error".)
+TEST(Faults, HeaderBombsOfEveryRasterFormatFailFast) {
+    TempDir dir;
+    auto le16 = [](std::string* s, unsigned v) {
+        s->push_back(char(v & 255)), s->push_back(char(v >> 8));
+    };
+    auto le32 = [&](std::string* s, std::uint32_t v) { le16(s, v & 0xffff), le16(s, v >> 16); };
+    std::string tga(12, '\0');
+    tga[2] = 2;  // uncompressed true colour
+    le16(&tga, 13000), le16(&tga, 13000), tga.push_back(24), tga.push_back(0);
+    std::string bmp = "BM";
+    le32(&bmp, 54), le32(&bmp, 0), le32(&bmp, 54), le32(&bmp, 40), le32(&bmp, 13000),
+        le32(&bmp, 13000), le16(&bmp, 1), le16(&bmp, 24);
+    for (int k = 0; k < 6; ++k) le32(&bmp, k == 2 || k == 3 ? 2835 : 0);
+    const std::vector<std::pair<std::string, std::string>> bombs = {
+        {"bomb.tga", tga},
+        {"bomb.bmp", bmp},
+        {"bomb.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 13000 +X 13000\n"},
+        {"bomb.ppm", "P6\n13000 13000\n255\n"}};
+    Limits limits;
+    limits.alarm_seconds = 20;
+    for (const auto& [name, bytes] : bombs) {
+        const std::string path = dir / name;
+        std::ofstream(path, std::ios::binary) << bytes;
+        const ChildResult r =
+            in_child([&] { pack_file(path, dir / "o.areal", one_thread()); }, limits);
+        EXPECT_EQ(r.code, 1) << name << ": " << r.message << " signal " << r.signal;
+        EXPECT_LT(r.seconds, 10.0) << name;
+        EXPECT_LT(r.max_rss_kib, 1 << 20) << name << ": " << r.message;
+        EXPECT_EQ(r.message.find('\n'), std::string::npos) << name;
+        EXPECT_TRUE(contains(r.message, name)) << r.message;
+        EXPECT_FALSE(contains(r.message, "unknown error")) << r.message;
+        fs::remove(path);
+    }
+    EXPECT_TRUE(dir.entries().empty());
 }
 
 // Expected: the output limit and the memory budget are those of the payload the pack writes
@@ -529,7 +571,7 @@ TEST(Faults, OutOfMemorySaysWhatAndHowMuch) {
     Limits limits;
     limits.address_space = rlim_t(300) << 20;  // a 24 MB table, OIIO's 3 MB buffer: fits
     ChildResult r = in_child([&] { pack_file(dir / "in.png", dir / "o.areal", o); }, limits);
-    EXPECT_EQ(r.code, 0) << r.message;  // control: it fits
+    EXPECT_EQ(r.code, 0) << r.message;             // control: it fits
     write_image(dir / "big.png", gradient(2600));  // a 162 MB table: does not fit
     limits.address_space = rlim_t(120) << 20;
     r = in_child([&] { pack_file(dir / "big.png", dir / "o.areal", o); }, limits);
