@@ -42,6 +42,6 @@ if(XVFB_RUN)
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window_input_test.sh $<TARGET_FILE:areal-view>
         ${PROJECT_SOURCE_DIR}/samples/scenes/sphere_photo.json
         ${CMAKE_CURRENT_BINARY_DIR}/window_input_out)
-    set_tests_properties(viewer_window_input_xvfb PROPERTIES LABELS viewer TIMEOUT 120)
+    set_tests_properties(viewer_window_input_xvfb PROPERTIES LABELS viewer TIMEOUT 300)
   endif()
 endif()

@@ -6,7 +6,8 @@
 #   - R resets the camera: the screenshot matches the exact frame again;
 #   - Q closes the window and the program exits 0.
 # Every wait polls the window title (mode name; "(coarse)" until the full frame is shown) or
-# the screenshot file, with a deadline, so the test is deterministic and takes seconds.
+# the screenshot file, with a deadline (generous: a loaded 2-core CI machine once took over
+# 20 s to map the window), so the test is deterministic and takes seconds.
 # Bounds (linear): after a key the window's camera is the orbit's rebuilt from the scene's,
 # equal to rounding, which can flip a silhouette or pole sample: "same frame" is RMSE <= 0.002
 # and every pixel within 0.05 (measured: RMSE 0.0005, one pixel 0.027). Point sampling is
@@ -20,7 +21,7 @@ if [ "${1:-}" = --drive ]; then
     view=$2 scene=$3
     "$view" "$scene" --size 64x48 --window > window.log 2>&1 &
     pid=$!
-    win=$(timeout 20 xdotool search --sync --onlyvisible --name '^areal-view')
+    win=$(timeout 90 xdotool search --sync --onlyvisible --name '^areal-view')
     win=$(echo "$win" | head -n 1)
 
     # wait_title WORD: until the title names WORD and shows a full frame.
@@ -33,7 +34,7 @@ if [ "${1:-}" = --drive ]; then
                 *" $1"*) return 0 ;;
             esac
             n=$((n + 1))
-            [ $n -lt 400 ] || { echo "timed out waiting for '$1' (title '$t')" >&2; return 1; }
+            [ $n -lt 1200 ] || { echo "timed out waiting for '$1' (title '$t')" >&2; return 1; }
             sleep 0.05
         done
     }
@@ -43,7 +44,7 @@ if [ "${1:-}" = --drive ]; then
         n=0
         until grep -q "wrote areal-view-$1.png" window.log; do
             n=$((n + 1))
-            [ $n -lt 400 ] || { echo "timed out waiting for screenshot $1" >&2; return 1; }
+            [ $n -lt 1200 ] || { echo "timed out waiting for screenshot $1" >&2; return 1; }
             sleep 0.05
         done
     }
