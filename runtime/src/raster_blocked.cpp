@@ -368,10 +368,37 @@ void RasterBlocked::row_prefix_cached(BlockCache* cache, int i, int j, int tx,
     const int bx = tx / SIDE, by = j / SIDE;
     const Block* b = cached_block(cache, bx, by);
     if (b == nullptr) return;
-    std::uint64_t lo[4], hi[4];
-    prefix(*b, i - bx * SIDE, j - by * SIDE, lo);
-    prefix(*b, i - bx * SIDE, j + 1 - by * SIDE, hi);
-    for (int c = 0; c < m_channels; ++c) out[c] = std::int64_t(hi[c] - lo[c]);
+    std::uint64_t step[4];
+    column_step(*b, i - bx * SIDE, j - by * SIDE, step);
+    for (int c = 0; c < m_channels; ++c) out[c] = std::int64_t(step[c]);
+}
+
+void RasterBlocked::column_step(const Block& b, int x, int y, std::uint64_t* out) const {
+    // prefix(x, y + 1) - prefix(x, y), term by term (modulo 2^64, as prefix sums): the plane
+    // term's difference is x bias + x (x - 1) / 2 sx + x y sy; left(y + 1) - left(y) (left(0)
+    // = 0); local(x, y + 1) - local(x, y) (zero for x = 0 or at y = 0).
+    const std::uint64_t ux = std::uint64_t(x), uy = std::uint64_t(y);
+    const std::uint64_t edges = std::uint64_t(fmt::RBLK_EDGE_ENTRIES) * b.edge_stride;
+    for (int c = 0; c < m_channels; ++c) {
+        const std::uint64_t plane =
+            ux * b.bias[c] + ux * (ux - 1) / 2 * b.slope_x[c] + ux * uy * b.slope_y[c];
+        std::uint64_t f = b.left_slope[c] +
+                          field(b.bits, std::uint64_t(SIDE + y) * b.edge_stride + b.edge_offset[c],
+                                b.edge_bits[c]);
+        if (y > 0)
+            f -= field(b.bits, std::uint64_t(SIDE + y - 1) * b.edge_stride + b.edge_offset[c],
+                       b.edge_bits[c]);
+        std::uint64_t local = 0;
+        if (x > 0) {
+            const std::uint64_t below = uy * SIDE + std::uint64_t(x - 1);
+            local =
+                field(b.bits, edges + below * b.local_stride + b.local_offset[c], b.local_bits[c]);
+            if (y > 0)
+                local -= field(b.bits, edges + (below - SIDE) * b.local_stride + b.local_offset[c],
+                               b.local_bits[c]);
+        }
+        out[c] = f + ((plane + local) << b.shift[c]);
+    }
 }
 
 bool RasterBlocked::integrate_weighted(int i0, int j0, int w, int h, const double* weights,

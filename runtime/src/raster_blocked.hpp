@@ -144,6 +144,9 @@ class RasterBlocked {
     const Block* cached_block(BlockCache* cache, int bx, int by) const;
     /// row_prefix(i, j, tx, out) through the cache.
     void row_prefix_cached(BlockCache* cache, int i, int j, int tx, std::int64_t* out) const;
+    /// F(X0 + x, Y0 + y + 1) - F(X0 + x, Y0 + y) of block b (y + 1 <= 16): the corner and
+    /// top-edge terms cancel, so four fields are read instead of prefix()'s six.
+    void column_step(const Block& b, int x, int y, std::uint64_t* out) const;
 
     const std::uint64_t* m_directory = nullptr;
     const std::uint8_t* m_data = nullptr;
