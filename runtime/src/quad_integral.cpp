@@ -458,11 +458,15 @@ int walk_approximation(const detail::Content& content, const QuadGeometry& g,
 void cover_with_walk(const detail::Content& content, const QuadGeometry& g,
                      const detail::CoverAxis axes[2], const detail::CoverPlan& plan,
                      const QuadOptions& options, int approx_level, QuadResult* r) {
+    if (approx_level < 0) {  // the usual case: one exact walk, nothing to keep
+        cover_integral(content, g, axes, plan, options, detail::WalkOptions{}, r);
+        return;
+    }
     detail::WalkOptions walk;
     walk.approx_level = approx_level;
     const QuadResult before = *r;
     cover_integral(content, g, axes, plan, options, walk, r);
-    if (approx_level < 0 || r->stats.area_error <= options.delta) return;
+    if (r->stats.area_error <= options.delta) return;
     *r = before;
     cover_integral(content, g, axes, plan, options, detail::WalkOptions{}, r);
 }

@@ -91,6 +91,36 @@ void area_and_moment_y(const Poly& p, double* area, double* moment) {
     *moment = m / 6.0 + o.y * *area;
 }
 
+/// The part [*p, *q] of [lo, hi] (leaf-local, along side `side`) where segment s counts in
+/// the side's profile, the colour there as the limit from inside; false when empty. Along a
+/// vertical side (x -> 0+ on the left, 1- on the right) the segments starting at x = 0
+/// (ending at x = 1) count below their height there: the colour at height y sums the
+/// segments below y. Along the top (y -> 0+) a segment counts where it lies below the top
+/// (y > 0): it is linear, so all, none, or one part cut at its zero; along the bottom (y ->
+/// 1-) only segments on the bottom line (y = 1 throughout) lie at or below every point just
+/// above it.
+bool counting_interval(const format::LocalSegment& s, int side, double lo, double hi, double* p,
+                       double* q) {
+    if (side == 0 || side == 1) {
+        if (!(side == 0 ? s.x0 == 0.0 : s.x1 == 1.0)) return false;
+        *p = lo;
+        *q = std::min(side == 0 ? s.y0 : s.y1, hi);
+        return *q > *p;
+    }
+    const double a = std::max(lo, s.x0), b = std::min(hi, s.x1);
+    if (!(b > a)) return false;
+    *p = *q = a;
+    if (side == 3) {
+        if (s.y0 == 1.0 && s.y1 == 1.0) *q = b;
+    } else {
+        const double ya = s.at(a), yb = s.at(b);
+        if (ya > 0 && yb > 0) *q = b;
+        else if (ya > 0) *q = a + (b - a) * ya / (ya - yb);
+        else if (yb > 0) *p = b - (b - a) * yb / (yb - ya), *q = b;
+    }
+    return *q > *p;
+}
+
 }  // namespace
 
 VectorPayload::VectorPayload(const format::TextureView& view) : m_geo(view.vector_geometry) {}
@@ -163,55 +193,24 @@ Rgba VectorPayload::edge_integral(std::uint32_t index, const LeafSquare& sq, int
                                   double t1) const {
     std::uint32_t n = 0;
     const format::VgeoSegment* segs = segments(index, &n);
+    const bool vertical = side == 0 || side == 1;  // the side runs along v
     const double inv = 1.0 / sq.size;
+    const double origin = vertical ? sq.y0 : sq.x0;
+    const double lo = (t0 - origin) * inv, hi = (t1 - origin) * inv;
+    const double fixed = (side == 1 || side == 3) ? 1.0 : 0.0;
     Rgba sum;
-    if (side == 0 || side == 1) {
-        // Along a vertical side, limits from inside: x -> 0+ on the left (segments starting
-        // at x = 0), x -> 1- on the right (segments ending at x = 1). The colour at height y
-        // sums the segments below y there, so the line integral is the clamped heights.
-        const double c = (t0 - sq.y0) * inv, d = (t1 - sq.y0) * inv;
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const format::LocalSegment s = format::local_segment(segs[i]);
-            const bool on_side = side == 0 ? s.x0 == 0.0 : s.x1 == 1.0;
-            if (!on_side) continue;
-            const double y = side == 0 ? s.y0 : s.y1;
-            const double h = std::min(std::max(y, c), d);
-            const double len = h - c;
-            if (!(len > 0)) continue;
-            if (const double* w = weight(segs[i])) {
-                add_weighted(&sum, w, len);
-            } else {
-                // An affine weight along x = 0 or 1: its mean over [c, h] is its value at
-                // the middle (it is linear in y there).
-                add_affine_at(&sum, affine(segs[i], sq), side == 0 ? 0.0 : 1.0, 0.5 * (c + h), len);
-            }
-        }
-    } else {
-        // Along a horizontal side, limits from inside: y -> 0+ on the top (a segment counts
-        // where it lies below the top, y_s > 0), y -> 1- on the bottom (only segments on the
-        // bottom line, y_s = 1 throughout, lie at or below every point just above it).
-        const double a = (t0 - sq.x0) * inv, b = (t1 - sq.x0) * inv;
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const format::LocalSegment s = format::local_segment(segs[i]);
-            const double lo = std::max(a, s.x0), hi = std::min(b, s.x1);
-            if (!(hi > lo)) continue;
-            // The part [p, q] of [lo, hi] where the segment counts.
-            double p = lo, q = lo;
-            if (side == 3) {
-                if (s.y0 == 1.0 && s.y1 == 1.0) q = hi;
-            } else {
-                // Where the segment is below the top (y > 0): the segment is linear, so it
-                // is all, none, or one part cut at its zero.
-                const double ylo = s.at(lo), yhi = s.at(hi);
-                if (ylo > 0 && yhi > 0) q = hi;
-                else if (ylo > 0) q = lo + (hi - lo) * ylo / (ylo - yhi);
-                else if (yhi > 0) p = hi - (hi - lo) * yhi / (yhi - ylo), q = hi;
-            }
-            const double len = q - p;
-            if (!(len > 0)) continue;
-            if (const double* w = weight(segs[i])) add_weighted(&sum, w, len);
-            else
-                add_affine_at(&sum, affine(segs[i], sq), 0.5 * (p + q), side == 3 ? 1.0 : 0.0, len);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        double p = 0, q = 0;
+        if (!counting_interval(format::local_segment(segs[i]), side, lo, hi, &p, &q)) continue;
+        const double len = q - p;
+        if (const double* w = weight(segs[i])) {
+            add_weighted(&sum, w, len);
+        } else {
+            // An affine weight is linear along the side: its mean over [p, q] is its value at
+            // the middle.
+            const double mid = 0.5 * (p + q);
+            add_affine_at(&sum, affine(segs[i], sq), vertical ? fixed : mid, vertical ? mid : fixed,
+                          len);
         }
     }
     return scaled(sum, sq.size);
@@ -249,27 +248,9 @@ Rgba VectorPayload::edge_polygon(std::uint32_t index, const LeafSquare& sq, int 
     const format::VgeoSegment* segs = segments(index, &count);
     Rgba sum;
     for (std::uint32_t i = 0; i < count; ++i) {
-        const format::LocalSegment s = format::local_segment(segs[i]);
-        // The interval [p, q] of the side (leaf-local) where the segment counts.
-        double p = along_lo, q = along_lo;
-        if (vertical) {
-            const bool counts = side == 0 ? s.x0 == 0.0 : s.x1 == 1.0;
-            if (!counts) continue;
-            q = std::min(side == 0 ? s.y0 : s.y1, along_hi);  // below its height there
-        } else {
-            const double lo = std::max(along_lo, s.x0), hi = std::min(along_hi, s.x1);
-            if (!(hi > lo)) continue;
-            p = q = lo;
-            if (side == 3) {
-                if (s.y0 == 1.0 && s.y1 == 1.0) q = hi;
-            } else {
-                const double ylo = s.at(lo), yhi = s.at(hi);
-                if (ylo > 0 && yhi > 0) q = hi;
-                else if (ylo > 0) q = lo + (hi - lo) * ylo / (ylo - yhi);
-                else if (yhi > 0) p = hi - (hi - lo) * yhi / (yhi - ylo), q = hi;
-            }
-        }
-        if (!(q > p)) continue;
+        double p = 0, q = 0;
+        if (!counting_interval(format::local_segment(segs[i]), side, along_lo, along_hi, &p, &q))
+            continue;
         double area = whole_area, moment = whole_moment;
         if (p > along_lo || q < along_hi) {
             Poly part;

@@ -132,18 +132,16 @@ std::vector<Edge> all_stop_lines(const VectorScene& sc) {
     return out;
 }
 
-TEST(VectorGradient, AffineRegimeIntegralsAreExact) {
-    const VectorScene sc = dark_scene();
-    auto p = pack(sc);
-    ASSERT_TRUE(p->texture);
-    EXPECT_TRUE(p->summary.warnings.empty());
+/// Rectangles, exact quads and the root's mean (NMEA, from the stored geometry: the integral
+/// over the whole square) against the long-double slab reference, to 1e-9 relative.
+void expect_integrals_exact(const VectorScene& sc, const Packed& p) {
     const std::vector<Edge> lines = all_stop_lines(sc);
     Rng rng;
     for (int i = 0; i < 40; ++i) {
         const double u0 = rng.uniform(0, 0.9), v0 = rng.uniform(0, 0.9);
         const double u1 = u0 + rng.uniform(0.001, 0.1), v1 = v0 + rng.uniform(0.001, 0.1);
         const Col want = integrate(sc, {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}}, lines);
-        expect_close(rect_integral(*p->texture, u0, v0, u1, v1), want, 1e-9, "rect");
+        expect_close(rect_integral(*p.texture, u0, v0, u1, v1), want, 1e-9, "rect");
     }
     for (int i = 0; i < 25; ++i) {
         const double cx = rng.uniform(0.2, 0.8), cy = rng.uniform(0.2, 0.8), r = 0.15;
@@ -152,12 +150,20 @@ TEST(VectorGradient, AffineRegimeIntegralsAreExact) {
         for (int k = 0; k < 4; ++k, ang += rng.uniform(0.6, 1.6))
             q.push_back({cx + r * std::cos(ang), cy + r * std::sin(ang)});
         const Col want = integrate(sc, q, lines);
-        expect_close(quad_exact(*p->texture, q), want, 1e-9, "quad");
+        expect_close(quad_exact(*p.texture, q), want, 1e-9, "quad");
     }
     // The root's mean (NMEA) from the stored geometry: the integral over the whole square.
     const Col all = integrate(sc, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, lines);
-    const double* m = p->summary.mean;
+    const double* m = p.summary.mean;
     expect_close({m[0], m[1], m[2], m[3]}, all, 1e-9, "root mean");
+}
+
+TEST(VectorGradient, AffineRegimeIntegralsAreExact) {
+    const VectorScene sc = dark_scene();
+    auto p = pack(sc);
+    ASSERT_TRUE(p->texture);
+    EXPECT_TRUE(p->summary.warnings.empty());
+    expect_integrals_exact(sc, *p);
 }
 
 /// The leaf's edge_integral (a side's colour as the limit from inside, the payload
@@ -429,25 +435,7 @@ TEST(VectorGradient, LinearRgbIsExactWhereOpaque) {
     auto p = pack(sc);
     ASSERT_TRUE(p->texture);
     EXPECT_TRUE(p->summary.warnings.empty());
-    const std::vector<Edge> lines = all_stop_lines(sc);
-    Rng rng;
-    for (int i = 0; i < 40; ++i) {
-        const double u0 = rng.uniform(0, 0.9), v0 = rng.uniform(0, 0.9);
-        const double u1 = u0 + rng.uniform(0.001, 0.1), v1 = v0 + rng.uniform(0.001, 0.1);
-        const Col want = integrate(sc, {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}}, lines);
-        expect_close(rect_integral(*p->texture, u0, v0, u1, v1), want, 1e-9, "rect");
-    }
-    for (int i = 0; i < 25; ++i) {
-        const double cx = rng.uniform(0.2, 0.8), cy = rng.uniform(0.2, 0.8), r = 0.15;
-        std::vector<ScenePoint> q;
-        double ang = rng.uniform(0, 1.5);
-        for (int k = 0; k < 4; ++k, ang += rng.uniform(0.6, 1.6))
-            q.push_back({cx + r * std::cos(ang), cy + r * std::sin(ang)});
-        expect_close(quad_exact(*p->texture, q), integrate(sc, q, lines), 1e-9, "quad");
-    }
-    const Col all = integrate(sc, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, lines);
-    const double* m = p->summary.mean;
-    expect_close({m[0], m[1], m[2], m[3]}, all, 1e-9, "root mean");
+    expect_integrals_exact(sc, *p);
     // Pointwise: the probe is a 1e-8 square against the colour at its centre, equal for an
     // affine colour; a stop line through the probe (a kink, or the repeat's wrap, whose jump
     // a probe straddles with probability ~1e-8 per line) moves it by at most the steepest
