@@ -43,7 +43,7 @@ const char* USAGE =
     "  --size WxH            override the scene camera's resolution\n"
     "  --depth N             silhouette subdivision depth, 0..6 (default 3)\n"
     "  --budget N            areal mode: cover fragments per footprint before its delta is\n"
-    "                        relaxed (horizon rows), 8..65536 (default 512)\n"
+    "                        relaxed (horizon rows), 8..65536 (default 1024)\n"
     "  --heatmap             write |frame - exact| as a heat-map with its scale\n"
     "  --heat-scale X        fixed heat-map scale (default: the frame's maximum)\n"
     "  --quiet               no timings, footprints or progress bar\n"

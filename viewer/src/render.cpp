@@ -85,7 +85,7 @@ struct GroupResult {
 /// How one footprint is integrated (docs/VIEWER.md "Integration").
 enum class Path : char {
     batch,    ///< within the work bound: one integrate_quads batch, as asked
-    relaxed,  ///< over it: the article's cover at the delta the budget reaches (<= 1)
+    relaxed,  ///< over it: the runtime's cover at the delta the budget reaches (<= 1)
     capped,   ///< so far over that even delta 1 is out of reach: the runtime's finest
               ///< cover within CAPPED_FRAGMENTS (QuadOptions::max_fragments)
     pieces,   ///< exact mode, over the runtime's exact bound: exact_in_pieces
@@ -95,6 +95,9 @@ enum class Path : char {
 /// this many fragments, 128 times the areal mode's, as befits the reference.
 constexpr double EXACT_CAPPED_DELTA = 1e-3;
 constexpr std::uint64_t EXACT_CAPPED_FRAGMENTS = 4096;
+/// A relaxed footprint's fragments at most, per fragment of the budget: its delta is chosen
+/// for about `budget` (bounding) fragments, so this only bounds a call whose estimate was low.
+constexpr double RELAXED_FRAGMENTS_FACTOR = 4;
 /// Quads per integrate_quads call: rows are split so that a row of expensive footprints
 /// (the horizon's) spreads over every core instead of holding one.
 constexpr std::size_t BATCH_CHUNK = 128;
@@ -164,8 +167,13 @@ GroupResult integrate_group(const Texture& texture, const QuadOptions& options, 
         Status s = Status::ok;
         switch (path[i]) {
             case Path::relaxed:
-                o.cover_only = true;
+                // The runtime's own choice (balanced fragments, or the exact integral where
+                // that is cheaper) at the relaxed delta, its exact fallback declined: the
+                // budget bounds the call, RELAXED_FRAGMENTS_FACTOR x budget at worst (capped,
+                // its achieved error in area_error). --cover-only keeps the article's cover.
                 o.delta = std::max(used_delta[i], options.delta);
+                o.exact_fallback = false;
+                o.max_fragments = std::uint64_t(RELAXED_FRAGMENTS_FACTOR * budget);
                 s = texture.integrate_quad(jobs[i]->corners.data(), o, &result);
                 break;
             case Path::capped:

@@ -38,14 +38,18 @@ struct RenderOptions {
     /// many times (so into cells of 1/2^depth pixel); a cell still mixed at the last level
     /// takes the point sample at its centre.
     int silhouette_depth = 3;
-    /// Work bound per footprint, in cover fragments (areal mode). Footprints that reach to the
-    /// horizon of an infinite plane have unbounded anisotropy, and the cover eq. (9) asks for
-    /// grows with it (about anisotropy / delta fragments); such a footprint gets the cover at
-    /// the delta that this many fragments reach (the runtime's achieved error is then at most
-    /// that delta), counted in FrameStats::relaxed; one for which even delta 1 is out of reach
-    /// gets the runtime's finest cover within a few dozen fragments (FrameStats::capped). The
-    /// exact mode cuts a long footprint into exact pieces instead (exact_pieces.hpp).
-    double fragment_budget = 512;
+    /// Work bound per footprint, in the article's (bounding) cover fragments (areal mode).
+    /// Footprints that reach to the horizon of an infinite plane have unbounded anisotropy,
+    /// and the cover eq. (9) asks for grows with it (about anisotropy / delta fragments); such
+    /// a footprint is integrated at the delta that this many fragments reach (the runtime's
+    /// achieved error is then at most that delta), counted in FrameStats::relaxed; one for
+    /// which even delta 1 is out of reach gets the runtime's finest cover within a few dozen
+    /// fragments (FrameStats::capped). The exact mode cuts a long footprint into exact
+    /// pieces instead (exact_pieces.hpp). 1024: the relaxed footprints take the runtime's
+    /// balanced fragments, which meet a delta at a coarser level than the article's, so the
+    /// horizon frame is faster and more accurate than with 512 bounding fragments
+    /// (docs/VIEWER.md, the horizon frame, stop 16).
+    double fragment_budget = 1024;
     /// Textures packed on the fly during this frame are packed for its finest footprint times
     /// this (the window's coarse preview: its size over the full view's, so the texture suits
     /// the full view).
