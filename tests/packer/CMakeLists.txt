@@ -10,7 +10,8 @@ add_executable(packer_test
   render_test.cpp
   faults_test.cpp
   cli_test.cpp
-  depth_test.cpp)
+  depth_test.cpp
+  format_version_test.cpp)
 target_link_libraries(packer_test PRIVATE areal_packer areal_packer_render areal_format_writer
   OpenImageIO::OpenImageIO GTest::gtest_main areal_warnings)
 target_compile_definitions(packer_test PRIVATE AREAL_PACK_EXE="$<TARGET_FILE:areal-pack>")

@@ -1,5 +1,5 @@
-// The on-disk records of the areal packed texture format, version 1.1 (1.0 files stay
-// readable: 1.1 only adds sections, SPEC.md 2.1).
+// The on-disk records of the areal packed texture format, version 1.2 (1.0 and 1.1 files
+// stay readable: each minor version only adds, SPEC.md 2.1's version table).
 //
 // formats/SPEC.md is the contract; this header mirrors it field for field. The records are
 // plain little-endian structs with fixed sizes (checked below), so a reader can view a
@@ -13,7 +13,10 @@ namespace areal::format {
 
 inline constexpr std::uint8_t MAGIC[8] = {0x89, 'A', 'R', 'L', '\r', '\n', 0x1A, '\n'};
 inline constexpr std::uint16_t VERSION_MAJOR = 1;
-inline constexpr std::uint16_t VERSION_MINOR = 1;
+/// Written by this writer; a reader of an older minor version that fails a check of such a
+/// file says "unsupported" rather than "corrupt" (format::classify_failure), which is what
+/// a new minor version is for: 2 added RBLK layout 1 (SPEC.md 2.1).
+inline constexpr std::uint16_t VERSION_MINOR = 2;
 inline constexpr std::uint32_t SECTION_ALIGNMENT = 64;
 inline constexpr std::uint32_t MAX_SECTIONS = 16;
 inline constexpr std::uint32_t MAX_TREE_DEPTH = 48;
