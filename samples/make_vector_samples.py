@@ -66,6 +66,24 @@ def block_map(path, n, seed=7):
     write(path, out)
 
 
+def checker(path):
+    """The raster horizon sample's checkerboard (scenes/textures/checker.png: 8 x 8 squares
+    of sRGB code values 0.1 and 0.9 x 255, the dark ones with 0.05 more red) as vector art:
+    32 abutting dark squares on a light ground, the same colours, so the squares' shared
+    corners and the horizon's long footprints meet exact edges instead of texels."""
+    light = "#e6e6e6"  # round(0.9 x 255) = 230
+    dark = "#261a1a"  # 0.15 and 0.1 x 255: 38, 26 (numpy rounds 25.5 to even: 26)
+    out = ['<svg xmlns="http://www.w3.org/2000/svg" width="256" height="256" '
+           'viewBox="0 0 8 8">',
+           f'<rect width="8" height="8" fill="{light}"/>']
+    for y in range(8):
+        for x in range(8):
+            if (x + y) % 2 == 0:
+                out.append(f'<rect x="{x}" y="{y}" width="1" height="1" fill="{dark}"/>')
+    out.append('</svg>')
+    write(path, out)
+
+
 def write(path, lines):
     with open(path, "w", encoding="utf-8", newline="\n") as f:
         f.write("\n".join(lines) + "\n")
@@ -77,6 +95,7 @@ def main():
         return
     fine_lines(os.path.join(HERE, "vector_fine_lines.svg"))
     block_map(os.path.join(HERE, "vector_map.svg"), 40)
+    checker(os.path.join(HERE, "vector_checker.svg"))
 
 
 if __name__ == "__main__":

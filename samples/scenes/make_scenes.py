@@ -180,6 +180,11 @@ def scenes():
             "uv_transform": {"scale": 0.25, "rotate": 30}}],
           comment="A checkerboard on an infinite plane running to the horizon: the classic "
                   "aliasing case. One texture tile covers 4 x 4 world units.")
+    scene("plane_checker_vector.json", horizon_cam,
+          [{"name": "ground", "primitive": "plane", "texture": "../vector_checker.svg",
+            "uv_transform": {"scale": 0.25, "rotate": 30}}],
+          comment="plane_checker's checkerboard as vector art (samples/vector_checker.svg, "
+                  "packed on the fly): the same view, exact edges instead of texels.")
     scene("plane_lines.json", horizon_cam,
           [{"name": "ground", "primitive": "plane", "texture": "textures/lines.png",
             "uv_transform": {"scale": 0.125, "rotate": 30}}],

@@ -6,7 +6,8 @@ add_executable(viewer_test
   scene_file_test.cpp
   render_test.cpp
   refused_test.cpp
-  horizon_test.cpp)
+  horizon_test.cpp
+  heatmap_test.cpp)
 target_include_directories(viewer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(viewer_test PRIVATE areal_view_core areal_format_writer GTest::gtest_main TBB::tbb
   areal_warnings)
@@ -15,7 +16,8 @@ target_compile_definitions(viewer_test PRIVATE AREAL_VIEW_SAMPLES="${PROJECT_SOU
 
 # Golden frames of the sample scenes, and the window under Xvfb (skipped without xvfb-run;
 # its input test also without xdotool).
-set(VIEWER_SCENES plane_checker plane_lines cylinder_text sphere_photo torus_mesh quad_vector poster_far)
+set(VIEWER_SCENES plane_checker plane_checker_vector plane_lines plane_vector cylinder_text
+  sphere_photo torus_mesh quad_vector poster_far)
 foreach(scene ${VIEWER_SCENES})
   add_test(NAME viewer_golden_${scene}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.sh $<TARGET_FILE:areal-view>

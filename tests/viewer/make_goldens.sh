@@ -11,7 +11,8 @@ view=$1
 here=$(cd "$(dirname "$0")" && pwd)
 scenes="$here/../../samples/scenes"
 tmp=$(mktemp -d)
-for s in plane_checker plane_lines cylinder_text sphere_photo torus_mesh quad_vector poster_far; do
+for s in plane_checker plane_checker_vector plane_lines plane_vector cylinder_text sphere_photo torus_mesh \
+    quad_vector poster_far; do
     "$view" "$scenes/$s.json" --size 96x72 -o "$here/golden/$s.png" --quiet
     "$view" "$scenes/$s.json" --size 96x72 --mode ss --ss 32 -o "$tmp/$s.ss32.png" --quiet
     "$view" --compare "$here/golden/$s.png" "$tmp/$s.ss32.png" --max-rmse 0.03

@@ -2,8 +2,14 @@
 # The window's keys and mouse, driven under Xvfb with xdotool (real X events through GLFW):
 #   - K hides the key list, 4 switches to the exact mode, S saves a screenshot: it must match
 #     the headless --mode exact frame; 1 (point mode) likewise against --mode point;
+#   - 2 and ] (supersampling, N 4 -> 5) against --mode ss --ss 5; 3 and - (areal, delta
+#     0.05 -> 0.025) against --delta 0.025; C (cover only) against --cover-only; H (heat-map)
+#     against the headless --heatmap of that mode (looser: the heat-map is normalised by its
+#     own maximum, so a rounding-level change of the camera shows larger), and it must differ
+#     from the frame it maps; H, C and = undo them (the title shows each state);
 #   - a left-button drag orbits the camera: the screenshot must differ from the exact frame;
-#   - R resets the camera: the screenshot matches the exact frame again;
+#   - R resets the camera: the screenshot matches the exact frame again; the wheel (zoom) and
+#     a right-button drag (pan) each change the frame, and R restores it;
 #   - Q closes the window and the program exits 0.
 # Every wait polls the window title (mode name; "(coarse)" until the full frame is shown) or
 # the screenshot file, with a deadline (generous: a loaded 2-core CI machine once took over
@@ -54,7 +60,7 @@ if [ "${1:-}" = --drive ]; then
     until_shot() {
         k=$1 ref=$2 want=$3
         shift 3
-        while [ "$k" -lt 30 ]; do
+        while [ "$k" -lt 60 ]; do
             shoot "$k"
             if "$view" --compare "areal-view-$k.png" "$ref" "$@" > /dev/null 2>&1; then
                 [ "$want" = ok ] && { echo "$k"; return 0; }
@@ -78,12 +84,56 @@ if [ "${1:-}" = --drive ]; then
     wait_title point
     shoot 2
     "$view" --compare areal-view-2.png point.png $SAME --diff-out key_point_diff.png
+    xdotool key --window "$win" 2
+    wait_title "supersample 4x4"
+    xdotool key --window "$win" bracketright
+    wait_title "supersample 5x5"
+    shoot 3
+    "$view" --compare areal-view-3.png ss5.png $SAME --diff-out key_ss5_diff.png
+    xdotool key --window "$win" 3
+    wait_title "areal  delta 0.05"
+    xdotool key --window "$win" minus
+    wait_title "delta 0.025"
+    shoot 4
+    "$view" --compare areal-view-4.png areal_d025.png $SAME --diff-out key_delta_diff.png
+    xdotool key --window "$win" c
+    wait_title "delta 0.025 cover-only"
+    shoot 5
+    "$view" --compare areal-view-5.png cover_d025.png $SAME --diff-out key_cover_diff.png
+    xdotool key --window "$win" h
+    wait_title "heat-map"
+    shoot 6
+    "$view" --compare areal-view-6.png heat.png --max-diff 0.5 --max-rmse 0.02 \
+        --diff-out key_heat_diff.png
+    if "$view" --compare areal-view-6.png cover_d025.png --max-rmse 0.05 > /dev/null 2>&1; then
+        echo "H: the heat-map looks like the frame it maps" >&2
+        exit 1
+    fi
+    xdotool key --window "$win" h
+    xdotool key --window "$win" c
+    xdotool key --window "$win" equal
+    wait_title "areal  delta 0.05  "
     xdotool key --window "$win" 4
     wait_title exact
     xdotool mousemove --window "$win" 20 24 mousedown 1 mousemove --window "$win" 44 24 \
         mouseup 1
-    last=$(until_shot 3 exact.png differs --max-rmse 0.01)
+    last=$(until_shot 7 exact.png differs --max-rmse 0.01)
     echo "orbit: screenshot $last differs from the exact frame"
+    xdotool key --window "$win" r
+    last=$(until_shot $((last + 1)) exact.png ok $SAME)
+    echo "reset: screenshot $last matches the exact frame"
+    xdotool mousemove --window "$win" 32 24 sleep 0.1 click 4 sleep 0.1 click 4 sleep 0.1 click 4
+    last=$(until_shot $((last + 1)) exact.png differs --max-rmse 0.01)
+    echo "zoom: screenshot $last differs from the exact frame"
+    xdotool key --window "$win" r
+    last=$(until_shot $((last + 1)) exact.png ok $SAME)
+    # In steps, each given time to arrive (a drag whose events came in one burst was once
+    # missed under load).
+    xdotool mousemove --window "$win" 20 24 sleep 0.1 mousedown 3 sleep 0.1 \
+        mousemove --window "$win" 30 27 sleep 0.1 mousemove --window "$win" 40 30 sleep 0.1 \
+        mouseup 3
+    last=$(until_shot $((last + 1)) exact.png differs --max-rmse 0.01)
+    echo "pan: screenshot $last differs from the exact frame"
     xdotool key --window "$win" r
     last=$(until_shot $((last + 1)) exact.png ok $SAME)
     echo "reset: screenshot $last matches the exact frame"
@@ -105,4 +155,8 @@ cd "$out"
 rm -f areal-view-*.png window.log
 "$view" "$scene" --size 64x48 --mode exact -o exact.png --quiet
 "$view" "$scene" --size 64x48 --mode point -o point.png --quiet
+"$view" "$scene" --size 64x48 --mode ss --ss 5 -o ss5.png --quiet
+"$view" "$scene" --size 64x48 --delta 0.025 -o areal_d025.png --quiet
+"$view" "$scene" --size 64x48 --delta 0.025 --cover-only -o cover_d025.png --quiet
+"$view" "$scene" --size 64x48 --delta 0.025 --cover-only --heatmap -o heat.png --quiet
 xvfb-run -a -s "-screen 0 320x240x24" sh "$self" --drive "$view" "$scene"

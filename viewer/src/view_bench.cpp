@@ -58,11 +58,14 @@ int run_bench(const std::string& out_dir, const std::vector<std::string>& scenes
         auto session = load_session(path);
         const std::string name = fs::path(path).stem().string();
         const Camera cam = session->scene.camera.camera().resized(width, height);
-        // Pack the textures first (the first frame packs them on the fly) so that no timed
-        // frame includes packing.
+        // Pack the textures first (the first areal frame packs them on the fly, to its
+        // finest footprint) so that no timed frame includes packing. The small frame's
+        // footprints are scaled back by the size ratio, as the window's coarse preview does
+        // (RenderOptions::pack_footprint_scale), so the textures suit the timed view.
         Frame warm;
         RenderOptions quick;
-        quick.mode = Mode::point;
+        quick.mode = Mode::areal;
+        quick.pack_footprint_scale = 64.0 / double(width);
         session->renderer->render(cam.resized(64, 48), quick, &warm);
         std::vector<Frame> frames;
         const std::vector<BenchMode> modes = bench_modes();

@@ -31,7 +31,7 @@ const char* KEYS =
     "  S  save a screenshot (areal-view-N.png)   R  reset the camera   K  key list on/off\n"
     "  Q / Esc  quit\n";
 
-const char* OVERLAY[] = {"1 POINT 2 SS 3 AREAL 4 EXACT  +/- DELTA  C COVER  H HEAT",
+const char* OVERLAY[] = {"1 POINT 2 SS ([ ] N) 3 AREAL 4 EXACT  +/- DELTA  C COVER  H HEAT",
                          "DRAG ORBIT  RIGHT PAN  WHEEL ZOOM  S SAVE  R RESET  K KEYS  Q QUIT"};
 
 /// What the worker shows: sRGB bytes of one finished frame.
