@@ -96,6 +96,40 @@ TEST(RenderModes, ExactAgreesWithDenseSupersampling) {
     EXPECT_GT(rmse(point, reference), 5 * rmse(exact, reference));
 }
 
+TEST(RenderModes, EveryWrapModeAgreesWithDenseSupersampling) {
+    // The plane of ExactAgreesWithDenseSupersampling with a texture that is not symmetric
+    // (a checker whose squares differ by position would hide mirror's flips: a 1-square
+    // border), under each wrap mode and on both axes: the exact and areal frames against 32x32
+    // point supersampling of the same wrap (the runtime's point lookup, an independent path),
+    // within the same RMSE bound; and the modes give different frames, so the mode reaches
+    // the runtime.
+    std::vector<Frame> exact_frames;
+    for (const Wrap w : {Wrap::periodic, Wrap::mirror, Wrap::clamp, Wrap::border}) {
+        TestScene t;
+        auto img = test::checker_image(64, 8);
+        for (int j = 0; j < 64; ++j)  // a bright left column band breaks the symmetry
+            for (int i = 0; i < 6; ++i) img.at(i, j, 0) = 1.0, img.at(i, j, 1) = 0.2;
+        const int tex = t.add_texture(img);
+        SceneObject& o = t.add(PrimitiveKind::plane, tex);
+        o.uv_transform = Affine2::compose(0.5, 0.5, 20, 0.1, 0.3);
+        o.wrap_u = o.wrap_v = w;
+        o.border = Rgba{0.1, 0.5, 0.2, 1};
+        const Rig rig(t);
+        RenderOptions ss = mode(Mode::supersample);
+        ss.supersample = 32;
+        const Frame reference = rig.render(OBLIQUE, ss);
+        const Frame exact = rig.render(OBLIQUE, mode(Mode::exact));
+        const Frame areal = rig.render(OBLIQUE, mode(Mode::areal));
+        EXPECT_LT(rmse(exact, reference), 0.01) << int(w);
+        EXPECT_LT(rmse(areal, reference), 0.01) << int(w);
+        EXPECT_EQ(exact.stats.refused + areal.stats.refused, 0u) << int(w);
+        exact_frames.push_back(exact);
+    }
+    for (std::size_t a = 0; a < exact_frames.size(); ++a)
+        for (std::size_t b = a + 1; b < exact_frames.size(); ++b)
+            EXPECT_GT(rmse(exact_frames[a], exact_frames[b]), 0.02) << a << " " << b;
+}
+
 TEST(RenderModes, PointModeSamplesThePixelCentre) {
     // Closed form: a camera straight above the plane; the centre ray of pixel (i, j) meets
     // y = 0 at a point computed here, and the checker square there decides the colour.
@@ -350,6 +384,34 @@ TEST(Meshes, AMeshQuadRendersLikeTheAnalyticQuad) {
     const Frame a = Rig(analytic).render(cam, mode(Mode::exact));
     const Frame m = Rig(mesh).render(cam, mode(Mode::exact));
     EXPECT_LT(max_abs_diff(a, m), 1e-5);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Meshes, APlyMeshWithPlanarMappingRendersLikeTheAnalyticQuad) {
+    // The same quad as a PLY read through Draco. Debian 12's Draco (1.5) reads positions and
+    // faces from PLY but no texture coordinates, so a PLY mesh takes a computed mapping (here
+    // planar: (u, v) = (x, z) in object space, as the analytic quad's); documented in
+    // VIEWER.md's scene table.
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "areal_view_ply_test";
+    std::filesystem::create_directories(dir);
+    const std::string ply = (dir / "quad.ply").string();
+    std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 2\n"
+                          "property list uchar int vertex_indices\nend_header\n"
+                          "0 0 0\n1 0 0\n1 0 1\n0 0 1\n3 0 1 2\n3 0 2 3\n";
+    const Affine3 place = Affine3::compose({2, 1, 2}, {0, 10, 0}, {-1, 0, -1});
+    TestScene analytic, mesh;
+    for (TestScene* t : {&analytic, &mesh}) t->add_texture(test::checker_image(64, 4));
+    analytic.add(PrimitiveKind::quad, 0, place);
+    mesh.add(PrimitiveKind::mesh, 0, place).mapping = Mapping::planar;
+    mesh.meshes[0] = load_mesh(ply);
+    const Camera cam = Camera::look_at({0.2, 1.5, 2}, {0, 0, 0}, {0, 1, 0}, 60, 24, 18);
+    const Frame a = Rig(analytic).render(cam, mode(Mode::exact));
+    const Frame m = Rig(mesh).render(cam, mode(Mode::exact));
+    EXPECT_LT(max_abs_diff(a, m), 1e-5);
+    EXPECT_GT(max_abs_diff(a, Frame{a.width, a.height, std::vector<float>(a.rgb.size(), 0.0f), {}}),
+              0.1);  // the quad is in view
     std::filesystem::remove_all(dir);
 }
 
