@@ -216,7 +216,9 @@ int run_headless(const Args& a) {
         RenderOptions exact = a.render;
         exact.mode = Mode::exact;
         Frame reference;
-        session->renderer->render(cam, exact, &reference);
+        ProgressBar reference_bar(!a.quiet);  // the exact frame is often the long one
+        session->renderer->render(cam, exact, &reference, reference_bar.callback());
+        reference_bar.finish();
         const HeatMap h = heat_map(frame, reference, a.heat_scale);
         if (!a.quiet)
             std::fprintf(
