@@ -215,9 +215,10 @@ bool pack_blocked(const std::string& input, const PackOptions& options,
         // with: give them back as the section grows (peak memory about one table, not a
         // table plus the output). The table is freed whole afterwards.
         if (table.q32) {
-            // q / 2^16 is exact, and the builder's rounding gives q back (SPEC.md 3.6).
+            // q / 2^16 is exact, and the builder's rounding gives q back (SPEC.md 3.6); a
+            // multiplication by 2^-16, not a libm ldexp per sample.
             const std::int32_t* q = table.q32.get() + std::size_t(j) * n;
-            for (std::size_t k = 0; k < n; ++k) out[k] = std::ldexp(double(q[k]), -16);
+            for (std::size_t k = 0; k < n; ++k) out[k] = double(q[k]) * (1.0 / 65536.0);
             release_pages(table.q32.get(), std::size_t(table.quantised_bytes()),
                           (std::size_t(j) + 1) * n * sizeof(std::int32_t), &released);
             return;

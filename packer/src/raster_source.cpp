@@ -237,7 +237,9 @@ void convert_row(const SourceLayout& l, int width, const Decoder<T>& dec, const 
             const std::size_t at = std::size_t(i) * std::size_t(C) + std::size_t(c);
             // Integer sources decode into [-1, 1]: q fits int32 (SPEC.md 3.6's fixed grid, the
             // rounding the builder itself applies, so the section is the same either way).
-            if (q) q[at] = std::int32_t(round_half_away(std::ldexp(v[c], 16)));
+            // v * 2^16 by a multiplication: exact as ldexp is (a power of two; |v| <= 1), and
+            // not a libm call per sample (9% of a 4096^2 PNG's pack CPU).
+            if (q) q[at] = std::int32_t(round_half_away(v[c] * 65536.0));
             else store_double(out + at, v[c]);
         }
     }
