@@ -16,9 +16,27 @@ namespace areal::detail {
 inline constexpr int POLYGON_CAPACITY = 48;
 
 struct Poly {
-    Vec2 v[POLYGON_CAPACITY];
+    /// Only v[0, n) is ever read. The array sits in an anonymous union so that it is not
+    /// zeroed on construction (Vec2's members have initialisers): the tree walk builds four
+    /// child regions per node and each clip three scratch polygons, and zeroing their 768
+    /// bytes each was over half of a small vector quad's cost (the vector bench's medians
+    /// fell 2.0-2.4x without it). Copies copy v[0, n) only.
+    union {
+        Vec2 v[POLYGON_CAPACITY];
+    };
     int n = 0;
     bool overflow = false;  ///< a vertex did not fit: the polygon is wrong, report it
+
+    Poly() {}  // NOLINT: v is left uninitialised on purpose (above)
+    Poly(const Poly& o) : n(o.n), overflow(o.overflow) { std::copy(o.v, o.v + o.n, v); }
+    Poly& operator=(const Poly& o) {
+        if (this != &o) {
+            n = o.n;
+            overflow = o.overflow;
+            std::copy(o.v, o.v + o.n, v);
+        }
+        return *this;
+    }
 };
 
 // Inline: the exact mode clips per tile row, per boundary tile and per node square; the
@@ -35,7 +53,6 @@ inline Vec2 cut(Vec2 p, Vec2 q, bool y_axis, double value) {
     other = std::clamp(other, std::min(b(p), b(q)), std::max(b(p), b(q)));
     return y_axis ? Vec2{other, value} : Vec2{value, other};
 }
-
 
 /// Appends q unless it repeats the last vertex; sets overflow when full.
 inline void push(Poly* p, const Vec2& q) {
