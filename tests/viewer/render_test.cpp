@@ -364,55 +364,55 @@ TEST(Poles, ThePolePixelIsItsBandPolygonIntegratedExactly) {
     }
 }
 
-TEST(Meshes, AMeshQuadRendersLikeTheAnalyticQuad) {
-    // The unit quad as two triangles in an OBJ read through Draco, UVs (x, 1 - z) so that the
-    // loader's v flip gives the planar mapping's (x, z): the same footprints, the same frame.
+/// The unit quad written as a mesh file (`name`, `contents`), read through Draco and placed
+/// like the analytic quad, against the analytic quad: the same footprints, the same frame
+/// (exact mode, 1e-5). `planar`: the mesh takes the planar mapping instead of its UVs.
+void expect_mesh_renders_like_the_analytic_quad(const std::string& name,
+                                                const std::string& contents, bool planar) {
     const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / "areal_view_mesh_test";
+        std::filesystem::temp_directory_path() / ("areal_view_mesh_test_" + name);
     std::filesystem::create_directories(dir);
-    const std::string obj = (dir / "quad.obj").string();
-    std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nvt 0 1\nvt 1 1\nvt 1 0\nvt 0 0\n"
-                          "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+    const std::string path = (dir / name).string();
+    std::ofstream(path) << contents;
     const Affine3 place = Affine3::compose({2, 1, 2}, {0, 10, 0}, {-1, 0, -1});
     TestScene analytic, mesh;
     for (TestScene* t : {&analytic, &mesh}) t->add_texture(test::checker_image(64, 4));
     analytic.add(PrimitiveKind::quad, 0, place);
-    mesh.add(PrimitiveKind::mesh, 0, place);
-    mesh.meshes[0] = load_mesh(obj);
-    EXPECT_EQ(mesh.meshes[0].chart_count, 1u);
+    SceneObject& o = mesh.add(PrimitiveKind::mesh, 0, place);
+    if (planar) o.mapping = Mapping::planar;
+    mesh.meshes[0] = load_mesh(path);
+    if (!planar) {
+        EXPECT_EQ(mesh.meshes[0].chart_count, 1u);
+    }
     const Camera cam = Camera::look_at({0.2, 1.5, 2}, {0, 0, 0}, {0, 1, 0}, 60, 24, 18);
     const Frame a = Rig(analytic).render(cam, mode(Mode::exact));
     const Frame m = Rig(mesh).render(cam, mode(Mode::exact));
-    EXPECT_LT(max_abs_diff(a, m), 1e-5);
+    EXPECT_LT(max_abs_diff(a, m), 1e-5) << name;
+    const Frame black{a.width, a.height, std::vector<float>(a.rgb.size(), 0.0f), {}};
+    EXPECT_GT(max_abs_diff(a, black), 0.1) << "the quad is in view";
     std::filesystem::remove_all(dir);
 }
 
+TEST(Meshes, AMeshQuadRendersLikeTheAnalyticQuad) {
+    // Two triangles in an OBJ, UVs (x, 1 - z) so that the loader's v flip gives the planar
+    // mapping's (x, z).
+    expect_mesh_renders_like_the_analytic_quad(
+        "quad.obj",
+        "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nvt 0 1\nvt 1 1\nvt 1 0\nvt 0 0\n"
+        "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n",
+        false);
+}
+
 TEST(Meshes, APlyMeshWithPlanarMappingRendersLikeTheAnalyticQuad) {
-    // The same quad as a PLY read through Draco. Debian 12's Draco (1.5) reads positions and
-    // faces from PLY but no texture coordinates, so a PLY mesh takes a computed mapping (here
-    // planar: (u, v) = (x, z) in object space, as the analytic quad's); documented in
-    // VIEWER.md's scene table.
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / "areal_view_ply_test";
-    std::filesystem::create_directories(dir);
-    const std::string ply = (dir / "quad.ply").string();
-    std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
-                          "property float y\nproperty float z\nelement face 2\n"
-                          "property list uchar int vertex_indices\nend_header\n"
-                          "0 0 0\n1 0 0\n1 0 1\n0 0 1\n3 0 1 2\n3 0 2 3\n";
-    const Affine3 place = Affine3::compose({2, 1, 2}, {0, 10, 0}, {-1, 0, -1});
-    TestScene analytic, mesh;
-    for (TestScene* t : {&analytic, &mesh}) t->add_texture(test::checker_image(64, 4));
-    analytic.add(PrimitiveKind::quad, 0, place);
-    mesh.add(PrimitiveKind::mesh, 0, place).mapping = Mapping::planar;
-    mesh.meshes[0] = load_mesh(ply);
-    const Camera cam = Camera::look_at({0.2, 1.5, 2}, {0, 0, 0}, {0, 1, 0}, 60, 24, 18);
-    const Frame a = Rig(analytic).render(cam, mode(Mode::exact));
-    const Frame m = Rig(mesh).render(cam, mode(Mode::exact));
-    EXPECT_LT(max_abs_diff(a, m), 1e-5);
-    EXPECT_GT(max_abs_diff(a, Frame{a.width, a.height, std::vector<float>(a.rgb.size(), 0.0f), {}}),
-              0.1);  // the quad is in view
-    std::filesystem::remove_all(dir);
+    // Debian 12's Draco (1.5) reads positions and faces from PLY but no texture coordinates,
+    // so a PLY mesh takes a computed mapping (here planar: (u, v) = (x, z) in object space,
+    // as the analytic quad's); documented in VIEWER.md's scene table.
+    expect_mesh_renders_like_the_analytic_quad(
+        "quad.ply",
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+        "end_header\n0 0 0\n1 0 0\n1 0 1\n0 0 1\n3 0 1 2\n3 0 2 3\n",
+        true);
 }
 
 TEST(Footprints, FinestFootprintMatchesTheClosedForm) {
