@@ -24,12 +24,14 @@ struct VectorArt {
 };
 
 /// Packs `svg` with the finest level `max_level`; throws on failure.
-inline VectorArt pack_art(const char* svg, int max_level) {
+/// `leaf_budget` 0: the packer's default.
+inline VectorArt pack_art(const char* svg, int max_level, std::uint32_t leaf_budget = 0) {
     const std::string path =
         ::testing::TempDir() + "areal_vector_art_" + std::to_string(max_level) + ".svg";
     std::ofstream(path) << svg;
     packer::VectorPackOptions o;
     o.max_level = max_level;
+    if (leaf_budget > 0) o.leaf_budget = leaf_budget;
     VectorArt r;
     const std::vector<std::uint8_t> bytes = packer::pack_vector_to_memory(path, o, &r.summary);
     std::remove(path.c_str());

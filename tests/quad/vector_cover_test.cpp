@@ -50,7 +50,9 @@ std::string art_svg() {
 }
 
 const VectorArt& art() {
-    static const VectorArt a = pack_art(art_svg().c_str(), 12);
+    // Leaves of at most 16 segments (the packer's default until stop 16): a deeper tree, so
+    // the walk's approximation below the cover's level has levels to act on.
+    static const VectorArt a = pack_art(art_svg().c_str(), 12, 16);
     return a;
 }
 

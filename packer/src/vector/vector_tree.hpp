@@ -14,7 +14,7 @@ namespace areal::packer::vector {
 
 struct TreeOptions {
     int max_level = 16;              ///< the finest level a node may have
-    std::uint32_t leaf_budget = 16;  ///< most segments a vector leaf holds above max_level
+    std::uint32_t leaf_budget = 32;  ///< most segments a vector leaf holds above max_level
 };
 
 /// A segment of a vector leaf: leaf-local coordinates in [0, 1] (vgeo.hpp), x0 < x1, its

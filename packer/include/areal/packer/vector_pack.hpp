@@ -21,7 +21,12 @@ struct VectorPackOptions {
     /// squares are no wider: ceil(log2(1 / finest_footprint)).
     double finest_footprint = 0;
     /// Most segments in a vector leaf above the finest level: a square with more splits.
-    std::uint32_t leaf_budget = 16;
+    /// 32 (16 until stop 16): files 21-40% smaller (map 746 -> 574 KB, fine lines 3.70 ->
+    /// 2.21 MB, an Adwaita icon 569 -> 447 KB) at the same query cost on the vector bench's
+    /// camera footprints (medians within -6..+6%, means -11..+2%, the exact mode 9-14%
+    /// faster); 64 is smaller still (-33..57%) but 24% slower in the plane's median
+    /// (docs/BENCHMARKS.md section 3.3).
+    std::uint32_t leaf_budget = 32;
     /// Worker threads (0: all cores). The output does not depend on it.
     int threads = 0;
     /// Unsupported SVG content is an error rather than a warning.
