@@ -33,6 +33,13 @@ RenderOptions mode(Mode m, double delta = 0.05) {
     return o;
 }
 
+/// N x N point supersampling: the independent reference of these tests.
+RenderOptions supersampling(int n) {
+    RenderOptions o = mode(Mode::supersample);
+    o.supersample = n;
+    return o;
+}
+
 /// A checkerboard plane seen obliquely from 1 unit above, no horizon in view.
 TestScene checker_plane(int squares = 8) {
     TestScene t;
@@ -49,8 +56,7 @@ TEST(RenderModes, UniformTextureIsExactInEveryMode) {
     t.add(PrimitiveKind::plane, tex);
     const Rig rig(t);
     const Camera cam = Camera::look_at({0, 1, 0}, {0, 0, 0.5}, {0, 1, 0}, 40, 16, 12);
-    RenderOptions ss = mode(Mode::supersample);
-    ss.supersample = 3;
+    const RenderOptions ss = supersampling(3);
     for (const RenderOptions& o : {mode(Mode::point), ss, mode(Mode::areal), mode(Mode::exact)}) {
         const Frame f = rig.render(cam, o);
         for (std::size_t p = 0; p < f.rgb.size(); p += 3) {
@@ -86,8 +92,7 @@ TEST(RenderModes, ExactAgreesWithDenseSupersampling) {
     // contrast at 32x24 over this view: RMSE well under 0.01 is the bound we hold.
     const TestScene scene = checker_plane();
     const Rig rig(scene);
-    RenderOptions ss = mode(Mode::supersample);
-    ss.supersample = 32;
+    const RenderOptions ss = supersampling(32);
     const Frame reference = rig.render(OBLIQUE, ss);
     const Frame exact = rig.render(OBLIQUE, mode(Mode::exact));
     const Frame point = rig.render(OBLIQUE, mode(Mode::point));
@@ -115,8 +120,7 @@ TEST(RenderModes, EveryWrapModeAgreesWithDenseSupersampling) {
         o.wrap_u = o.wrap_v = w;
         o.border = Rgba{0.1, 0.5, 0.2, 1};
         const Rig rig(t);
-        RenderOptions ss = mode(Mode::supersample);
-        ss.supersample = 32;
+        const RenderOptions ss = supersampling(32);
         const Frame reference = rig.render(OBLIQUE, ss);
         const Frame exact = rig.render(OBLIQUE, mode(Mode::exact));
         const Frame areal = rig.render(OBLIQUE, mode(Mode::areal));
@@ -278,8 +282,7 @@ TEST(Poles, PixelsAroundThePoleMatchSupersampling) {
     EXPECT_EQ(f.stats.pole_polygons, 1u);
     EXPECT_EQ(f.stats.point_cells, 0u);  // nothing point sampled: the sphere fills the view
     EXPECT_EQ(f.stats.refused, 0u);
-    RenderOptions ss = mode(Mode::supersample);
-    ss.supersample = 32;
+    const RenderOptions ss = supersampling(32);
     const Frame reference = rig.render(cam, ss);
     EXPECT_LT(max_abs_diff(f, reference), 0.01);
 }
@@ -352,8 +355,7 @@ TEST(Poles, ThePolePixelIsItsBandPolygonIntegratedExactly) {
     EXPECT_NEAR(a.integral.r / a.area, sum / count, 2e-3);
     EXPECT_NEAR(a.area, (x1 - x0) * (y1 - y0) * count / (double(n) * n), 2e-3 * a.area);
 
-    RenderOptions ss = mode(Mode::supersample);
-    ss.supersample = 64;
+    const RenderOptions ss = supersampling(64);
     const Frame reference = rig.render(cam, ss);
     for (const RenderOptions& r : {mode(Mode::exact), mode(Mode::areal, 0.05)}) {
         const Frame f = rig.render(cam, r);
