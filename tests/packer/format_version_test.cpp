@@ -13,19 +13,6 @@ namespace {
 
 namespace fmt = areal::format;
 
-/// The byte offset of the RBLK record in `bytes` (a packed file with the blocked payload).
-std::size_t rblk_record(const std::vector<std::uint8_t>& bytes) {
-    fmt::FileHeader h;
-    std::memcpy(&h, bytes.data(), sizeof h);
-    for (std::uint32_t i = 0; i < h.section_count; ++i) {
-        fmt::SectionEntry e;
-        std::memcpy(&e, bytes.data() + sizeof h + i * sizeof e, sizeof e);
-        if (e.tag == fmt::TAG_RBLK) return std::size_t(e.offset);
-    }
-    ADD_FAILURE() << "no RBLK section";
-    return 0;
-}
-
 /// Opens `bytes` through the runtime (8-byte aligned copy) and returns the error.
 Error open_error(const std::vector<std::uint8_t>& bytes) {
     std::vector<std::uint64_t> words((bytes.size() + 7) / 8);
@@ -36,42 +23,52 @@ Error open_error(const std::vector<std::uint8_t>& bytes) {
     return e;
 }
 
+/// A packed noise image (blocked payload, the default), read back by Packed, and the offset
+/// of its RBLK record in the file (from the reader's view of the same bytes).
+struct BlockedFile {
+    std::vector<std::uint8_t> bytes;
+    std::size_t rblk = 0;
+
+    BlockedFile(const TempDir& dir, int w, int h, int c, std::uint32_t seed) {
+        write_image(dir / "n.png", random_raw(w, h, c, OIIO::TypeDesc::UINT8, seed));
+        pack_file(dir / "n.png", dir / "n.areal");
+        bytes = slurp(dir / "n.areal");
+        const Packed p(dir / "n.areal");
+        EXPECT_NE(p.view.raster_blocked, nullptr);
+        rblk = std::size_t(reinterpret_cast<const std::uint8_t*>(p.view.raster_blocked) -
+                           reinterpret_cast<const std::uint8_t*>(p.words.data()));
+    }
+};
+
 constexpr std::size_t LAYOUT_FIELD = 36;  // RasterBlockedRecord::layout (SPEC.md 3.6.1)
 constexpr std::size_t VERSION_MINOR_FIELD = 10;
 
 TEST(FormatVersion, BlockedFilesAreVersionOneTwoWithLayoutOne) {
     TempDir dir;
-    write_image(dir / "n.png", random_raw(37, 23, 3, OIIO::TypeDesc::UINT8, 7));
-    pack_file(dir / "n.png", dir / "n.areal");
-    const std::vector<std::uint8_t> bytes = slurp(dir / "n.areal");
+    const BlockedFile f(dir, 37, 23, 3, 7);
     fmt::FileHeader h;
-    std::memcpy(&h, bytes.data(), sizeof h);
+    std::memcpy(&h, f.bytes.data(), sizeof h);
     EXPECT_EQ(h.version_major, 1);
     EXPECT_EQ(h.version_minor, 2);
     EXPECT_EQ(fmt::VERSION_MINOR, 2);
-    std::uint32_t layout = 0;
-    std::memcpy(&layout, bytes.data() + rblk_record(bytes) + LAYOUT_FIELD, sizeof layout);
-    EXPECT_EQ(layout, fmt::RBLK_LAYOUT_PACKED);
-    EXPECT_EQ(open_error(bytes).status, Status::ok);
+    EXPECT_EQ(Packed(dir / "n.areal").blocked_record().layout, fmt::RBLK_LAYOUT_PACKED);
 }
 
 TEST(FormatVersion, UnknownLayoutIsCorruptUnderThisVersionAndUnsupportedUnderANewerOne) {
     TempDir dir;
-    write_image(dir / "n.png", random_raw(37, 23, 3, OIIO::TypeDesc::UINT8, 8));
-    pack_file(dir / "n.png", dir / "n.areal");
-    std::vector<std::uint8_t> bytes = slurp(dir / "n.areal");
+    BlockedFile f(dir, 37, 23, 3, 8);
     const std::uint32_t unknown = 2;
-    std::memcpy(bytes.data() + rblk_record(bytes) + LAYOUT_FIELD, &unknown, sizeof unknown);
-    fmt::refresh_checksums(bytes);
-    const Error corrupt = open_error(bytes);
+    std::memcpy(f.bytes.data() + f.rblk + LAYOUT_FIELD, &unknown, sizeof unknown);
+    fmt::refresh_checksums(f.bytes);
+    const Error corrupt = open_error(f.bytes);
     EXPECT_EQ(corrupt.status, Status::format_error) << corrupt.message;
     EXPECT_NE(corrupt.message.find("layout 2"), std::string::npos) << corrupt.message;
 
     // The same bytes from a writer one minor version ahead: a feature this reader lacks.
     const std::uint16_t newer = fmt::VERSION_MINOR + 1;
-    std::memcpy(bytes.data() + VERSION_MINOR_FIELD, &newer, sizeof newer);
-    fmt::refresh_checksums(bytes);
-    const Error unsupported = open_error(bytes);
+    std::memcpy(f.bytes.data() + VERSION_MINOR_FIELD, &newer, sizeof newer);
+    fmt::refresh_checksums(f.bytes);
+    const Error unsupported = open_error(f.bytes);
     EXPECT_EQ(unsupported.status, Status::unsupported) << unsupported.message;
 }
 
@@ -79,24 +76,16 @@ TEST(FormatVersion, OneOneFilesWithLayoutOneStillOpen) {
     // The packer wrote RBLK layout 1 under minor version 1 before the version table (stop
     // 15); those files read as before, bit for bit the same colours.
     TempDir dir;
-    write_image(dir / "n.png", random_raw(40, 19, 4, OIIO::TypeDesc::UINT8, 9));
-    pack_file(dir / "n.png", dir / "n.areal");
-    const std::vector<std::uint8_t> now = slurp(dir / "n.areal");
-    std::vector<std::uint8_t> old = now;
+    BlockedFile f(dir, 40, 19, 4, 9);
     const std::uint16_t one = 1;
-    std::memcpy(old.data() + VERSION_MINOR_FIELD, &one, sizeof one);
-    fmt::refresh_checksums(old);
-    std::vector<std::uint64_t> a((now.size() + 7) / 8), b((old.size() + 7) / 8);
-    std::memcpy(a.data(), now.data(), now.size());
-    std::memcpy(b.data(), old.data(), old.size());
-    Error ea, eb;
-    auto ta = Texture::open_memory(a.data(), now.size(), &ea);
-    auto tb = Texture::open_memory(b.data(), old.size(), &eb);
-    ASSERT_TRUE(ta) << ea.message;
-    ASSERT_TRUE(tb) << eb.message;
+    std::memcpy(f.bytes.data() + VERSION_MINOR_FIELD, &one, sizeof one);
+    fmt::refresh_checksums(f.bytes);
+    std::ofstream(dir / "old.areal", std::ios::binary)
+        .write(reinterpret_cast<const char*>(f.bytes.data()), std::streamsize(f.bytes.size()));
+    const Packed now(dir / "n.areal"), old(dir / "old.areal");  // both open, or throw
     AreaIntegral ia, ib;
-    ASSERT_EQ(ta->integrate_rect(0.13, 0.27, 0.71, 0.94, {}, &ia), Status::ok);
-    ASSERT_EQ(tb->integrate_rect(0.13, 0.27, 0.71, 0.94, {}, &ib), Status::ok);
+    ASSERT_EQ(now.texture->integrate_rect(0.13, 0.27, 0.71, 0.94, {}, &ia), Status::ok);
+    ASSERT_EQ(old.texture->integrate_rect(0.13, 0.27, 0.71, 0.94, {}, &ib), Status::ok);
     EXPECT_EQ(ia.integral.r, ib.integral.r);
     EXPECT_EQ(ia.integral.g, ib.integral.g);
     EXPECT_EQ(ia.integral.b, ib.integral.b);

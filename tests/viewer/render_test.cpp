@@ -103,8 +103,8 @@ TEST(RenderModes, ExactAgreesWithDenseSupersampling) {
 
 TEST(RenderModes, EveryWrapModeAgreesWithDenseSupersampling) {
     // The plane of ExactAgreesWithDenseSupersampling with a texture that is not symmetric
-    // (a checker whose squares differ by position would hide mirror's flips: a 1-square
-    // border), under each wrap mode and on both axes: the exact and areal frames against 32x32
+    // (a plain checker is, so mirror's flips would not show: a bright band along its left
+    // side breaks that), under each wrap mode and on both axes: the exact and areal frames against 32x32
     // point supersampling of the same wrap (the runtime's point lookup, an independent path),
     // within the same RMSE bound; and the modes give different frames, so the mode reaches
     // the runtime.

@@ -54,6 +54,12 @@ if [ "${1:-}" = --drive ]; then
             sleep 0.05
         done
     }
+    # shot_is N REF NAME: screenshot N must be REF's frame ($SAME; the difference heat-map
+    # NAME_diff.png on failure).
+    shot_is() {
+        shoot "$1"
+        "$view" --compare "areal-view-$1.png" "$2" $SAME --diff-out "$3_diff.png"
+    }
     # until_shot N REF ok|differs BOUNDS...: screenshots from N on until one compares as
     # asked with REF (the frame after an orbit or reset may not be shown yet); prints the
     # last N used.
@@ -78,28 +84,23 @@ if [ "${1:-}" = --drive ]; then
     xdotool key --window "$win" k
     xdotool key --window "$win" 4
     wait_title exact
-    shoot 1
-    "$view" --compare areal-view-1.png exact.png $SAME --diff-out key_exact_diff.png
+    shot_is 1 exact.png key_exact
     xdotool key --window "$win" 1
     wait_title point
-    shoot 2
-    "$view" --compare areal-view-2.png point.png $SAME --diff-out key_point_diff.png
+    shot_is 2 point.png key_point
     xdotool key --window "$win" 2
     wait_title "supersample 4x4"
     xdotool key --window "$win" bracketright
     wait_title "supersample 5x5"
-    shoot 3
-    "$view" --compare areal-view-3.png ss5.png $SAME --diff-out key_ss5_diff.png
+    shot_is 3 ss5.png key_ss5
     xdotool key --window "$win" 3
     wait_title "areal  delta 0.05"
     xdotool key --window "$win" minus
     wait_title "delta 0.025"
-    shoot 4
-    "$view" --compare areal-view-4.png areal_d025.png $SAME --diff-out key_delta_diff.png
+    shot_is 4 areal_d025.png key_delta
     xdotool key --window "$win" c
     wait_title "delta 0.025 cover-only"
-    shoot 5
-    "$view" --compare areal-view-5.png cover_d025.png $SAME --diff-out key_cover_diff.png
+    shot_is 5 cover_d025.png key_cover
     xdotool key --window "$win" h
     wait_title "heat-map"
     shoot 6
