@@ -36,6 +36,7 @@ add_executable(packed_quad_test clamp_profile_test.cpp vector_cover_test.cpp
   blocked_quad_test.cpp)
 target_compile_definitions(packed_quad_test PRIVATE
   AREAL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+target_include_directories(packed_quad_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(packed_quad_test PRIVATE areal_packer areal::areal GTest::gtest_main
   areal_warnings)
 gtest_discover_tests(packed_quad_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quad)

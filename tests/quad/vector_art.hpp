@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "unique_temp_path.hpp"
+
 namespace areal {
 
 struct VectorArt {
@@ -26,8 +28,7 @@ struct VectorArt {
 /// Packs `svg` with the finest level `max_level`; throws on failure.
 /// `leaf_budget` 0: the packer's default.
 inline VectorArt pack_art(const char* svg, int max_level, std::uint32_t leaf_budget = 0) {
-    const std::string path =
-        ::testing::TempDir() + "areal_vector_art_" + std::to_string(max_level) + ".svg";
+    const std::string path = ::test::unique_temp_path("areal_vector_art", ".svg");
     std::ofstream(path) << svg;
     packer::VectorPackOptions o;
     o.max_level = max_level;

@@ -14,7 +14,8 @@ add_executable(svg_test
   rsvg_compare_test.cpp
   stroke_test.cpp
   transform_test.cpp)
-target_include_directories(svg_test PRIVATE ${PROJECT_SOURCE_DIR}/packer/src/svg)
+target_include_directories(svg_test PRIVATE ${PROJECT_SOURCE_DIR}/packer/src/svg
+  ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(svg_test PRIVATE areal_packer pugixml::pugixml OpenImageIO::OpenImageIO
   GTest::gtest_main
   areal_warnings)

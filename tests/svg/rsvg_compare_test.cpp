@@ -23,6 +23,7 @@
 
 #include "area_support.hpp"
 #include "reference_raster.hpp"
+#include "unique_temp_path.hpp"
 
 namespace areal::packer::svg {
 namespace {
@@ -57,7 +58,7 @@ Comparison compare(const std::string& name) {
     const std::string path = test::data_path(name);
     const VectorScene scene = parse_file(path);
     const int w = int(scene.pixel_width), h = int(scene.pixel_height);
-    const auto tmp = std::filesystem::temp_directory_path() / ("areal_svg_rsvg_" + name + ".png");
+    const std::filesystem::path tmp = ::test::unique_temp_path("areal_svg_rsvg", ".png");
     const std::string cmd = "rsvg-convert -w " + std::to_string(w) + " -h " + std::to_string(h) +
                             " '" + path + "' -o '" + tmp.string() + "' 2>/dev/null";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;

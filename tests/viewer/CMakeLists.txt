@@ -36,7 +36,10 @@ if(XVFB_RUN)
   add_test(NAME viewer_window_xvfb
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:areal-view>
       ${PROJECT_SOURCE_DIR}/samples/scenes/sphere_photo.json ${CMAKE_CURRENT_BINARY_DIR}/window_out)
-  set_tests_properties(viewer_window_xvfb PROPERTIES LABELS viewer TIMEOUT 120)
+  # RESOURCE_LOCK: xvfb-run -a picks the first free display by its lock file, and two runs
+  # starting together can pick the same one.
+  set_tests_properties(viewer_window_xvfb PROPERTIES LABELS viewer TIMEOUT 120
+    RESOURCE_LOCK xvfb)
   # Keys and mouse as real X events (xdotool): mode keys, orbit drag, reset, quit.
   find_program(XDOTOOL xdotool)
   if(XDOTOOL)
@@ -44,6 +47,7 @@ if(XVFB_RUN)
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window_input_test.sh $<TARGET_FILE:areal-view>
         ${PROJECT_SOURCE_DIR}/samples/scenes/sphere_photo.json
         ${CMAKE_CURRENT_BINARY_DIR}/window_input_out)
-    set_tests_properties(viewer_window_input_xvfb PROPERTIES LABELS viewer TIMEOUT 300)
+    set_tests_properties(viewer_window_input_xvfb PROPERTIES LABELS viewer TIMEOUT 300
+      RESOURCE_LOCK xvfb)
   endif()
 endif()

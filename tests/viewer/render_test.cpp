@@ -5,6 +5,7 @@
 #include "cells.hpp"
 #include "heatmap.hpp"
 #include "mesh.hpp"
+#include "unique_temp_path.hpp"
 #include "viewer_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -104,8 +105,8 @@ TEST(RenderModes, ExactAgreesWithDenseSupersampling) {
 TEST(RenderModes, EveryWrapModeAgreesWithDenseSupersampling) {
     // The plane of ExactAgreesWithDenseSupersampling with a texture that is not symmetric
     // (a plain checker is, so mirror's flips would not show: a bright band along its left
-    // side breaks that), under each wrap mode and on both axes: the exact and areal frames against 32x32
-    // point supersampling of the same wrap (the runtime's point lookup, an independent path),
+    // side breaks that), under each wrap mode and on both axes: the exact and areal frames against
+    // 32x32 point supersampling of the same wrap (the runtime's point lookup, an independent path),
     // within the same RMSE bound; and the modes give different frames, so the mode reaches
     // the runtime.
     std::vector<Frame> exact_frames;
@@ -371,8 +372,7 @@ TEST(Poles, ThePolePixelIsItsBandPolygonIntegratedExactly) {
 /// (exact mode, 1e-5). `planar`: the mesh takes the planar mapping instead of its UVs.
 void expect_mesh_renders_like_the_analytic_quad(const std::string& name,
                                                 const std::string& contents, bool planar) {
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / ("areal_view_mesh_test_" + name);
+    const std::filesystem::path dir = ::test::unique_temp_path("areal_view_mesh_test", "");
     std::filesystem::create_directories(dir);
     const std::string path = (dir / name).string();
     std::ofstream(path) << contents;
