@@ -31,7 +31,8 @@ Stats stats(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     double sum = 0;
     for (double x : v) sum += x;
-    return {v[v.size() / 2], sum / double(v.size()), v[std::min(v.size() - 1, v.size() * 99 / 100)]};
+    return {v[v.size() / 2], sum / double(v.size()),
+            v[std::min(v.size() - 1, v.size() * 99 / 100)]};
 }
 
 }  // namespace
@@ -69,22 +70,26 @@ int depth_error(const char* full_path, const char* kept_path, double X, int n) {
         if (full->integrate_quad_exact(q, o, &x) != areal::Status::ok ||
             kept->integrate_quad_exact(q, o, &y) != areal::Status::ok)
             return std::fprintf(stderr, "integrate_quad_exact failed\n"), 1;
-        const double e = std::max({std::fabs(x.color.r - y.color.r), std::fabs(x.color.g - y.color.g),
-                                   std::fabs(x.color.b - y.color.b), std::fabs(x.color.a - y.color.a)});
+        const double e =
+            std::max({std::fabs(x.color.r - y.color.r), std::fabs(x.color.g - y.color.g),
+                      std::fabs(x.color.b - y.color.b), std::fabs(x.color.a - y.color.a)});
         errors.push_back(e);
         if (std::min(a, b) < 1.25 * X) near_x = std::max(near_x, e);
     }
     const Stats e = stats(errors);
-    std::printf("depth error, %d footprints %.6g..%.6g wide (kept %ux%u of %ux%u): max %.4g, mean "
-                "%.4g, median %.4g, p99 %.4g; widths < 1.25X: max %.4g\n",
-                n, X, 4 * X, kept->info().source_width, kept->info().source_height,
-                full->info().source_width, full->info().source_height, *std::max_element(errors.begin(), errors.end()), e.mean, e.median, e.p99, near_x);
+    std::printf(
+        "depth error, %d footprints %.6g..%.6g wide (kept %ux%u of %ux%u): max %.4g, mean "
+        "%.4g, median %.4g, p99 %.4g; widths < 1.25X: max %.4g\n",
+        n, X, 4 * X, kept->info().source_width, kept->info().source_height,
+        full->info().source_width, full->info().source_height,
+        *std::max_element(errors.begin(), errors.end()), e.mean, e.median, e.p99, near_x);
     return 0;
 }
 
 int main(int argc, char** argv) {
     if (argc >= 5 && std::string(argv[1]) == "--depth")
-        return depth_error(argv[2], argv[3], std::atof(argv[4]), argc > 5 ? std::atoi(argv[5]) : 2000);
+        return depth_error(argv[2], argv[3], std::atof(argv[4]),
+                           argc > 5 ? std::atoi(argv[5]) : 2000);
     if (argc < 3) {
         std::fprintf(stderr,
                      "usage: %s BLOCKED.areal EXACT64.areal [QUERIES]\n"
@@ -148,7 +153,8 @@ int main(int argc, char** argv) {
         }
     }
     const Stats a = stats(tb), e = stats(te);
-    std::printf("integrate_rect ns per call (%d rectangles, 1/1000 texel .. 1000 tiles)\n", queries);
+    std::printf("integrate_rect ns per call (%d rectangles, 1/1000 texel .. 1000 tiles)\n",
+                queries);
     std::printf("  RBLK  median %7.1f  mean %7.1f  p99 %7.1f\n", a.median, a.mean, a.p99);
     std::printf("  RSAT  median %7.1f  mean %7.1f  p99 %7.1f\n", e.median, e.mean, e.p99);
     std::printf("  ratio of medians %.2f; largest mean difference %.3g (sink %g)\n",

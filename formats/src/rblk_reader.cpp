@@ -84,8 +84,8 @@ bool check_block(const RasterBlockedRecord& r, const std::uint8_t* area, std::ui
     const bool packed = r.layout == RBLK_LAYOUT_PACKED;
     // The fixed part first (layout 1: header and corners; its predictor fields' size follows
     // from the header's widths, checked below with the rest of the block).
-    const std::uint64_t fixed_part = packed ? sizeof(RasterBlockHeader) + 8 * std::uint64_t(C)
-                                            : rblk_header_bytes(C);
+    const std::uint64_t fixed_part =
+        packed ? sizeof(RasterBlockHeader) + 8 * std::uint64_t(C) : rblk_header_bytes(C);
     if (offset > r.data_size || r.data_size - offset < fixed_part)
         return fail(error,
                     "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32
@@ -98,12 +98,12 @@ bool check_block(const RasterBlockedRecord& r, const std::uint8_t* area, std::ui
     for (std::uint32_t c = 0; c < 4; ++c) {
         const bool used = c < C;
         const unsigned p = h.predictor_bits[c];
-        const bool ok = used ? (h.local_bits[c] >= 1 && h.local_bits[c] <= RBLK_MAX_LOCAL_BITS &&
-                                h.edge_bits[c] >= 1 && h.edge_bits[c] <= RBLK_MAX_EDGE_BITS &&
-                                h.shift[c] <= (fixed ? 0u : RBLK_MAX_SHIFT) &&
-                                (packed ? p >= 1 && p <= RBLK_MAX_PREDICTOR_BITS : p == 0))
-                             : (h.local_bits[c] == 0 && h.edge_bits[c] == 0 && h.shift[c] == 0 &&
-                                p == 0);
+        const bool ok =
+            used ? (h.local_bits[c] >= 1 && h.local_bits[c] <= RBLK_MAX_LOCAL_BITS &&
+                    h.edge_bits[c] >= 1 && h.edge_bits[c] <= RBLK_MAX_EDGE_BITS &&
+                    h.shift[c] <= (fixed ? 0u : RBLK_MAX_SHIFT) &&
+                    (packed ? p >= 1 && p <= RBLK_MAX_PREDICTOR_BITS : p == 0))
+                 : (h.local_bits[c] == 0 && h.edge_bits[c] == 0 && h.shift[c] == 0 && p == 0);
         if (!ok)
             return fail(error,
                         "RBLK section (offset %llu): block (%" PRIu32 ", %" PRIu32

@@ -64,8 +64,11 @@ std::string format_bytes(std::uint64_t bytes) {
     int u = 0;
     while (v >= 1024 && u < 5) v /= 1024, ++u;
     char text[32];
-    std::snprintf(text, sizeof text, v < 10 ? "%.2f %s" : v < 100 ? "%.1f %s" : "%.0f %s", v,
-                  UNITS[u]);
+    std::snprintf(text, sizeof text,
+                  v < 10    ? "%.2f %s"
+                  : v < 100 ? "%.1f %s"
+                            : "%.0f %s",
+                  v, UNITS[u]);
     return std::string(text) + " (" + std::to_string(bytes) + " bytes)";
 }
 
@@ -79,16 +82,16 @@ void check_memory(const std::string& what, std::uint64_t needed, std::uint64_t r
                   const char* option) {
     const std::uint64_t budget = memory_budget(requested_budget);
     if (needed <= budget) return;
-    throw PackError(what + " needs " + format_bytes(needed) + " of memory, more than the budget of " +
-                    format_bytes(budget) +
+    throw PackError(what + " needs " + format_bytes(needed) +
+                    " of memory, more than the budget of " + format_bytes(budget) +
                     (requested_budget ? std::string(" set by ") + option
                                       : std::string(" (the memory available now; ") + option +
                                             " sets another)"));
 }
 
 void throw_out_of_memory(const std::string& what, std::uint64_t bytes, const char* option) {
-    throw PackError("out of memory allocating " + format_bytes(bytes) + " for " + what +
-                    " (the " + option +
+    throw PackError("out of memory allocating " + format_bytes(bytes) + " for " + what + " (the " +
+                    option +
                     " budget allowed it, but the system refused; free memory or lower the size)");
 }
 

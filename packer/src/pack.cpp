@@ -9,8 +9,8 @@
 #include <areal/packer/metadata.hpp>
 #include <areal/packer/pack.hpp>
 #include <areal/packer/vector_pack.hpp>
-#include "raster_blocked_build_pack.hpp"
 #include "memory_budget.hpp"
+#include "raster_blocked_build_pack.hpp"
 #include "raster_depth.hpp"
 #include "raster_source.hpp"
 #include "raster_table.hpp"
@@ -99,7 +99,7 @@ std::uint32_t ceil_log2(std::uint32_t v) {
 struct Built {
     fmt::BuildInfo info;
     fmt::BuildNode root;
-    RasterTable table;  // words empty if uniform
+    RasterTable table;               // words empty if uniform
     std::vector<std::uint8_t> rblk;  // the RBLK section when the blocked payload is chosen
     std::vector<std::uint8_t> meta;
     PackSummary summary;

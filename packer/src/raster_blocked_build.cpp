@@ -53,10 +53,10 @@ struct BlockChannel {
     std::int64_t corner = 0;
     std::int64_t bias = 0, slope_x = 0, slope_y = 0;  ///< planar predictor, block units
     std::int64_t top_slope = 0, left_slope = 0;       ///< edge predictors, global units
-    std::array<std::int64_t, 256> local{};   ///< (y - 1) * 16 + (x - 1)
-    std::array<std::int64_t, 32> edge{};     ///< top(1..16), left(1..16), global units
-    std::array<std::int64_t, 16> column{};   ///< per block column: sum of its texels, global
-    std::array<std::int64_t, 16> row{};      ///< per block row: sum of its texels, global
+    std::array<std::int64_t, 256> local{};            ///< (y - 1) * 16 + (x - 1)
+    std::array<std::int64_t, 32> edge{};              ///< top(1..16), left(1..16), global units
+    std::array<std::int64_t, 16> column{};  ///< per block column: sum of its texels, global
+    std::array<std::int64_t, 16> row{};     ///< per block row: sum of its texels, global
 };
 
 struct BlockWork {
@@ -96,9 +96,9 @@ void quantise(const std::vector<double>& rows, int W, int C, int X0, int c, doub
               BlockWork& w, BlockChannel& b, std::array<std::int64_t, 256>& q) {
     for (int j = 0; j < w.height; ++j)
         for (int i = 0; i < w.width; ++i) {
-            const double v = rows[(std::size_t(j) * std::size_t(W) + std::size_t(X0 + i)) *
-                                      std::size_t(C) +
-                                  std::size_t(c)];
+            const double v =
+                rows[(std::size_t(j) * std::size_t(W) + std::size_t(X0 + i)) * std::size_t(C) +
+                     std::size_t(c)];
             const std::int64_t x = round_half_away(v * scale);
             q[std::size_t(j * SIDE + i)] = x;
         }
@@ -122,8 +122,8 @@ void quantise(const std::vector<double>& rows, int W, int C, int X0, int c, doub
 }
 
 /// Step A for one block.
-void analyse_block(const std::vector<double>& rows, int W, int C, int X0,
-                   const BlockedGrid& grid, BlockWork& w) {
+void analyse_block(const std::vector<double>& rows, int W, int C, int X0, const BlockedGrid& grid,
+                   BlockWork& w) {
     std::array<std::int64_t, 256> q{};
     for (int c = 0; c < C; ++c) {
         BlockChannel& b = w.ch[std::size_t(c)];
@@ -148,9 +148,9 @@ void analyse_block(const std::vector<double>& rows, int W, int C, int X0,
                 const std::int64_t g = qv * unit;  // global units
                 b.column[std::size_t(i)] += g;
                 b.row[std::size_t(j)] += g;
-                const double v = rows[(std::size_t(j) * std::size_t(W) + std::size_t(X0 + i)) *
-                                          std::size_t(C) +
-                                      std::size_t(c)];
+                const double v =
+                    rows[(std::size_t(j) * std::size_t(W) + std::size_t(X0 + i)) * std::size_t(C) +
+                         std::size_t(c)];
                 w.max_deviation = std::max(w.max_deviation, std::fabs(double(qv) * step - v));
             }
     }
@@ -303,13 +303,13 @@ BlockedTable build_raster_blocked(const BlockedImage& image, const BlockedGrid& 
                                         std::size_t(c)];
                     b.edge[std::size_t(x - 1)] = top;
                 }
-                for (int y = 1; y <= hb; ++y) b.edge[std::size_t(SIDE + y - 1)] = left[std::size_t(y - 1)];
+                for (int y = 1; y <= hb; ++y)
+                    b.edge[std::size_t(SIDE + y - 1)] = left[std::size_t(y - 1)];
                 // Edge predictors: the mean step along each edge; the fields keep the rest.
                 b.top_slope = std::llround(double(top) / wb);
                 b.left_slope = std::llround(double(left[std::size_t(hb - 1)]) / hb);
                 for (int x = 1; x <= wb; ++x) b.edge[std::size_t(x - 1)] -= x * b.top_slope;
-                for (int y = 1; y <= hb; ++y)
-                    b.edge[std::size_t(SIDE + y - 1)] -= y * b.left_slope;
+                for (int y = 1; y <= hb; ++y) b.edge[std::size_t(SIDE + y - 1)] -= y * b.left_slope;
                 for (std::int64_t e : b.edge) bits = std::max(bits, signed_bits(e));
                 b.edge_bits = bits;
                 corner += top;

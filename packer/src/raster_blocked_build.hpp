@@ -28,8 +28,8 @@ inline std::int64_t round_half_away(double x) {
 /// The quantisation grid (SPEC.md 3.6) and how wide a block's local sums may grow.
 struct BlockedGrid {
     format::RblkGrid grid = format::RblkGrid::fixed16;
-    int fraction_bits = 16;  ///< S: a global unit is 2^-S
-    int max_local_bits = 32; ///< block_shift grid: the smallest shift keeping locals this narrow
+    int fraction_bits = 16;   ///< S: a global unit is 2^-S
+    int max_local_bits = 32;  ///< block_shift grid: the smallest shift keeping locals this narrow
     /// The block layout written (SPEC.md 3.6.2): bit-packed predictors; RBLK_LAYOUT_WORDS
     /// writes the first files' i64 predictor arrays (tests of the reader's compatibility).
     std::uint32_t layout = format::RBLK_LAYOUT_PACKED;

@@ -12,8 +12,8 @@ namespace areal::packer {
 
 struct RasterTable {
     int width = 0, height = 0, channels = 0;
-    std::size_t row = 0;                      ///< slots per table row: (W + 1) * C
-    std::unique_ptr<std::int64_t[]> words;    ///< RSAT record (8 words), then the table
+    std::size_t row = 0;                    ///< slots per table row: (W + 1) * C
+    std::unique_ptr<std::int64_t[]> words;  ///< RSAT record (8 words), then the table
     std::size_t word_count = 0;
     /// Quantised mode instead (the blocked payload's fixed 2^-16 grid, SPEC.md 3.6: integer
     /// sources): q = round(v 2^16) of texel (i, j), channel c at (j W + i) C + c, half the

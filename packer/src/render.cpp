@@ -102,9 +102,9 @@ void render_file(const std::string& input, const std::string& output,
     try {
         mean.resize(std::size_t(pixels) * 4);
     } catch (const std::bad_alloc&) {
-        throw_out_of_memory("the means of " + std::to_string(W) + "x" + std::to_string(H) +
-                                " pixels",
-                            pixels * 4 * sizeof(double), "--max-memory");
+        throw_out_of_memory(
+            "the means of " + std::to_string(W) + "x" + std::to_string(H) + " pixels",
+            pixels * 4 * sizeof(double), "--max-memory");
     }
     std::vector<RowError> errors(static_cast<std::size_t>(H));
     auto render_rows = [&] {

@@ -60,10 +60,10 @@ bool MappedFile::open(const std::string& path, std::string* error) {
         ::close(fd);
         if (error != nullptr)
             *error = "cannot map '" + path + "': not a regular file (" +
-                     (S_ISFIFO(st.st_mode)  ? "a FIFO"
-                      : S_ISDIR(st.st_mode) ? "a directory"
-                      : S_ISCHR(st.st_mode) ? "a character device"
-                      : S_ISBLK(st.st_mode) ? "a block device"
+                     (S_ISFIFO(st.st_mode)   ? "a FIFO"
+                      : S_ISDIR(st.st_mode)  ? "a directory"
+                      : S_ISCHR(st.st_mode)  ? "a character device"
+                      : S_ISBLK(st.st_mode)  ? "a block device"
                       : S_ISSOCK(st.st_mode) ? "a socket"
                                              : "not a file") +
                      ")";

@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <new>
-#include <vector>
 #include <string>
+#include <vector>
 
 namespace areal {
 
@@ -78,8 +78,7 @@ Status Texture::integrate_polygon(const Vec2* points, std::size_t count,
             area2 += (p[i].x - p[0].x) * (p[i + 1].y - p[0].y) -
                      (p[i + 1].x - p[0].x) * (p[i].y - p[0].y);
         if (!std::isfinite(area2))
-            return fail(error, Status::invalid_argument,
-                        "the polygon's extent overflows a double");
+            return fail(error, Status::invalid_argument, "the polygon's extent overflows a double");
         const detail::Content& content = m_impl->content;
         double work = 0;
         if (count <= DIRECT_VERTICES) {
@@ -101,8 +100,8 @@ Status Texture::integrate_polygon(const Vec2* points, std::size_t count,
                                                   detail::WalkOptions{}, &counters);
         } else {
             for (std::size_t i = 1; i + 1 < count; ++i)
-                detail::add(&sum, signed_triangle(content, p[0], p[i], p[i + 1], options,
-                                                  &counters));
+                detail::add(&sum,
+                            signed_triangle(content, p[0], p[i], p[i + 1], options, &counters));
             if (area2 < 0) sum = detail::scaled(sum, -1.0);
         }
         if (counters.overflow)

@@ -275,7 +275,6 @@ Rgba green_raster(const RasterSat& sat, const Vec2* v, int n) {
     }
 }
 
-
 /// The integral over a polygon (tile-local coordinates) of the edge column `edge` of the
 /// raster extended along x (x_squeezed; else the edge row extended along y): f depends on
 /// the other axis t only, so by Green's theorem the integral is the closed line integral of
@@ -341,6 +340,5 @@ Rgba band_integral(const RasterSat& sat, const Vec2* v, int n, bool x_squeezed, 
     for (int c = 0; c < C; ++c) out[c] = sign * sum[c] / ntd;
     return sat.expand(out, std::fabs(area) / ntd);
 }
-
 
 }  // namespace areal::detail

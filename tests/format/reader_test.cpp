@@ -188,9 +188,8 @@ TEST(Reader, UnsupportedMajorVersionAcceptedMinor) {
         Bytes g = f;
         store<std::uint16_t>(g, 8, major);
         refresh_checksums(g);
-        EXPECT_TRUE(
-            contains(read_error(g), "unsupported format version " + std::to_string(major) + "." +
-                                        std::to_string(VERSION_MINOR)));
+        EXPECT_TRUE(contains(read_error(g), "unsupported format version " + std::to_string(major) +
+                                                "." + std::to_string(VERSION_MINOR)));
         EXPECT_TRUE(is_unsupported_version(g.data(), g.size()));
     }
     Bytes g = f;

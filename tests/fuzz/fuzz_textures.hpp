@@ -75,7 +75,8 @@ inline std::vector<std::uint8_t> raster_texture(std::uint32_t w, std::uint32_t h
     double v[4] = {total[0] / texels, total[1] / texels, total[2] / texels, total[3] / texels};
     if (c == 1) root.mean[0] = root.mean[1] = root.mean[2] = v[0], root.mean[3] = 1;
     else if (c == 2) root.mean[0] = root.mean[1] = root.mean[2] = v[0], root.mean[3] = v[1];
-    else if (c == 3) root.mean[0] = v[0], root.mean[1] = v[1], root.mean[2] = v[2], root.mean[3] = 1;
+    else if (c == 3)
+        root.mean[0] = v[0], root.mean[1] = v[1], root.mean[2] = v[2], root.mean[3] = 1;
     else
         for (int k = 0; k < 4; ++k) root.mean[k] = v[k];
     root.payload = format::make_payload(format::PayloadKind::raster, 0);
@@ -103,8 +104,9 @@ inline format::BuildNode tree_node(int levels, std::uint32_t seed) {
         return n;
     }
     n.children.resize(4);
-    for (int c = 0; c < 4; ++c) n.children[std::size_t(c)] = tree_node(c == 0 ? levels - 1 : 0,
-                                                                       seed * 4 + std::uint32_t(c) + 1);
+    for (int c = 0; c < 4; ++c)
+        n.children[std::size_t(c)] =
+            tree_node(c == 0 ? levels - 1 : 0, seed * 4 + std::uint32_t(c) + 1);
     for (int k = 0; k < 4; ++k) {
         double s = 0;
         for (const auto& ch : n.children) s += ch.mean[k];
@@ -122,8 +124,12 @@ inline std::vector<std::uint8_t> tree_texture(int levels) {
 
 /// Every texture the harnesses start from.
 inline std::vector<std::vector<std::uint8_t>> seed_textures() {
-    return {raster_texture(7, 5, 4, 1), raster_texture(1, 9, 1, 2), raster_texture(16, 16, 3, 3),
-            uniform_texture(), tree_texture(3), tree_texture(6)};
+    return {raster_texture(7, 5, 4, 1),
+            raster_texture(1, 9, 1, 2),
+            raster_texture(16, 16, 3, 3),
+            uniform_texture(),
+            tree_texture(3),
+            tree_texture(6)};
 }
 
 }  // namespace areal::fuzz

@@ -19,8 +19,8 @@ namespace fs = std::filesystem;
 namespace {
 
 void write(const fs::path& p, const std::vector<std::uint8_t>& b) {
-    std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()),
-                                             std::streamsize(b.size()));
+    std::ofstream(p, std::ios::binary)
+        .write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
 }
 
 std::vector<std::uint8_t> image_bytes(const std::string& ext, int w, int h, int c,
@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
     // subnormal quad, the issue's).
     for (std::uint8_t t = 0; t < textures.size(); ++t) {
         write(root / "query" / ("border" + std::to_string(t)),
-              {t, 0x21, 0, 8, 0xF0, 0xFF, 0xF8, 0xFF, 20, 0, 0xFC, 0xFF, 22, 0, 18, 0, 0xF4, 0xFF,
-               16, 0});
+              {t,    0x21, 0,  8, 0xF0, 0xFF, 0xF8, 0xFF, 20, 0,
+               0xFC, 0xFF, 22, 0, 18,   0,    0xF4, 0xFF, 16, 0});
         write(root / "query" / ("bowtie" + std::to_string(t)),
               {t, 0x25, 0, 8, 0, 0, 0, 0, 16, 0, 16, 0, 16, 0, 0, 0, 0, 0, 16, 0});
     }
@@ -81,20 +81,16 @@ int main(int argc, char** argv) {
         int c;
         OIIO::TypeDesc type;
     };
-    for (const Image& im : {Image{0, ".png", 4, OIIO::TypeDesc::UINT8},
-                            Image{0, ".png", 1, OIIO::TypeDesc::UINT16},
-                            Image{1, ".jpg", 3, OIIO::TypeDesc::UINT8},
-                            Image{2, ".tif", 2, OIIO::TypeDesc::UINT16},
-                            Image{3, ".exr", 4, OIIO::TypeDesc::HALF},
-                            Image{4, ".tga", 3, OIIO::TypeDesc::UINT8},
-                            Image{5, ".bmp", 3, OIIO::TypeDesc::UINT8},
-                            Image{6, ".hdr", 3, OIIO::TypeDesc::FLOAT},
-                            Image{7, ".pnm", 3, OIIO::TypeDesc::UINT8}}) {
+    for (const Image& im :
+         {Image{0, ".png", 4, OIIO::TypeDesc::UINT8}, Image{0, ".png", 1, OIIO::TypeDesc::UINT16},
+          Image{1, ".jpg", 3, OIIO::TypeDesc::UINT8}, Image{2, ".tif", 2, OIIO::TypeDesc::UINT16},
+          Image{3, ".exr", 4, OIIO::TypeDesc::HALF}, Image{4, ".tga", 3, OIIO::TypeDesc::UINT8},
+          Image{5, ".bmp", 3, OIIO::TypeDesc::UINT8}, Image{6, ".hdr", 3, OIIO::TypeDesc::FLOAT},
+          Image{7, ".pnm", 3, OIIO::TypeDesc::UINT8}}) {
         std::vector<std::uint8_t> b = {im.index};
         const auto body = image_bytes(im.ext, 5, 3, im.c, im.type);
         b.insert(b.end(), body.begin(), body.end());
-        write(root / "import" /
-                  (std::string("image") + im.ext + "-" + std::to_string(im.c) + "ch"),
+        write(root / "import" / (std::string("image") + im.ext + "-" + std::to_string(im.c) + "ch"),
               b);
     }
     std::printf("seeds written to %s\n", root.c_str());

@@ -20,8 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 namespace {
 
 std::vector<std::uint8_t> mutate(std::vector<std::uint8_t> b, std::mt19937_64& rng) {
-    static const std::uint64_t INTERESTING[] = {0, 1, 2, 4, 16, 63, 64, 0x7FFFFFFF, 0x80000000,
-                                                0xFFFFFFFF, 0xFFFFFFFFFFFFFFFFull};
+    static const std::uint64_t INTERESTING[] = {
+        0, 1, 2, 4, 16, 63, 64, 0x7FFFFFFF, 0x80000000, 0xFFFFFFFF, 0xFFFFFFFFFFFFFFFFull};
     const int count = 1 + int(rng() % 4);
     for (int k = 0; k < count && !b.empty(); ++k) {
         const std::size_t at = std::size_t(rng() % b.size());
@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
         std::sort(files.begin(), files.end());
         for (const auto& f : files) {
             std::ifstream in(f, std::ios::binary);
-            inputs.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+            inputs.emplace_back(std::istreambuf_iterator<char>(in),
+                                std::istreambuf_iterator<char>());
         }
     }
     if (inputs.empty()) {

@@ -473,7 +473,8 @@ TEST_P(PackDeterminism, SameBytesTwiceAndAtAnyThreadCount) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Payloads, PackDeterminism,
-                         testing::Values(RasterPayloadChoice::blocked, RasterPayloadChoice::exact64),
+                         testing::Values(RasterPayloadChoice::blocked,
+                                         RasterPayloadChoice::exact64),
                          [](const testing::TestParamInfo<RasterPayloadChoice>& i) {
                              return i.param == RasterPayloadChoice::blocked ? "blocked" : "exact64";
                          });

@@ -247,7 +247,8 @@ struct Packed {
         const areal::format::RasterBlockedRecord r = blocked_record();
         if (r.grid == std::uint32_t(areal::format::RblkGrid::fixed16))
             return std::ldexp(1.0, -17) + 1e-15;
-        const bool half = view.info->source_format == std::uint32_t(areal::format::SourceFormat::half);
+        const bool half =
+            view.info->source_format == std::uint32_t(areal::format::SourceFormat::half);
         return std::max(std::ldexp(1.0, -(r.fraction_bits + 1)),
                         max_abs * std::ldexp(1.0, half ? -14 : -22)) +
                1e-15;

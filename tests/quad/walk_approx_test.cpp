@@ -41,7 +41,8 @@ TEST(WalkApprox, ErrorWithinRangeTimesTalliedArea) {
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     for (int k = 0; k < 100; ++k) {
         // A random convex-ish polygon inside the unit square.
-        const double cx = 0.2 + 0.6 * u01(rng), cy = 0.2 + 0.6 * u01(rng), r = 0.19 * u01(rng) + 0.01;
+        const double cx = 0.2 + 0.6 * u01(rng), cy = 0.2 + 0.6 * u01(rng),
+                     r = 0.19 * u01(rng) + 0.01;
         std::vector<Vec2> v;
         const int n = 3 + int(8 * u01(rng));
         for (int i = 0; i < n; ++i) {

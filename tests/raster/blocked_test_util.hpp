@@ -70,7 +70,9 @@ struct ExactTable {
     int width = 0, height = 0, channels = 0;
     std::vector<std::int64_t> F;
     ExactTable(const Image& im, int s)
-        : width(im.width), height(im.height), channels(im.channels),
+        : width(im.width),
+          height(im.height),
+          channels(im.channels),
           F(std::size_t(im.width + 1) * std::size_t(im.height + 1) * std::size_t(im.channels), 0) {
         const std::size_t C = std::size_t(channels), row = std::size_t(width + 1) * C;
         for (int j = 0; j < height; ++j)
@@ -97,8 +99,7 @@ struct RsatReference {
     format::RasterSatRecord record{};
     ExactTable table;
     detail::RasterSat sat;
-    explicit RsatReference(const Image& im, int s)
-        : table(im, s) {
+    explicit RsatReference(const Image& im, int s) : table(im, s) {
         record.width = std::uint32_t(im.width);
         record.height = std::uint32_t(im.height);
         record.channels = std::uint32_t(im.channels);

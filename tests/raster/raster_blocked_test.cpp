@@ -113,8 +113,7 @@ TEST(FixedGridCases, OneTexelDifferent) {
                     for (int j1 = j0 + 1; j1 <= 23; j1 += 4) {
                         std::int64_t got[4];
                         ASSERT_TRUE(rb.block_sums(i0, j0, i1, j1, got));
-                        for (int c = 0; c < 4; ++c)
-                            ASSERT_EQ(got[c], ref.sum(i0, j0, i1, j1, c));
+                        for (int c = 0; c < 4; ++c) ASSERT_EQ(got[c], ref.sum(i0, j0, i1, j1, c));
                     }
         const Rgba t = rb.texel(p.first, p.second);
         EXPECT_EQ(t.r, 1.0);
@@ -202,8 +201,10 @@ TEST(Layouts, WordsLayoutStillReadsTheSame) {
                         ASSERT_EQ(sa[k], exact.sum(i0, j0, i1, j1, k));
                     }
                 }
-                const double u0 = double(rng() % 1000) / 1000, u1 = u0 + double(rng() % 1000) / 4000;
-                const double v0 = double(rng() % 1000) / 1000, v1 = v0 + double(rng() % 1000) / 4000;
+                const double u0 = double(rng() % 1000) / 1000,
+                             u1 = u0 + double(rng() % 1000) / 4000;
+                const double v0 = double(rng() % 1000) / 1000,
+                             v1 = v0 + double(rng() % 1000) / 4000;
                 const Rgba ra = va.integrate({u0, v0, std::min(u1, 1.0), std::min(v1, 1.0)});
                 const Rgba rb = vb.integrate({u0, v0, std::min(u1, 1.0), std::min(v1, 1.0)});
                 ASSERT_EQ(ra.r, rb.r);
@@ -237,8 +238,8 @@ TEST(BlockShiftGrid, TexelsWithinTheirBlockGridAndSumsExact) {
                     for (int y = j / 16 * 16; y < std::min(37, j / 16 * 16 + 16); ++y)
                         for (int x = i / 16 * 16; x < std::min(45, i / 16 * 16 + 16); ++x)
                             m = std::max(m, std::fabs(im.at(x, y, c)));
-                    const double bound =
-                        std::max(std::ldexp(1.0, -(g.fraction_bits + 1)), m * std::ldexp(1.0, int(10 - L)));
+                    const double bound = std::max(std::ldexp(1.0, -(g.fraction_bits + 1)),
+                                                  m * std::ldexp(1.0, int(10 - L)));
                     std::int64_t s[4];
                     ASSERT_TRUE(rb.block_sums(i, j, i + 1, j + 1, s));
                     const double stored = std::ldexp(double(s[c]), -g.fraction_bits);
@@ -248,7 +249,8 @@ TEST(BlockShiftGrid, TexelsWithinTheirBlockGridAndSumsExact) {
         // Sums of rectangles are the sums of the texels read back, exactly.
         std::mt19937_64 rng(4);
         for (int k = 0; k < 300; ++k) {
-            int i0 = int(rng() % 46), i1 = int(rng() % 46), j0 = int(rng() % 38), j1 = int(rng() % 38);
+            int i0 = int(rng() % 46), i1 = int(rng() % 46), j0 = int(rng() % 38),
+                j1 = int(rng() % 38);
             if (i0 > i1) std::swap(i0, i1);
             if (j0 > j1) std::swap(j0, j1);
             std::int64_t whole[4], sum[4] = {0, 0, 0, 0}, one[4];
@@ -261,7 +263,8 @@ TEST(BlockShiftGrid, TexelsWithinTheirBlockGridAndSumsExact) {
             for (int c = 0; c < 4; ++c) ASSERT_EQ(whole[c], sum[c]);
         }
         std::printf("%s grid: S %d, max deviation %.3g\n",
-                    f == fmt::SourceFormat::half ? "half" : "f32", g.fraction_bits, t.max_deviation);
+                    f == fmt::SourceFormat::half ? "half" : "f32", g.fraction_bits,
+                    t.max_deviation);
     }
 }
 
@@ -300,7 +303,8 @@ TEST(Speed, PayloadIntegrateBesideRsat) {
     std::uniform_real_distribution<double> u01(0, 1);
     std::vector<detail::UnitRect> rects(100000);
     for (auto& r : rects) {
-        const double lu = std::exp(std::log(1e-6) * u01(rng)), lv = std::exp(std::log(1e-6) * u01(rng));
+        const double lu = std::exp(std::log(1e-6) * u01(rng)),
+                     lv = std::exp(std::log(1e-6) * u01(rng));
         r.u0 = u01(rng) * (1 - lu);
         r.v0 = u01(rng) * (1 - lv);
         r.u1 = r.u0 + lu;
@@ -310,14 +314,15 @@ TEST(Speed, PayloadIntegrateBesideRsat) {
     auto time = [&](auto&& f) {
         const auto t0 = std::chrono::steady_clock::now();
         for (const auto& r : rects) sink += f(r).r;
-        return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+        return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
+                   .count() /
                double(rects.size());
     };
     for (int rep = 0; rep < 2; ++rep) {
         const double a = time([&](const detail::UnitRect& r) { return rb.integrate(r); });
         const double b = time([&](const detail::UnitRect& r) { return ref.sat.integrate(r); });
-        std::printf("payload integrate(): RBLK %.1f ns, RSAT %.1f ns (mean per call), ratio %.2f\n", a,
-                    b, a / b);
+        std::printf("payload integrate(): RBLK %.1f ns, RSAT %.1f ns (mean per call), ratio %.2f\n",
+                    a, b, a / b);
     }
     EXPECT_NE(sink, 0.0);
 }

@@ -27,7 +27,8 @@ void exercise(const Section& s, std::mt19937_64& rng) {
     for (int k = 0; k < 50; ++k) {
         const double a = double(rng() % 1000) / 1000.0, b = double(rng() % 1000) / 1000.0;
         const double c = double(rng() % 1000) / 1000.0, d = double(rng() % 1000) / 1000.0;
-        const Rgba x = rb.integrate({std::min(a, b), std::min(c, d), std::max(a, b), std::max(c, d)});
+        const Rgba x =
+            rb.integrate({std::min(a, b), std::min(c, d), std::max(a, b), std::max(c, d)});
         (void)x;
         std::int64_t row[4];
         rb.row_prefix(int(rng() % 40), int(rng() % 40), row);
@@ -53,7 +54,8 @@ TEST(RblkReader, GoodSectionsPass) {
 TEST(RblkReader, EveryTruncationFails) {
     const std::vector<std::uint8_t> bytes = build(random_image(37, 23, 4, 2)).section;
     for (std::size_t n = 0; n < bytes.size(); n += (n < 200 ? 1 : 13)) {
-        const Section s(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + std::ptrdiff_t(n)));
+        const Section s(
+            std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + std::ptrdiff_t(n)));
         std::string error;
         EXPECT_FALSE(check(s, &error)) << "size " << n;
         EXPECT_NE(error.find("RBLK"), std::string::npos) << error;
@@ -72,7 +74,8 @@ TEST_P(RblkLayouts, MutationsAreRejectedOrHarmless) {
     std::mt19937_64 rng(17);
     int rejected = 0, accepted = 0;
     for (std::size_t at = 0; at < bytes.size(); at += (at < 400 ? 1 : 7)) {
-        for (const std::uint8_t mask : {std::uint8_t(0x01), std::uint8_t(0x80), std::uint8_t(0xFF)}) {
+        for (const std::uint8_t mask :
+             {std::uint8_t(0x01), std::uint8_t(0x80), std::uint8_t(0xFF)}) {
             std::vector<std::uint8_t> m = bytes;
             m[at] ^= mask;
             const Section s(m);

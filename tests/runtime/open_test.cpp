@@ -12,11 +12,11 @@
 
 #include <cerrno>
 #include <chrono>
-#include <future>
-#include <tuple>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <future>
+#include <tuple>
 
 namespace areal::test {
 namespace {

@@ -11,8 +11,8 @@
 
 #include "packed_texture_fixture.hpp"
 
-#include <areal/format/layout.hpp>
 #include <areal/format/crc32.hpp>
+#include <areal/format/layout.hpp>
 #include <areal/format/writer.hpp>
 
 #include <cstring>
@@ -62,8 +62,8 @@ inline int tree_depth(const TreeSpec& t) {
 inline Image rasterize(const TreeSpec& t, bool as_float) {
     const int D = tree_depth(t), n = 1 << D;
     Image img(n, n);
-    std::function<void(const TreeSpec&, int, int, int)> paint = [&](const TreeSpec& s, int x,
-                                                                    int y, int size) {
+    std::function<void(const TreeSpec&, int, int, int)> paint = [&](const TreeSpec& s, int x, int y,
+                                                                    int size) {
         if (s.kids.empty()) {
             for (int j = y; j < y + size; ++j)
                 for (int i = x; i < x + size; ++i)
@@ -72,7 +72,8 @@ inline Image rasterize(const TreeSpec& t, bool as_float) {
             return;
         }
         const int h = size / 2;
-        for (int k = 0; k < 4; ++k) paint(s.kids[std::size_t(k)], x + (k & 1) * h, y + (k >> 1) * h, h);
+        for (int k = 0; k < 4; ++k)
+            paint(s.kids[std::size_t(k)], x + (k & 1) * h, y + (k >> 1) * h, h);
     };
     paint(t, 0, 0, n);
     return img;
@@ -178,9 +179,9 @@ inline const char* content_name(ContentKind k) {
 /// A texture of one content kind and its model.
 struct ContentFixture {
     ContentKind kind;
-    Image model;          ///< the colour of the unit texture, texel by texel
+    Image model;  ///< the colour of the unit texture, texel by texel
     PackedTexture texture;
-    TreeSpec tree;        ///< tree kinds
+    TreeSpec tree;  ///< tree kinds
 };
 
 inline ContentFixture make_content(ContentKind kind, std::uint64_t seed = 5) {

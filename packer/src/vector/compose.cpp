@@ -278,8 +278,7 @@ SceneColor scaled(const SceneColor& c, double s) { return {c.r * s, c.g * s, c.b
 using Overrides = std::vector<std::pair<std::uint32_t, SceneColor>>;
 
 bool inside_face(const Instance& inst, std::int32_t winding, const VectorScene& scene) {
-    return scene.shapes[inst.shape].rule == FillRule::nonzero ? winding != 0
-                                                              : (winding % 2) != 0;
+    return scene.shapes[inst.shape].rule == FillRule::nonzero ? winding != 0 : (winding % 2) != 0;
 }
 
 /// The colour of a face: the instances inside it, composed in painter's order; a layer's
@@ -402,12 +401,12 @@ Weight gradient_face_weight(const Windings& w, const Flattened& f, const VectorS
         // colour) is stored constant: the exact colour at the point (see compose.hpp).
         Overrides exact;
         for (const Used& u : used)
-            exact.push_back({u.inst, gradient_encoded_at(scene.gradients[std::size_t(
-                                                             f.instances[u.inst].gradient)],
-                                                         gradient_parameter(
-                                                             scene.gradients[std::size_t(
-                                                                 f.instances[u.inst].gradient)],
-                                                             at.x, at.y))});
+            exact.push_back(
+                {u.inst,
+                 gradient_encoded_at(
+                     scene.gradients[std::size_t(f.instances[u.inst].gradient)],
+                     gradient_parameter(scene.gradients[std::size_t(f.instances[u.inst].gradient)],
+                                        at.x, at.y))});
         return to_weight(face_color(w, f, scene, exact));
     }
     return affine_weight(c0, cu, cv);
@@ -474,8 +473,8 @@ Composition compose(const VectorScene& scene) {
         }
         for (const CutLine& l : cut->lines()) {
             if (l.x0 == l.x1 && l.y0 == l.y1) continue;
-            curves.emplace_back(
-                SegmentTraits::Curve_2(Point(l.x0, l.y0), Point(l.x1, l.y1)), EdgeRefs{});
+            curves.emplace_back(SegmentTraits::Curve_2(Point(l.x0, l.y0), Point(l.x1, l.y1)),
+                                EdgeRefs{});
         }
         cuts[i] = std::move(cut);
     }
@@ -503,7 +502,8 @@ Composition compose(const VectorScene& scene) {
     auto face_weight = [&](const Windings& w, Arrangement::Face_handle g) {
         bool gradient = false;
         for (const auto& [inst, winding] : w)
-            gradient = gradient || (cuts[inst] && inside_face(flat.instances[inst], winding, scene));
+            gradient =
+                gradient || (cuts[inst] && inside_face(flat.instances[inst], winding, scene));
         if (!gradient) return to_weight(face_color(w, flat, scene, {}));
         // A bounded face (the unbounded one has no instance inside): its vertices' mean.
         double sx = 0, sy = 0, n = 0;

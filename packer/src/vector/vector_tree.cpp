@@ -150,8 +150,7 @@ bool uniform_profile(const Cell& cell, const Square& sq, Weight* color) {
         return true;
     }
     if (cell.profile.size() == 1 && !is_affine(cell.profile[0].w) &&
-        cell.profile[0].x0 <= sq.x0 + eps &&
-        cell.profile[0].x1 >= sq.x0 + sq.side - eps) {
+        cell.profile[0].x0 <= sq.x0 + eps && cell.profile[0].x1 >= sq.x0 + sq.side - eps) {
         *color = cell.profile[0].w;
         return true;
     }

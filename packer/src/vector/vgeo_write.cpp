@@ -94,9 +94,8 @@ SerialisedTree serialise_tree(const VectorNode& root) {
     }
     for (const VectorNode* v : leaves) {
         for (const LeafSegment& s : v->segments) {
-            const std::uint32_t index = is_affine(s.w)
-                                            ? rec.weight_count + affine_palette.at(s.w)
-                                            : palette.at(s.w);
+            const std::uint32_t index =
+                is_affine(s.w) ? rec.weight_count + affine_palette.at(s.w) : palette.at(s.w);
             const format::VgeoSegment fs{s.x0, s.y0, s.x1, s.y1, index, 0};
             std::memcpy(p, &fs, sizeof fs);
             p += sizeof fs;

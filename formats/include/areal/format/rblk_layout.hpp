@@ -14,10 +14,10 @@
 
 namespace areal::format {
 
-inline constexpr std::uint32_t TAG_RBLK = 0x4B4C4252u;  // 'R','B','L','K', first char lowest
-inline constexpr std::uint32_t RBLK_BLOCK_SIDE = 16;     ///< texels per block side
-inline constexpr std::uint32_t RBLK_BLOCK_ENTRIES = 256; ///< local sums per block and channel
-inline constexpr std::uint32_t RBLK_EDGE_ENTRIES = 32;   ///< 16 top + 16 left per channel
+inline constexpr std::uint32_t TAG_RBLK = 0x4B4C4252u;    // 'R','B','L','K', first char lowest
+inline constexpr std::uint32_t RBLK_BLOCK_SIDE = 16;      ///< texels per block side
+inline constexpr std::uint32_t RBLK_BLOCK_ENTRIES = 256;  ///< local sums per block and channel
+inline constexpr std::uint32_t RBLK_EDGE_ENTRIES = 32;    ///< 16 top + 16 left per channel
 inline constexpr std::uint64_t RBLK_ABSENT = ~std::uint64_t(0);
 inline constexpr std::uint32_t RBLK_MAX_LOCAL_BITS = 32;
 inline constexpr std::uint32_t RBLK_MAX_EDGE_BITS = 56;
@@ -36,18 +36,18 @@ enum class RblkGrid : std::uint32_t {
 };
 
 struct RasterBlockedRecord {
-    std::uint32_t width;          ///< W, 1..65536
-    std::uint32_t height;         ///< H, 1..65536
-    std::uint32_t channels;       ///< C, 1..4 (Y, YA, RGB, RGBA as RSAT)
-    std::uint32_t block_side;     ///< 16
-    std::int32_t fraction_bits;   ///< S: one global unit is 2^-S
-    std::uint32_t grid;           ///< RblkGrid
-    std::uint32_t blocks_x;       ///< ceil(W / 16)
-    std::uint32_t blocks_y;       ///< ceil(H / 16)
-    std::uint32_t present_blocks; ///< directory entries other than RBLK_ABSENT
-    std::uint32_t layout;         ///< RBLK_LAYOUT_WORDS (0) or RBLK_LAYOUT_PACKED (1)
-    std::uint64_t data_size;      ///< bytes of the data area
-    std::uint8_t reserved[16];    ///< zero
+    std::uint32_t width;           ///< W, 1..65536
+    std::uint32_t height;          ///< H, 1..65536
+    std::uint32_t channels;        ///< C, 1..4 (Y, YA, RGB, RGBA as RSAT)
+    std::uint32_t block_side;      ///< 16
+    std::int32_t fraction_bits;    ///< S: one global unit is 2^-S
+    std::uint32_t grid;            ///< RblkGrid
+    std::uint32_t blocks_x;        ///< ceil(W / 16)
+    std::uint32_t blocks_y;        ///< ceil(H / 16)
+    std::uint32_t present_blocks;  ///< directory entries other than RBLK_ABSENT
+    std::uint32_t layout;          ///< RBLK_LAYOUT_WORDS (0) or RBLK_LAYOUT_PACKED (1)
+    std::uint64_t data_size;       ///< bytes of the data area
+    std::uint8_t reserved[16];     ///< zero
 };
 static_assert(sizeof(RasterBlockedRecord) == 64);
 static_assert(offsetof(RasterBlockedRecord, data_size) == 40);
@@ -100,8 +100,8 @@ constexpr std::uint64_t rblk_block_bytes(std::uint32_t channels, std::uint32_t e
                                          std::uint32_t predictor_bits_sum = 0) {
     const std::uint64_t bits = std::uint64_t(RBLK_EDGE_ENTRIES) * edge_bits_sum +
                                std::uint64_t(RBLK_BLOCK_ENTRIES) * local_bits_sum;
-    const std::uint64_t bytes = rblk_header_bytes(channels, layout, predictor_bits_sum) +
-                                (bits + 7) / 8 + RBLK_SLACK;
+    const std::uint64_t bytes =
+        rblk_header_bytes(channels, layout, predictor_bits_sum) + (bits + 7) / 8 + RBLK_SLACK;
     return (bytes + 7) / 8 * 8;
 }
 

@@ -87,7 +87,7 @@ struct PackOptions {
 
 /// What pack_file did.
 struct PackSummary {
-    std::string source_name;  ///< the input's base name, as stored in INFO
+    std::string source_name;              ///< the input's base name, as stored in INFO
     std::uint32_t width = 0, height = 0;  ///< the source's pixels
     /// The stored raster (INFO's source_width x source_height): width x height unless
     /// max_level / finest_footprint kept a coarser level.
