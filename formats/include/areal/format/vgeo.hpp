@@ -162,6 +162,12 @@ inline double min_area(double a, double b, double pa, double pb, double qa, doub
 inline double segment_rect(const LocalSegment& s, double a, double b, double c, double d) {
     const double lo = std::max(a, s.x0), hi = std::min(b, s.x1);
     if (!(hi > lo)) return 0.0;
+    // A segment wholly above or below the rectangle needs no heights: at() lies between the
+    // segment's end heights (it interpolates from the nearer end, and rounding is monotone),
+    // so these are clamped_area's own first two answers, bit for bit, without its two
+    // divisions. A strip-shaped fragment leaves most of a leaf's segments here.
+    if (std::max(s.y0, s.y1) <= c) return 0.0;
+    if (std::min(s.y0, s.y1) >= d) return (hi - lo) * (d - c);
     return clamped_area(lo, hi, s.at(lo), s.at(hi), c, d);
 }
 
@@ -258,6 +264,7 @@ inline Moments segment_rect_moments(const LocalSegment& s, double a, double b, d
     Moments m;
     const double lo = std::max(a, s.x0), hi = std::min(b, s.x1);
     if (!(hi > lo)) return m;
+    if (std::max(s.y0, s.y1) <= c) return m;  // wholly above: as segment_rect
     const double ya = s.at(lo), yb = s.at(hi);
     if (ya <= c && yb <= c) return m;
     auto clamp = [&](double y) { return std::min(std::max(y, c), d); };
