@@ -161,15 +161,16 @@ Rgba VectorPayload::integrate_polygon(std::uint32_t index, const LeafSquare& sq,
     LocalPolygon poly(sq, pts, n);
     const double sign = -poly.orientation();
     if (sign == 0.0) return {};
+    const format::PolygonBox box = format::polygon_box(poly.data(), n);
     Rgba sum;
     for (std::uint32_t i = 0; i < count; ++i) {
         const format::LocalSegment s = format::local_segment(segs[i]);
         if (const double* w = weight(segs[i])) {
-            const double v = format::segment_polygon_signed(s, poly.data(), n);
+            const double v = format::segment_polygon_signed(s, poly.data(), n, box);
             if (v != 0.0) add_weighted(&sum, w, v);
         } else {
             add_affine(&sum, affine(segs[i], sq),
-                       format::segment_polygon_moments(s, poly.data(), n), 1.0);
+                       format::segment_polygon_moments(s, poly.data(), n, box), 1.0);
         }
     }
     return scaled(sum, sign * sq.size * sq.size);

@@ -4,6 +4,7 @@ add_executable(vector_test
   vector_pack_test.cpp
   vector_hard_cases_test.cpp
   vgeo_corruption_test.cpp
+  vgeo_closed_forms_test.cpp
   vector_rsvg_test.cpp
   vector_large_ring_test.cpp
   vector_size_test.cpp

@@ -220,6 +220,44 @@ inline double segment_polygon_signed(const LocalSegment& s, const double* xy, st
     return sum;
 }
 
+/// A polygon's bounding box (local coordinates), for segment_polygon_signed's shortcuts.
+struct PolygonBox {
+    double x0, y0, x1, y1;
+};
+
+inline PolygonBox polygon_box(const double* xy, std::size_t n) {
+    PolygonBox b{HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (std::size_t i = 0; i < n; ++i) {
+        b.x0 = std::min(b.x0, xy[2 * i]);
+        b.x1 = std::max(b.x1, xy[2 * i]);
+        b.y0 = std::min(b.y0, xy[2 * i + 1]);
+        b.y1 = std::max(b.y1, xy[2 * i + 1]);
+    }
+    return b;
+}
+
+/// segment_polygon_signed with the polygon's box known, skipping what the box decides:
+/// - a segment beside the box (no x in common) meets no edge: 0, as the loop would give;
+/// - a segment above the whole polygon (y_s <= its top: at() lies between the segment's end
+///   heights, so min(y_s, y_e) = y_s on every edge) integrates y_s against the edges'
+///   directions, which cancel at every x for a closed polygon: exactly 0, where the loop
+///   sums rounding noise;
+/// - a segment below it (min(y_s, y_e) = y_e) is min_area's second case term by term,
+///   without the segment's heights: bit for bit the loop's sum.
+inline double segment_polygon_signed(const LocalSegment& s, const double* xy, std::size_t n,
+                                     const PolygonBox& box) {
+    if (s.x1 <= box.x0 || s.x0 >= box.x1) return 0.0;
+    if (std::max(s.y0, s.y1) <= box.y0) return 0.0;
+    if (std::min(s.y0, s.y1) >= box.y1) {
+        double sum = 0.0;
+        for_each_edge_over(s, xy, n, [&](const LocalSegment& e, double dir, double lo, double hi) {
+            sum += dir * (0.5 * (hi - lo) * (e.at(lo) + e.at(hi)));
+        });
+        return sum;
+    }
+    return segment_polygon_signed(s, xy, n);
+}
+
 // ---- Affine weights (gradients) ----
 
 /// An affine weight in leaf-local coordinates, w(x, y) = a + bx*x + by*y per channel.
@@ -311,6 +349,14 @@ inline Moments segment_polygon_moments(const LocalSegment& s, const double* xy, 
         sum.my += dir * m.my;
     });
     return sum;
+}
+
+/// segment_polygon_moments with the polygon's box known: beside it or above all of it the
+/// segment's field is zero over the polygon (segment_polygon_signed's first two cases).
+inline Moments segment_polygon_moments(const LocalSegment& s, const double* xy, std::size_t n,
+                                       const PolygonBox& box) {
+    if (s.x1 <= box.x0 || s.x0 >= box.x1 || std::max(s.y0, s.y1) <= box.y0) return {};
+    return segment_polygon_moments(s, xy, n);
 }
 
 }  // namespace areal::format

@@ -1,0 +1,159 @@
+// The VGEO closed forms' shortcuts (vgeo.hpp): a segment wholly above, below or beside the
+// rectangle or polygon is decided from its end heights and the region's box, without the
+// heights along it. Each shortcut against the full computation (bit for bit where the
+// comment promises it, within 1e-15 where the full loop sums rounding noise to what is
+// exactly zero) and both against an independent reference: the region above the segment
+// clipped out of the rectangle or polygon in long double (Sutherland-Hodgman), its shoelace
+// area. Segments are drawn to land in every case (above, below, beside, crossing).
+#include <areal/format/vgeo.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace {
+
+using areal::format::LocalSegment;
+
+struct P {
+    long double x, y;
+};
+
+/// Keeps the part of `poly` where f(p) >= 0 (f affine, so edges are cut at its zero).
+template <class F>
+std::vector<P> clip(const std::vector<P>& poly, F f) {
+    std::vector<P> out;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        const P a = poly[i], b = poly[(i + 1) % poly.size()];
+        const long double fa = f(a), fb = f(b);
+        if (fa >= 0) out.push_back(a);
+        if ((fa >= 0) != (fb >= 0)) {
+            const long double t = fa / (fa - fb);
+            out.push_back({a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t});
+        }
+    }
+    return out;
+}
+
+long double area(const std::vector<P>& p) {
+    long double a = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const P u = p[i], v = p[(i + 1) % p.size()];
+        a += u.x * v.y - v.x * u.y;
+    }
+    return std::fabs(a) / 2;
+}
+
+/// The unit-weight field of s over the convex polygon: the area of its part with
+/// x0 <= x <= x1 and y below the segment's line (y < y_s(x), y downwards).
+long double reference(const LocalSegment& s, std::vector<P> poly) {
+    const long double x0 = s.x0, y0 = s.y0, x1 = s.x1, y1 = s.y1;
+    poly = clip(poly, [&](P p) { return p.x - x0; });
+    poly = clip(poly, [&](P p) { return x1 - p.x; });
+    poly = clip(poly, [&](P p) { return (y0 + (y1 - y0) * (p.x - x0) / (x1 - x0)) - p.y; });
+    return poly.size() < 3 ? 0 : area(poly);
+}
+
+struct Draw {
+    std::mt19937_64 rng{20261225};
+    double u(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+
+    /// A small convex quad (a jittered rectangle) inside [0.3, 0.7]^2.
+    std::vector<double> quad() {
+        const double cx = u(0.35, 0.65), cy = u(0.35, 0.65), w = u(0.01, 0.1), h = u(0.01, 0.1);
+        const double j = 0.2 * std::min(w, h);
+        return {cx - w + u(0, j), cy - h + u(0, j), cx + w - u(0, j), cy - h + u(0, j),
+                cx + w - u(0, j), cy + h - u(0, j), cx - w + u(0, j), cy + h - u(0, j)};
+    }
+    /// A segment in one of five places against [0.2, 0.8]^2's middle: 0 above it, 1 below
+    /// it, 2 beside it, 3 crossing it, 4 anywhere.
+    LocalSegment segment(int where) {
+        double x0 = u(0, 0.9), x1 = x0 + u(0.01, 1 - x0);
+        double y0 = u(0, 1), y1 = u(0, 1);
+        if (where == 0) y0 = u(0, 0.25), y1 = u(0, 0.25);
+        if (where == 1) y0 = u(0.75, 1), y1 = u(0.75, 1);
+        if (where == 2) x0 = u(0, 0.2), x1 = x0 + u(0.01, 0.25 - x0);
+        if (where == 3) y0 = u(0, 0.3), y1 = u(0.7, 1);
+        return {x0, y0, x1, y1};
+    }
+};
+
+std::vector<P> points(const std::vector<double>& xy) {
+    std::vector<P> p;
+    for (std::size_t i = 0; i + 1 < xy.size(); i += 2) p.push_back({xy[i], xy[i + 1]});
+    return p;
+}
+
+TEST(VgeoClosedForms, PolygonShortcutsMatchTheLoopAndTheClippedReference) {
+    Draw d;
+    int cases[4] = {0, 0, 0, 0};  // beside, above, below, crossing
+    for (int k = 0; k < 20000; ++k) {
+        const int where = k % 5;
+        const LocalSegment s = d.segment(where);
+        const std::vector<double> xy = d.quad();
+        const std::size_t n = xy.size() / 2;
+        const areal::format::PolygonBox box = areal::format::polygon_box(xy.data(), n);
+        const double loop = areal::format::segment_polygon_signed(s, xy.data(), n);
+        const double fast = areal::format::segment_polygon_signed(s, xy.data(), n, box);
+        const bool beside = s.x1 <= box.x0 || s.x0 >= box.x1;
+        const bool above = std::max(s.y0, s.y1) <= box.y0;
+        const bool below = std::min(s.y0, s.y1) >= box.y1;
+        if (beside || below) {
+            EXPECT_EQ(fast, loop) << k;  // the same terms in the same order
+        } else if (above) {
+            EXPECT_EQ(fast, 0.0) << k;
+            EXPECT_LE(std::fabs(loop), 1e-15) << k;  // what the loop's cancellation leaves
+        } else {
+            EXPECT_EQ(fast, loop) << k;  // no shortcut: the loop itself
+        }
+        cases[beside ? 0 : above ? 1 : below ? 2 : 3]++;
+        // Independent: the polygon is counter-clockwise in (x, y), so the enclosed region's
+        // integral is -fast (the sign rule of segment_polygon_signed). Quad areas are up to
+        // 0.04: 1e-15 absolute is ~1e-13 of them, long double's reference far finer.
+        const long double ref = reference(s, points(xy));
+        EXPECT_NEAR(-fast, double(ref), 1e-15) << k << " case " << where;
+        // The moments' m0 is the same integral.
+        const areal::format::Moments m =
+            areal::format::segment_polygon_moments(s, xy.data(), n, box);
+        const areal::format::Moments ml = areal::format::segment_polygon_moments(s, xy.data(), n);
+        if (beside || above) {
+            EXPECT_EQ(m.m0, 0.0);
+            EXPECT_EQ(m.mx, 0.0);
+            EXPECT_EQ(m.my, 0.0);
+            EXPECT_LE(std::fabs(ml.m0), 1e-15);
+        } else {
+            EXPECT_EQ(m.m0, ml.m0);
+            EXPECT_EQ(m.mx, ml.mx);
+            EXPECT_EQ(m.my, ml.my);
+        }
+        EXPECT_NEAR(-m.m0, double(ref), 1e-15) << k;
+    }
+    // Every branch was taken many times (the draw is fixed, so this guards the draw).
+    for (int c : cases) EXPECT_GT(c, 1000);
+}
+
+TEST(VgeoClosedForms, RectangleShortcutsMatchClampedAreaAndTheClippedReference) {
+    Draw d;
+    int above = 0, below = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const LocalSegment s = d.segment(k % 5);
+        const double a = d.u(0.2, 0.5), b = a + d.u(0.001, 0.3);
+        const double c = d.u(0.3, 0.5), e = c + d.u(0.001, 0.2);
+        const double fast = areal::format::segment_rect(s, a, b, c, e);
+        // The full computation, as segment_rect was before its shortcuts.
+        const double lo = std::max(a, s.x0), hi = std::min(b, s.x1);
+        const double full =
+            hi > lo ? areal::format::clamped_area(lo, hi, s.at(lo), s.at(hi), c, e) : 0.0;
+        EXPECT_EQ(fast, full) << k;  // bit for bit, shortcut or not
+        above += hi > lo && std::max(s.y0, s.y1) <= c;
+        below += hi > lo && std::min(s.y0, s.y1) >= e;
+        const long double ref = reference(s, {{a, c}, {b, c}, {b, e}, {a, e}});
+        EXPECT_NEAR(fast, double(ref), 1e-15) << k;
+    }
+    EXPECT_GT(above, 1000);
+    EXPECT_GT(below, 1000);
+}
+
+}  // namespace
