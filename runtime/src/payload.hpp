@@ -64,6 +64,9 @@ class UniformPayload {
 
     /// The mean of node `index` (NMEA's double when present).
     Rgba mean(std::uint32_t index) const;
+    /// The means are NMEA's doubles (format 1.1): mean * area is then the node's exact
+    /// integral to double rounding.
+    bool exact_means() const { return m_means != nullptr; }
 
     Rgba integrate_rect(std::uint32_t index, const LeafSquare& sq, const UnitRect& r) const;
     Rgba integrate_polygon(std::uint32_t index, const LeafSquare& sq, const Vec2* pts,
@@ -211,6 +214,7 @@ class Payloads {
     /// A node's mean (NMEA's double when present): what a covered internal node contributes
     /// per unit area.
     Rgba node_mean(std::uint32_t node_index) const { return m_uniform.mean(node_index); }
+    bool exact_means() const { return m_uniform.exact_means(); }
 
     const RasterPayload& raster() const { return m_raster; }
     const RasterBlockedPayload& raster_blocked() const { return m_blocked; }

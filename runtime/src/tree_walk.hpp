@@ -183,6 +183,15 @@ class TreeWalk {
         if (index >= m_count) return {};
         const format::Node& n = m_nodes[index];
         const bool uniform_leaf = n.first_child == 0 && n.payload == 0;
+        // A vector leaf the region covers: its exact mean (NMEA, computed by the packer from
+        // the same stored geometry) times its area, instead of a pass over its segments. A
+        // fragment's boundary leaves about half the children of each node it crosses
+        // covered. (Raster payload leaves keep their table: RBLK's sums are exact to the
+        // stored texels, which the mean is not required to be.)
+        if (n.first_child == 0 && !uniform_leaf &&
+            format::payload_kind(n.payload) == format::PayloadKind::vector &&
+            m_payloads.exact_means() && region.covers(sq))
+            return scaled(m_payloads.node_mean(index), sq.size * sq.size);
         if (uniform_leaf || (n.first_child == 0 && !approximated(level)))
             return region.leaf(m_payloads, n, index, sq);
         if (region.covers(sq)) return scaled(m_payloads.node_mean(index), sq.size * sq.size);
