@@ -102,6 +102,11 @@ struct LocalSegment {
         const double t = (x - x0) / (x1 - x0);
         return t <= 0.5 ? y0 + (y1 - y0) * t : y1 + (y0 - y1) * (1.0 - t);
     }
+    /// at(x) for x in [x0, x1], without the division at the ends, where at() gives the end
+    /// heights exactly (t = 0 or 1; only a -0 end height would come back as +0). A rectangle
+    /// that holds a segment's whole x-range asks only there. (The polygon forms keep at():
+    /// measured, the branch cost them more than the divisions it saves.)
+    double at_in(double x) const { return x == x0 ? y0 : (x == x1 ? y1 : at(x)); }
 };
 
 inline LocalSegment local_segment(const VgeoSegment& s) { return {s.x0, s.y0, s.x1, s.y1}; }
@@ -168,7 +173,7 @@ inline double segment_rect(const LocalSegment& s, double a, double b, double c, 
     // divisions. A strip-shaped fragment leaves most of a leaf's segments here.
     if (std::max(s.y0, s.y1) <= c) return 0.0;
     if (std::min(s.y0, s.y1) >= d) return (hi - lo) * (d - c);
-    return clamped_area(lo, hi, s.at(lo), s.at(hi), c, d);
+    return clamped_area(lo, hi, s.at_in(lo), s.at_in(hi), c, d);
 }
 
 /// The integral of the unit-weight field of one segment over the whole leaf [0,1]^2.
@@ -303,7 +308,7 @@ inline Moments segment_rect_moments(const LocalSegment& s, double a, double b, d
     const double lo = std::max(a, s.x0), hi = std::min(b, s.x1);
     if (!(hi > lo)) return m;
     if (std::max(s.y0, s.y1) <= c) return m;  // wholly above: as segment_rect
-    const double ya = s.at(lo), yb = s.at(hi);
+    const double ya = s.at_in(lo), yb = s.at_in(hi);
     if (ya <= c && yb <= c) return m;
     auto clamp = [&](double y) { return std::min(std::max(y, c), d); };
     const double dy = yb - ya;
