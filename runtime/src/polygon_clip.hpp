@@ -5,6 +5,7 @@
 #include <areal/areal.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace areal::detail {
@@ -118,7 +119,12 @@ inline bool inside_polygon(const Vec2* v, int n, double x, double y) {
     return in;
 }
 
-/// Every edge of p lies on the boundary of the square: p is the whole square (or nothing).
+/// p (clipped to the square) is the whole square: every edge lies on the square's boundary
+/// and p encloses it. A closed path along the boundary encloses the square once or not at
+/// all; "not at all" is a sliver clipped out of a polygon that runs along one of the
+/// square's lines (three collinear points on a node line: a rectangle given with its edge
+/// midpoints, a quad with three collinear corners), whose area is zero. Comparing with half
+/// the square's area tells the two apart whatever the rounding.
 inline bool fills_square(const Poly& p, double x0, double y0, double x1, double y1) {
     for (int i = 0; i < p.n; ++i) {
         const Vec2& a = p.v[i];
@@ -127,7 +133,7 @@ inline bool fills_square(const Poly& p, double x0, double y0, double x1, double 
         const bool horizontal = a.y == b.y && (a.y == y0 || a.y == y1);
         if (!vertical && !horizontal) return false;
     }
-    return true;
+    return std::fabs(signed_area(p.v, p.n)) > 0.5 * (x1 - x0) * (y1 - y0);
 }
 
 }  // namespace areal::detail

@@ -32,7 +32,7 @@ gtest_discover_tests(quad_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quad)
 # edge profile against the ordinary walks on a squeezed region, the cover with the walk's
 # approximation against the exact mode) and the blocked raster payload against the 64-bit
 # table (the raster fast paths on RBLK).
-add_executable(packed_quad_test clamp_profile_test.cpp vector_cover_test.cpp
+add_executable(packed_quad_test clamp_profile_test.cpp vector_cover_test.cpp polygon_on_node_lines_test.cpp
   blocked_quad_test.cpp)
 target_compile_definitions(packed_quad_test PRIVATE
   AREAL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

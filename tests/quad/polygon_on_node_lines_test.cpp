@@ -1,0 +1,98 @@
+// Polygons with collinear points on a node line of the tree (a rectangle given with its edge
+// midpoints, a quad with three collinear corners). Clipped to the square beside that line,
+// such a polygon leaves a zero-area sliver whose every edge lies on the square's boundary;
+// the walk once took that for "covers the square" and added the neighbour's whole integral
+// (polygon_clip.hpp's fills_square; found in review at stop 17, for internal nodes since the
+// polygon walk existed and for vector leaves once covered leaves took their mean). Each case
+// against an independent path: the rectangle's own integral (RectRegion) or the same
+// polygon without its collinear points.
+#include "vector_art.hpp"
+
+#include <areal/areal.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace areal {
+namespace {
+
+// Opaque art with an edge in every quadrant (a disc over the centre, a bar across the top
+// left), packed with a leaf budget of 4 segments so that the root splits: at finest level 1
+// the quadrants are vector leaves, at 3 they are internal nodes.
+const char* const ART = R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100"
+  viewBox="0 0 100 100">
+  <rect width="100" height="100" fill="#ffffff"/>
+  <circle cx="50" cy="50" r="30" fill="#202080"/>
+  <rect x="5" y="10" width="30" height="4" fill="#c03010"/>
+</svg>)svg";
+
+AreaIntegral polygon(const Texture& t, const std::vector<Vec2>& p) {
+    AreaIntegral out;
+    Error e;
+    EXPECT_EQ(t.integrate_polygon(p.data(), p.size(), SampleOptions{}, &out, &e), Status::ok)
+        << e.message;
+    return out;
+}
+
+// 1e-12: both sides are exact to the packed geometry; what separates them is the summation
+// order over a few dozen segments (values below 1).
+void expect_same(const AreaIntegral& a, const AreaIntegral& b, const char* what) {
+    EXPECT_NEAR(a.integral.r, b.integral.r, 1e-12) << what;
+    EXPECT_NEAR(a.integral.g, b.integral.g, 1e-12) << what;
+    EXPECT_NEAR(a.integral.b, b.integral.b, 1e-12) << what;
+    EXPECT_NEAR(a.integral.a, b.integral.a, 1e-12) << what;
+    EXPECT_NEAR(a.area, b.area, 1e-15) << what;
+}
+
+TEST(PolygonOnNodeLines, RectangleWithEdgeMidpointsIsTheRectangle) {
+    for (int level : {1, 3}) {
+        const VectorArt art = pack_art(ART, level, 4);
+        const Texture& t = *art.texture;
+        AreaIntegral rect;
+        ASSERT_EQ(t.integrate_rect(0, 0, 0.5, 0.5, SampleOptions{}, &rect), Status::ok);
+        EXPECT_NEAR(rect.integral.a, 0.25, 1e-12);  // opaque art: alpha is the area
+        const std::vector<Vec2> corners = {{0, 0}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
+        const std::vector<Vec2> midpoints = {{0, 0},     {0.25, 0},   {0.5, 0}, {0.5, 0.25},
+                                             {0.5, 0.5}, {0.25, 0.5}, {0, 0.5}, {0, 0.25}};
+        expect_same(polygon(t, corners), rect, "corners");
+        expect_same(polygon(t, midpoints), rect, "edge midpoints");
+        // The other quadrants, whose neighbours are the texture's inside.
+        AreaIntegral rect2;
+        ASSERT_EQ(t.integrate_rect(0.5, 0.5, 1, 1, SampleOptions{}, &rect2), Status::ok);
+        const std::vector<Vec2> midpoints2 = {{0.5, 0.5}, {0.75, 0.5}, {1, 0.5}, {1, 0.75},
+                                              {1, 1},     {0.75, 1},   {0.5, 1}, {0.5, 0.75}};
+        expect_same(polygon(t, midpoints2), rect2, "edge midpoints, bottom right");
+    }
+}
+
+TEST(PolygonOnNodeLines, QuadWithThreeCollinearCornersIsItsTriangle) {
+    for (int level : {1, 3}) {
+        const VectorArt art = pack_art(ART, level, 4);
+        const Texture& t = *art.texture;
+        // Three corners on the node line u = 0.5: the quad is the triangle of the other three.
+        const Vec2 quad[4] = {{0.5, 0}, {0.5, 0.25}, {0.5, 0.5}, {0.1, 0.25}};
+        QuadResult exact;
+        Error e;
+        ASSERT_EQ(t.integrate_quad_exact(quad, SampleOptions{}, &exact, &e), Status::ok)
+            << e.message;
+        const AreaIntegral triangle = polygon(t, {{0.5, 0}, {0.5, 0.5}, {0.1, 0.25}});
+        EXPECT_NEAR(triangle.integral.a, 0.1, 1e-12);  // base 0.5, height 0.4
+        AreaIntegral q;
+        q.integral = exact.integral;
+        q.area = exact.area;
+        expect_same(q, triangle, "integrate_quad_exact");
+        // The default path (exact where cheaper, or the cover within delta) agrees within
+        // delta x the value range (the art's channels lie in [0, 1]); alpha stays 1.
+        QuadOptions o;
+        o.delta = 0.05;
+        QuadResult def;
+        ASSERT_EQ(t.integrate_quad(quad, o, &def, &e), Status::ok) << e.message;
+        EXPECT_NEAR(def.color.a, 1.0, 1e-9);
+        EXPECT_NEAR(def.color.r, triangle.integral.r / triangle.area, 0.05);
+    }
+}
+
+}  // namespace
+}  // namespace areal
