@@ -3,10 +3,11 @@
 //
 // The article leaves the walk open ("the next article"); ours: descend from the root; a node
 // whose square the region covers contributes its mean times its area (NMEA's double mean,
-// SPEC.md 3.7, so the sum is exact to double rounding); a leaf integrates its part of the
-// region with its payload (payload.hpp: uniform mean * area, the raster table's O(1)
-// rectangle or Green's-theorem polygon, a vector leaf's local geometry); other nodes pass
-// the region clipped to each child square on. A raster file is one root payload leaf, so
+// SPEC.md 3.7, so the sum is exact to double rounding), and so does a vector leaf the region
+// covers (its mean is computed from the same stored geometry, SPEC.md 3.5); a leaf integrates
+// its part of the region with its payload (payload.hpp: uniform mean * area, the raster
+// table's O(1) rectangle or Green's-theorem polygon, a vector leaf's local geometry); other
+// nodes pass the region clipped to each child square on. A raster file is one root payload leaf, so
 // the walk is one dispatch: the raster fast path is this walk meeting that leaf.
 //
 // The region is a type with five operations (RectRegion, PolyRegion, and clamp's EdgeRegion

@@ -19,6 +19,7 @@ if(TARGET areal_packer)
   add_executable(raster_blocked_api_test blocked_api_test.cpp)
   target_compile_definitions(raster_blocked_api_test PRIVATE
     AREAL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+  target_include_directories(raster_blocked_api_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_link_libraries(raster_blocked_api_test PRIVATE areal::areal areal_packer
     OpenImageIO::OpenImageIO GTest::gtest_main areal_warnings)
   gtest_discover_tests(raster_blocked_api_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS raster)

@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "unique_temp_path.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -49,7 +51,7 @@ Packed pack(const std::string& path, RasterPayloadChoice payload) {
 }
 
 std::string float_image() {
-    const std::string path = (fs::temp_directory_path() / "areal_h6_float.exr").string();
+    const std::string path = ::test::unique_temp_path("areal_h6_float", ".exr");
     const int w = 70, h = 45;
     std::vector<float> px(std::size_t(w) * h * 3);
     for (int j = 0; j < h; ++j)
@@ -86,7 +88,13 @@ double mean_difference(const areal::Rgba& a, const areal::Rgba& b, double area) 
 }
 
 TEST(BlockedApi, MatchesTheSixtyFourBitTableOverEveryWrapMode) {
-    for (const Case& c : cases()) {
+    const std::vector<Case> all = cases();
+    // The float image is this test's own temporary file: removed however the test ends.
+    const struct Remove {
+        std::string path;
+        ~Remove() { std::remove(path.c_str()); }
+    } float_file{all.back().path};
+    for (const Case& c : all) {
         const Packed blocked = pack(c.path, RasterPayloadChoice::blocked);
         const Packed exact = pack(c.path, RasterPayloadChoice::exact64);
         ASSERT_TRUE(blocked.texture) << c.path;

@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <random>
 #include <vector>
 
@@ -100,18 +102,19 @@ TEST(VgeoClosedForms, PolygonShortcutsMatchTheLoopAndTheClippedReference) {
         const bool beside = s.x1 <= box.x0 || s.x0 >= box.x1;
         const bool above = std::max(s.y0, s.y1) <= box.y0;
         const bool below = std::min(s.y0, s.y1) >= box.y1;
+        // (Where no shortcut applies both sides are the loop itself: nothing to compare.)
         if (beside || below) {
             EXPECT_EQ(fast, loop) << k;  // the same terms in the same order
         } else if (above) {
             EXPECT_EQ(fast, 0.0) << k;
             EXPECT_LE(std::fabs(loop), 1e-15) << k;  // what the loop's cancellation leaves
-        } else {
-            EXPECT_EQ(fast, loop) << k;  // no shortcut: the loop itself
         }
         cases[beside ? 0 : above ? 1 : below ? 2 : 3]++;
         // Independent: the polygon is counter-clockwise in (x, y), so the enclosed region's
         // integral is -fast (the sign rule of segment_polygon_signed). Quad areas are up to
-        // 0.04: 1e-15 absolute is ~1e-13 of them, long double's reference far finer.
+        // 0.04: 1e-15 absolute is 2.5e-14 of the largest, about 25 times the rounding of a
+        // few dozen double terms, and far below the area a wrong shortcut would add or drop;
+        // the long-double reference is finer still.
         const long double ref = reference(s, points(xy));
         EXPECT_NEAR(-fast, double(ref), 1e-15) << k << " case " << where;
         // The moments' m0 is the same integral.
@@ -123,10 +126,8 @@ TEST(VgeoClosedForms, PolygonShortcutsMatchTheLoopAndTheClippedReference) {
             EXPECT_EQ(m.mx, 0.0);
             EXPECT_EQ(m.my, 0.0);
             EXPECT_LE(std::fabs(ml.m0), 1e-15);
-        } else {
-            EXPECT_EQ(m.m0, ml.m0);
-            EXPECT_EQ(m.mx, ml.mx);
-            EXPECT_EQ(m.my, ml.my);
+            EXPECT_LE(std::fabs(ml.mx), 1e-15);
+            EXPECT_LE(std::fabs(ml.my), 1e-15);
         }
         EXPECT_NEAR(-m.m0, double(ref), 1e-15) << k;
     }
@@ -151,6 +152,32 @@ TEST(VgeoClosedForms, RectangleShortcutsMatchClampedAreaAndTheClippedReference) 
         below += hi > lo && std::min(s.y0, s.y1) >= e;
         const long double ref = reference(s, {{a, c}, {b, c}, {b, e}, {a, e}});
         EXPECT_NEAR(fast, double(ref), 1e-15) << k;
+        // The moments: m0 is the same area, and the shortcut (wholly above: zero) and the
+        // stored end heights (at_in) leave the loop's value bit for bit.
+        const areal::format::Moments m = areal::format::segment_rect_moments(s, a, b, c, e);
+        EXPECT_NEAR(m.m0, double(ref), 1e-15) << k;
+        if (hi > lo && std::max(s.y0, s.y1) > c) {
+            const double ya = s.at(lo), yb = s.at(hi);
+            if (!(ya <= c && yb <= c)) {
+                areal::format::Moments loop;  // segment_rect_moments' loop, with at()
+                const double dy = yb - ya;
+                areal::format::for_each_clamp_piece(ya, yb, c, e, [&](double t0, double t1) {
+                    const double ym = ya + dy * (0.5 * (t0 + t1));
+                    if (ym <= c) return;
+                    const double h0 = ym >= e ? e : std::min(std::max(ya + dy * t0, c), e);
+                    const double h1 = ym >= e ? e : std::min(std::max(ya + dy * t1, c), e);
+                    areal::format::add_slab(&loop, lo + (hi - lo) * t0, lo + (hi - lo) * t1, h0, h1,
+                                            c);
+                });
+                EXPECT_EQ(m.m0, loop.m0) << k;
+                EXPECT_EQ(m.mx, loop.mx) << k;
+                EXPECT_EQ(m.my, loop.my) << k;
+            }
+        } else {
+            EXPECT_EQ(m.m0, 0.0);
+            EXPECT_EQ(m.mx, 0.0);
+            EXPECT_EQ(m.my, 0.0);
+        }
     }
     EXPECT_GT(above, 1000);
     EXPECT_GT(below, 1000);
