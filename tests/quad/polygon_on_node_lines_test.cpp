@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace areal {
@@ -92,6 +93,43 @@ TEST(PolygonOnNodeLines, QuadWithThreeCollinearCornersIsItsTriangle) {
         EXPECT_NEAR(def.color.a, 1.0, 1e-9);
         EXPECT_NEAR(def.color.r, triangle.integral.r / triangle.area, 0.05);
     }
+}
+
+// The property behind both cases, on random polygons: inserting points on a polygon's own
+// edges does not change its integral. Vertices are snapped to 1/16 (node lines of levels 1
+// to 4) so that edges run along node lines and inserted points land on them, on a tree four
+// levels deep; rectangles and trapezoids with their edges cut in 2, 3 or 4. On the previous
+// fills_square about 3,000 of these comparisons failed.
+TEST(PolygonOnNodeLines, PointsInsertedOnEdgesChangeNothing) {
+    const VectorArt art = pack_art(ART, 4, 4);
+    const Texture& t = *art.texture;
+    std::mt19937_64 rng(20261225);
+    std::uniform_int_distribution<int> grid(0, 16);
+    int checked = 0;
+    for (int k = 0; k < 2000; ++k) {
+        // An axis-aligned rectangle or a quad sharing two sides with one, on the 1/16 grid.
+        const int a = grid(rng), b = grid(rng), c = grid(rng), d = grid(rng);
+        if (a == b || c == d) continue;
+        const double u0 = std::min(a, b) / 16.0, u1 = std::max(a, b) / 16.0;
+        const double v0 = std::min(c, d) / 16.0, v1 = std::max(c, d) / 16.0;
+        const double lean = (k % 3) * 0.25 * (u1 - u0);  // 0: rectangle; else a trapezoid
+        const std::vector<Vec2> quad = {{u0, v0}, {u1, v0}, {u1 - lean, v1}, {u0, v1}};
+        // 2, 3 or 4 points per edge: which of them leaves a sliver in the clip depends on
+        // the count (2 did on the previous fills_square, 4 did not).
+        const int per_edge = 2 + k % 3;
+        std::vector<Vec2> dense;
+        for (std::size_t i = 0; i < quad.size(); ++i) {
+            const Vec2 p = quad[i], q = quad[(i + 1) % quad.size()];
+            for (int j = 0; j < per_edge; ++j) {
+                const double f = double(j) / per_edge;
+                dense.push_back({p.x + (q.x - p.x) * f, p.y + (q.y - p.y) * f});
+            }
+        }
+        const AreaIntegral plain = polygon(t, quad), many = polygon(t, dense);
+        expect_same(many, plain, "inserted points");
+        ++checked;
+    }
+    EXPECT_GT(checked, 1500);
 }
 
 }  // namespace
