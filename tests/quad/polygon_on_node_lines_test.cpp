@@ -9,11 +9,15 @@
 #include "vector_art.hpp"
 
 #include <areal/areal.hpp>
+#include <areal/packer/pack.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace areal {
@@ -100,9 +104,8 @@ TEST(PolygonOnNodeLines, QuadWithThreeCollinearCornersIsItsTriangle) {
 // to 4) so that edges run along node lines and inserted points land on them, on a tree four
 // levels deep; rectangles and trapezoids with their edges cut in 2, 3 or 4. On the previous
 // fills_square about 3,000 of these comparisons failed.
-TEST(PolygonOnNodeLines, PointsInsertedOnEdgesChangeNothing) {
-    const VectorArt art = pack_art(ART, 4, 4);
-    const Texture& t = *art.texture;
+/// The property on texture t; returns how many polygons were compared.
+int expect_insertions_change_nothing(const Texture& t, const char* what) {
     std::mt19937_64 rng(20261225);
     std::uniform_int_distribution<int> grid(0, 16);
     int checked = 0;
@@ -125,12 +128,28 @@ TEST(PolygonOnNodeLines, PointsInsertedOnEdgesChangeNothing) {
                 dense.push_back({p.x + (q.x - p.x) * f, p.y + (q.y - p.y) * f});
             }
         }
-        const AreaIntegral plain = polygon(t, quad), many = polygon(t, dense);
-        expect_same(many, plain, "inserted points");
+        expect_same(polygon(t, dense), polygon(t, quad), what);
         ++checked;
     }
-    EXPECT_GT(checked, 1500);
+    return checked;
 }
 
+TEST(PolygonOnNodeLines, PointsInsertedOnEdgesChangeNothing) {
+    const VectorArt art = pack_art(ART, 4, 4);
+    EXPECT_GT(expect_insertions_change_nothing(*art.texture, "vector tree"), 1500);
+    // A raster tree too: the sprite's transparent surroundings are uniform leaves beside
+    // blocked-raster leaves (RBLK, areal-pack's default), walked by the same tree walk.
+    packer::PackOptions o;
+    const std::vector<std::uint8_t> bytes =
+        packer::pack_to_memory(std::string(AREAL_SAMPLES_DIR) + "/sprite_rgba.png", o);
+    std::vector<std::uint64_t> words((bytes.size() + 7) / 8);
+    std::memcpy(words.data(), bytes.data(), bytes.size());
+    Error e;
+    const std::shared_ptr<const Texture> sprite =
+        Texture::open_memory(words.data(), bytes.size(), &e);
+    ASSERT_TRUE(sprite) << e.message;
+    ASSERT_GT(sprite->info().node_count, 1u);  // a tree, not one root payload leaf
+    EXPECT_GT(expect_insertions_change_nothing(*sprite, "raster tree"), 1500);
+}
 }  // namespace
 }  // namespace areal
