@@ -66,7 +66,8 @@ if [ "${1:-}" = --drive ]; then
     until_shot() {
         k=$1 ref=$2 want=$3
         shift 3
-        while [ "$k" -lt 60 ]; do
+        stop=$((k + 50))
+        while [ "$k" -lt "$stop" ]; do
             shoot "$k"
             if "$view" --compare "areal-view-$k.png" "$ref" "$@" > /dev/null 2>&1; then
                 [ "$want" = ok ] && { echo "$k"; return 0; }
@@ -77,6 +78,31 @@ if [ "${1:-}" = --drive ]; then
             sleep 0.1
         done
         echo "screenshots up to $k never $want against $ref" >&2
+        return 1
+    }
+    # gesture_until_differs N XDOTOOL_ARGS...: the mouse gesture, then screenshots from N on
+    # until one differs from the exact frame; prints the last N used. A gesture whose events
+    # GLFW did not see (on a loaded machine a drag was missed: once the pan, once the orbit,
+    # which failed a CI run) is repeated, up to three times, after ten unchanged shots.
+    gesture_until_differs() {
+        k=$1
+        shift
+        for attempt in 1 2 3; do
+            xdotool "$@"
+            j=0
+            while [ $j -lt 10 ]; do
+                shoot "$k"
+                if ! "$view" --compare "areal-view-$k.png" exact.png --max-rmse 0.01 \
+                    > /dev/null 2>&1; then
+                    echo "$k"
+                    return 0
+                fi
+                k=$((k + 1))
+                j=$((j + 1))
+                sleep 0.1
+            done
+            echo "gesture attempt $attempt: no change in ten screenshots" >&2
+        done
         return 1
     }
 
@@ -116,24 +142,22 @@ if [ "${1:-}" = --drive ]; then
     wait_title "areal  delta 0.05  "
     xdotool key --window "$win" 4
     wait_title exact
-    xdotool mousemove --window "$win" 20 24 mousedown 1 mousemove --window "$win" 44 24 \
-        mouseup 1
-    last=$(until_shot 7 exact.png differs --max-rmse 0.01)
+    # Drags in steps, each given time to arrive.
+    last=$(gesture_until_differs 7 mousemove --window "$win" 20 24 sleep 0.1 mousedown 1 \
+        sleep 0.1 mousemove --window "$win" 32 24 sleep 0.1 mousemove --window "$win" 44 24 \
+        sleep 0.1 mouseup 1)
     echo "orbit: screenshot $last differs from the exact frame"
     xdotool key --window "$win" r
     last=$(until_shot $((last + 1)) exact.png ok $SAME)
     echo "reset: screenshot $last matches the exact frame"
-    xdotool mousemove --window "$win" 32 24 sleep 0.1 click 4 sleep 0.1 click 4 sleep 0.1 click 4
-    last=$(until_shot $((last + 1)) exact.png differs --max-rmse 0.01)
+    last=$(gesture_until_differs $((last + 1)) mousemove --window "$win" 32 24 sleep 0.1 \
+        click 4 sleep 0.1 click 4 sleep 0.1 click 4)
     echo "zoom: screenshot $last differs from the exact frame"
     xdotool key --window "$win" r
     last=$(until_shot $((last + 1)) exact.png ok $SAME)
-    # In steps, each given time to arrive (a drag whose events came in one burst was once
-    # missed under load).
-    xdotool mousemove --window "$win" 20 24 sleep 0.1 mousedown 3 sleep 0.1 \
-        mousemove --window "$win" 30 27 sleep 0.1 mousemove --window "$win" 40 30 sleep 0.1 \
-        mouseup 3
-    last=$(until_shot $((last + 1)) exact.png differs --max-rmse 0.01)
+    last=$(gesture_until_differs $((last + 1)) mousemove --window "$win" 20 24 sleep 0.1 \
+        mousedown 3 sleep 0.1 mousemove --window "$win" 30 27 sleep 0.1 \
+        mousemove --window "$win" 40 30 sleep 0.1 mouseup 3)
     echo "pan: screenshot $last differs from the exact frame"
     xdotool key --window "$win" r
     last=$(until_shot $((last + 1)) exact.png ok $SAME)
