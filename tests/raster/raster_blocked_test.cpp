@@ -16,7 +16,6 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -284,47 +283,6 @@ TEST(Collapse, AbsentBlocksAreNeverRead) {
     ASSERT_TRUE(a.block_sums(32, 3, 48, 32, x));
     EXPECT_EQ(x[1], y[1]);
     EXPECT_FALSE(b.block_sums(10, 0, 20, 5, y));
-}
-
-}  // namespace
-}  // namespace areal::test
-
-namespace areal::test {
-namespace {
-
-/// Not a check: prints the payload-level cost of integrate() beside RSAT's on the same
-/// rectangles (no tree walk, no wrap), so docs can separate the two. Bounded work (~0.2 s).
-TEST(Speed, PayloadIntegrateBesideRsat) {
-    const Image im = random_image(1024, 1024, 3, 6);
-    const Section sec(build(im).section);
-    const detail::RasterBlocked rb = sec.view();
-    const RsatReference ref(im, rsat_fraction_bits(1024, 1024));
-    std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> u01(0, 1);
-    std::vector<detail::UnitRect> rects(100000);
-    for (auto& r : rects) {
-        const double lu = std::exp(std::log(1e-6) * u01(rng)),
-                     lv = std::exp(std::log(1e-6) * u01(rng));
-        r.u0 = u01(rng) * (1 - lu);
-        r.v0 = u01(rng) * (1 - lv);
-        r.u1 = r.u0 + lu;
-        r.v1 = r.v0 + lv;
-    }
-    double sink = 0;
-    auto time = [&](auto&& f) {
-        const auto t0 = std::chrono::steady_clock::now();
-        for (const auto& r : rects) sink += f(r).r;
-        return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
-                   .count() /
-               double(rects.size());
-    };
-    for (int rep = 0; rep < 2; ++rep) {
-        const double a = time([&](const detail::UnitRect& r) { return rb.integrate(r); });
-        const double b = time([&](const detail::UnitRect& r) { return ref.sat.integrate(r); });
-        std::printf("payload integrate(): RBLK %.1f ns, RSAT %.1f ns (mean per call), ratio %.2f\n",
-                    a, b, a / b);
-    }
-    EXPECT_NE(sink, 0.0);
 }
 
 }  // namespace
