@@ -13,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -102,7 +104,8 @@ TEST(PolygonOnNodeLines, QuadWithThreeCollinearCornersIsItsTriangle) {
 // The property behind both cases, on random polygons: inserting points on a polygon's own
 // edges does not change its integral. Vertices are snapped to 1/16 (node lines of levels 1
 // to 4) so that edges run along node lines and inserted points land on them, on a tree four
-// levels deep; rectangles and trapezoids with their edges cut in 2, 3 or 4. On the previous
+// levels deep; rectangles and trapezoids with their edges cut in 2, 3 or 4, and the cut
+// polygon again reversed and started at another vertex. On the previous
 // fills_square about 3,000 of these comparisons failed.
 /// The property on texture t; returns how many polygons were compared.
 int expect_insertions_change_nothing(const Texture& t, const char* what) {
@@ -128,7 +131,13 @@ int expect_insertions_change_nothing(const Texture& t, const char* what) {
                 dense.push_back({p.x + (q.x - p.x) * f, p.y + (q.y - p.y) * f});
             }
         }
-        expect_same(polygon(t, dense), polygon(t, quad), what);
+        const AreaIntegral plain = polygon(t, quad);
+        expect_same(polygon(t, dense), plain, what);
+        // The same region, its vertices the other way round and starting elsewhere.
+        std::vector<Vec2> turned(dense.rbegin(), dense.rend());
+        std::rotate(turned.begin(), turned.begin() + std::ptrdiff_t(k % turned.size()),
+                    turned.end());
+        expect_same(polygon(t, turned), plain, what);
         ++checked;
     }
     return checked;
