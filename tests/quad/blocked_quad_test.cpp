@@ -8,6 +8,8 @@
 // grid, the bound tests/raster/blocked_api_test.cpp derives), plus 2^-25 for RSAT's own
 // fixed point. Independently, each must be within delta x range of the 64-bit table's exact
 // mode (eq. 5), the range measured over the image's texels.
+#include "packed_in_memory.hpp"
+
 #include <areal/areal.hpp>
 #include <areal/packer/pack.hpp>
 
@@ -25,30 +27,12 @@
 namespace areal {
 namespace {
 
-struct Packed {
-    std::vector<std::uint64_t> words;
-    std::shared_ptr<const Texture> texture;
-};
-
-Packed pack(const std::string& path, packer::RasterPayloadChoice payload) {
-    packer::PackOptions o;
-    o.payload = payload;
-    const std::vector<std::uint8_t> bytes = packer::pack_to_memory(path, o);
-    Packed p;
-    p.words.resize((bytes.size() + 7) / 8);
-    std::memcpy(p.words.data(), bytes.data(), bytes.size());
-    Error e;
-    p.texture = Texture::open_memory(p.words.data(), bytes.size(), &e);
-    if (!p.texture) throw std::runtime_error(e.message);
-    return p;
-}
-
 double channel(const Rgba& c, int k) { return k == 0 ? c.r : k == 1 ? c.g : k == 2 ? c.b : c.a; }
 
 void check_image(const std::string& name, double bound) {
     const std::string path = std::string(AREAL_SAMPLES_DIR) + "/" + name;
-    const Packed blocked = pack(path, packer::RasterPayloadChoice::blocked);
-    const Packed exact64 = pack(path, packer::RasterPayloadChoice::exact64);
+    const PackedInMemory blocked = pack_raster(path, packer::RasterPayloadChoice::blocked);
+    const PackedInMemory exact64 = pack_raster(path, packer::RasterPayloadChoice::exact64);
     const double W = double(exact64.texture->info().source_width);
     const double H = double(exact64.texture->info().source_height);
     // The value range over the texels (each the exact mean over its square).

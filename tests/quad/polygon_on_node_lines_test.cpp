@@ -6,6 +6,7 @@
 // polygon walk existed and for vector leaves once covered leaves took their mean). Each case
 // against an independent path: the rectangle's own integral (RectRegion) or the same
 // polygon without its collinear points.
+#include "packed_in_memory.hpp"
 #include "vector_art.hpp"
 
 #include <areal/areal.hpp>
@@ -16,8 +17,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
-#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -148,17 +147,9 @@ TEST(PolygonOnNodeLines, PointsInsertedOnEdgesChangeNothing) {
     EXPECT_GT(expect_insertions_change_nothing(*art.texture, "vector tree"), 1500);
     // A raster tree too: the sprite's transparent surroundings are uniform leaves beside
     // blocked-raster leaves (RBLK, areal-pack's default), walked by the same tree walk.
-    packer::PackOptions o;
-    const std::vector<std::uint8_t> bytes =
-        packer::pack_to_memory(std::string(AREAL_SAMPLES_DIR) + "/sprite_rgba.png", o);
-    std::vector<std::uint64_t> words((bytes.size() + 7) / 8);
-    std::memcpy(words.data(), bytes.data(), bytes.size());
-    Error e;
-    const std::shared_ptr<const Texture> sprite =
-        Texture::open_memory(words.data(), bytes.size(), &e);
-    ASSERT_TRUE(sprite) << e.message;
-    ASSERT_GT(sprite->info().node_count, 1u);  // a tree, not one root payload leaf
-    EXPECT_GT(expect_insertions_change_nothing(*sprite, "raster tree"), 1500);
+    const PackedInMemory sprite = pack_raster(std::string(AREAL_SAMPLES_DIR) + "/sprite_rgba.png");
+    ASSERT_GT(sprite.texture->info().node_count, 1u);  // a tree, not one root payload leaf
+    EXPECT_GT(expect_insertions_change_nothing(*sprite.texture, "raster tree"), 1500);
 }
 }  // namespace
 }  // namespace areal

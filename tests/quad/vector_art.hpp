@@ -15,13 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "packed_in_memory.hpp"
 #include "unique_temp_path.hpp"
 
 namespace areal {
 
-struct VectorArt {
-    std::vector<std::uint64_t> words;  ///< the packed bytes, 8-byte aligned
-    std::shared_ptr<const Texture> texture;
+struct VectorArt : PackedInMemory {
     packer::VectorPackSummary summary;
 };
 
@@ -36,11 +35,7 @@ inline VectorArt pack_art(const char* svg, int max_level, std::uint32_t leaf_bud
     VectorArt r;
     const std::vector<std::uint8_t> bytes = packer::pack_vector_to_memory(path, o, &r.summary);
     std::remove(path.c_str());
-    r.words.resize((bytes.size() + 7) / 8);
-    std::copy(bytes.begin(), bytes.end(), reinterpret_cast<std::uint8_t*>(r.words.data()));
-    Error err;
-    r.texture = Texture::open_memory(r.words.data(), bytes.size(), &err);
-    if (!r.texture) throw std::runtime_error(err.message);
+    static_cast<PackedInMemory&>(r) = open_packed(bytes);
     return r;
 }
 

@@ -18,41 +18,15 @@
 #include <string>
 #include <vector>
 
+#include "long_double_polygon.hpp"
 #include "vector_test_util.hpp"
 
 namespace areal::vtest {
 namespace {
 
-struct P {
-    long double x, y;
-};
-
-long double shoelace(const std::vector<P>& poly) {
-    long double twice = 0;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const P& a = poly[i];
-        const P& b = poly[(i + 1) % poly.size()];
-        twice += a.x * b.y - b.x * a.y;
-    }
-    return std::fabs(twice) / 2;
-}
-
-/// Clips to one half-plane keep(p) >= 0 with the crossing on the line keep = 0.
-template <class Keep>
-std::vector<P> clip(const std::vector<P>& in, Keep keep) {
-    std::vector<P> out;
-    for (std::size_t i = 0; i < in.size(); ++i) {
-        const P& a = in[i];
-        const P& b = in[(i + 1) % in.size()];
-        const long double ka = keep(a), kb = keep(b);
-        if (ka >= 0) out.push_back(a);
-        if ((ka >= 0) != (kb >= 0)) {
-            const long double t = ka / (ka - kb);
-            out.push_back({a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t});
-        }
-    }
-    return out;
-}
+using ld::clip;
+using ld::P;
+using ld::shoelace;
 
 /// Area of a simple polygon inside [u0,u1] x [v0,v1] (clipping a simple polygon to a convex
 /// box leaves a polygon, possibly with zero-width bridges along the box, of the right area).

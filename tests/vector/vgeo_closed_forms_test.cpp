@@ -15,38 +15,15 @@
 #include <random>
 #include <vector>
 
+#include "long_double_polygon.hpp"
+
 namespace {
 
 using areal::format::LocalSegment;
 
-struct P {
-    long double x, y;
-};
-
-/// Keeps the part of `poly` where f(p) >= 0 (f affine, so edges are cut at its zero).
-template <class F>
-std::vector<P> clip(const std::vector<P>& poly, F f) {
-    std::vector<P> out;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const P a = poly[i], b = poly[(i + 1) % poly.size()];
-        const long double fa = f(a), fb = f(b);
-        if (fa >= 0) out.push_back(a);
-        if ((fa >= 0) != (fb >= 0)) {
-            const long double t = fa / (fa - fb);
-            out.push_back({a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t});
-        }
-    }
-    return out;
-}
-
-long double area(const std::vector<P>& p) {
-    long double a = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const P u = p[i], v = p[(i + 1) % p.size()];
-        a += u.x * v.y - v.x * u.y;
-    }
-    return std::fabs(a) / 2;
-}
+using areal::vtest::ld::clip;
+using areal::vtest::ld::P;
+using areal::vtest::ld::shoelace;
 
 /// The unit-weight field of s over the convex polygon: the area of its part with
 /// x0 <= x <= x1 and y below the segment's line (y < y_s(x), y downwards).
@@ -55,7 +32,7 @@ long double reference(const LocalSegment& s, std::vector<P> poly) {
     poly = clip(poly, [&](P p) { return p.x - x0; });
     poly = clip(poly, [&](P p) { return x1 - p.x; });
     poly = clip(poly, [&](P p) { return (y0 + (y1 - y0) * (p.x - x0) / (x1 - x0)) - p.y; });
-    return poly.size() < 3 ? 0 : area(poly);
+    return poly.size() < 3 ? 0 : shoelace(poly);
 }
 
 struct Draw {

@@ -60,13 +60,12 @@ if [ "${1:-}" = --drive ]; then
         shoot "$1"
         "$view" --compare "areal-view-$1.png" "$2" $SAME --diff-out "$3_diff.png"
     }
-    # until_shot N REF ok|differs BOUNDS...: screenshots from N on until one compares as
-    # asked with REF (the frame after an orbit or reset may not be shown yet); prints the
-    # last N used.
-    until_shot() {
-        k=$1 ref=$2 want=$3
-        shift 3
-        stop=$((k + 50))
+    # shots_until N COUNT REF ok|differs BOUNDS...: screenshots from N on, at most COUNT of
+    # them, until one compares as asked with REF (the frame after an orbit or reset may not
+    # be shown yet); prints the last N used, or fails quietly.
+    shots_until() {
+        k=$1 stop=$(($1 + $2)) ref=$3 want=$4
+        shift 4
         while [ "$k" -lt "$stop" ]; do
             shoot "$k"
             if "$view" --compare "areal-view-$k.png" "$ref" "$@" > /dev/null 2>&1; then
@@ -77,30 +76,28 @@ if [ "${1:-}" = --drive ]; then
             k=$((k + 1))
             sleep 0.1
         done
-        echo "screenshots up to $k never $want against $ref" >&2
         return 1
     }
-    # gesture_until_differs N XDOTOOL_ARGS...: the mouse gesture, then screenshots from N on
-    # until one differs from the exact frame; prints the last N used. A gesture whose events
-    # GLFW did not see (on a loaded machine a drag was missed: once the pan, once the orbit,
-    # which failed a CI run) is repeated, up to three times, after ten unchanged shots.
+    # until_shot N REF ok|differs BOUNDS...: shots_until with 50 screenshots, saying so when
+    # none compared as asked.
+    until_shot() {
+        first=$1 reference=$2 wanted=$3
+        shift
+        shots_until "$first" 50 "$@" && return 0
+        echo "50 screenshots from $first never $wanted against $reference" >&2
+        return 1
+    }
+    # gesture_until_differs N XDOTOOL_ARGS...: the mouse gesture, then up to ten screenshots
+    # from N on until one differs from the exact frame; prints the last N used. A gesture
+    # whose events GLFW did not see (on a loaded machine a drag was missed: once the pan,
+    # once the orbit, which failed a CI run) is repeated, up to three times.
     gesture_until_differs() {
-        k=$1
+        g=$1
         shift
         for attempt in 1 2 3; do
             xdotool "$@"
-            j=0
-            while [ $j -lt 10 ]; do
-                shoot "$k"
-                if ! "$view" --compare "areal-view-$k.png" exact.png --max-rmse 0.01 \
-                    > /dev/null 2>&1; then
-                    echo "$k"
-                    return 0
-                fi
-                k=$((k + 1))
-                j=$((j + 1))
-                sleep 0.1
-            done
+            shots_until "$g" 10 exact.png differs --max-rmse 0.01 && return 0
+            g=$((g + 10))
             echo "gesture attempt $attempt: no change in ten screenshots" >&2
         done
         return 1
