@@ -10,6 +10,7 @@
 #include "rgba_math.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -57,6 +58,8 @@ RasterBlocked::RasterBlocked(const void* section, std::uint64_t size) {
     m_blocks_x = int(rec.blocks_x);
     m_blocks_y = int(rec.blocks_y);
     m_layout = rec.layout;
+    static std::atomic<std::uint64_t> next_identity{1};
+    m_identity = next_identity.fetch_add(1, std::memory_order_relaxed);
     m_unit = std::ldexp(1.0, -rec.fraction_bits);
     m_texel_area = 1.0 / (double(m_width) * double(m_height));
     m_bytes_per_texel = double(size) * m_texel_area;
@@ -87,18 +90,28 @@ void RasterBlocked::prefetch_local(const Block& b, int x, int y) const {
     __builtin_prefetch(b.bits + (bit >> 3));
 }
 
+template <class Fn>
+decltype(auto) RasterBlocked::with_channels(Fn&& fn) const {
+    switch (m_channels) {
+        case 1: return fn(std::integral_constant<int, 1>{});
+        case 2: return fn(std::integral_constant<int, 2>{});
+        case 3: return fn(std::integral_constant<int, 3>{});
+        default: return fn(std::integral_constant<int, 4>{});
+    }
+}
+
+template <int C>
 bool RasterBlocked::load_block(int bx, int by, Block* b) const {
     const std::uint8_t* p = block_start(bx, by);
     if (p == nullptr) return false;
     fmt::RasterBlockHeader h;
     std::memcpy(&h, p, sizeof h);
     unsigned eo = 0, lo = 0;
-    const std::size_t C = std::size_t(m_channels);
     if (m_layout == fmt::RBLK_LAYOUT_PACKED) {
         // Five fields of predictor_bits[c] per channel after the corners (SPEC.md 3.6.2).
-        const std::uint8_t* fields = p + sizeof h + 8 * C;
+        const std::uint8_t* fields = p + sizeof h + 8 * std::size_t(C);
         unsigned width[4] = {1, 1, 1, 1}, offset[4] = {0, 0, 0, 0}, stride = 0;
-        for (int c = 0; c < m_channels; ++c) {
+        for (int c = 0; c < C; ++c) {
             width[c] = std::clamp<unsigned>(h.predictor_bits[c], 1, fmt::RBLK_MAX_PREDICTOR_BITS);
             offset[c] = stride;
             stride += width[c];
@@ -106,21 +119,22 @@ bool RasterBlocked::load_block(int bx, int by, Block* b) const {
         std::uint64_t* const out[fmt::RBLK_PREDICTOR_FIELDS] = {b->bias, b->slope_x, b->slope_y,
                                                                 b->top_slope, b->left_slope};
         for (unsigned k = 0; k < fmt::RBLK_PREDICTOR_FIELDS; ++k)
-            for (int c = 0; c < m_channels; ++c)
+            for (int c = 0; c < C; ++c)
                 out[k][c] = field(fields, std::uint64_t(k) * stride + offset[c], width[c]);
         b->bits = fields + (std::uint64_t(fmt::RBLK_PREDICTOR_FIELDS) * stride + 7) / 8;
     } else {
-        for (int c = 0; c < m_channels; ++c) {
+        for (int c = 0; c < C; ++c) {
             const std::uint8_t* w = p + sizeof h + 8 * std::size_t(c);
-            std::memcpy(&b->bias[c], w + 8 * C, 8);  // two's complement i64 read as u64
-            std::memcpy(&b->slope_x[c], w + 16 * C, 8);
-            std::memcpy(&b->slope_y[c], w + 24 * C, 8);
-            std::memcpy(&b->top_slope[c], w + 32 * C, 8);
-            std::memcpy(&b->left_slope[c], w + 40 * C, 8);
+            std::memcpy(&b->bias[c], w + 8 * std::size_t(C),
+                        8);  // two's complement i64 read as u64
+            std::memcpy(&b->slope_x[c], w + 16 * std::size_t(C), 8);
+            std::memcpy(&b->slope_y[c], w + 24 * std::size_t(C), 8);
+            std::memcpy(&b->top_slope[c], w + 32 * std::size_t(C), 8);
+            std::memcpy(&b->left_slope[c], w + 40 * std::size_t(C), 8);
         }
         b->bits = p + fmt::rblk_header_bytes(std::uint32_t(C));
     }
-    for (int c = 0; c < m_channels; ++c) {
+    for (int c = 0; c < C; ++c) {
         std::memcpy(&b->corner[c], p + sizeof h + 8 * std::size_t(c), 8);
         b->shift[c] = h.shift[c] & 63u;
         b->edge_bits[c] = std::clamp<unsigned>(h.edge_bits[c], 1, fmt::RBLK_MAX_EDGE_BITS);
@@ -135,11 +149,43 @@ bool RasterBlocked::load_block(int bx, int by, Block* b) const {
     return true;
 }
 
+/// This thread's recently decoded blocks (RasterBlocked::decoded), direct-mapped by the
+/// block's position modulo 8 x 8, so the blocks of any 8 x 8 neighbourhood coexist. Zero
+/// (empty) at thread start; no constructor, so an access costs no initialisation check.
+struct RasterBlocked::DecodedBlocks {
+    static constexpr unsigned SIDE_SLOTS = 8, SLOTS = SIDE_SLOTS * SIDE_SLOTS;
+    std::uint64_t identity[SLOTS];  ///< RasterBlocked::m_identity; 0: empty
+    std::uint64_t index[SLOTS];     ///< by * blocks_x + bx
+    bool present[SLOTS];
+    Block block[SLOTS];
+};
+
+RasterBlocked::DecodedBlocks& RasterBlocked::decoded_blocks() {
+    static thread_local DecodedBlocks cache;
+    return cache;
+}
+
+template <int C>
+const RasterBlocked::Block* RasterBlocked::decoded(int bx, int by) const {
+    DecodedBlocks& cache = decoded_blocks();
+    if (bx < 0 || by < 0 || bx >= m_blocks_x || by >= m_blocks_y) return nullptr;
+    const unsigned slot = (unsigned(bx) % DecodedBlocks::SIDE_SLOTS) +
+                          (unsigned(by) % DecodedBlocks::SIDE_SLOTS) * DecodedBlocks::SIDE_SLOTS;
+    const std::uint64_t index = std::uint64_t(by) * std::uint64_t(m_blocks_x) + std::uint64_t(bx);
+    if (cache.identity[slot] != m_identity || cache.index[slot] != index) {
+        cache.present[slot] = load_block<C>(bx, by, &cache.block[slot]);
+        cache.identity[slot] = m_identity;
+        cache.index[slot] = index;
+    }
+    return cache.present[slot] ? &cache.block[slot] : nullptr;
+}
+
+template <int C>
 void RasterBlocked::prefix(const Block& b, int x, int y, std::uint64_t* out) const {
     const std::uint64_t ux = std::uint64_t(x), uy = std::uint64_t(y), xy = ux * uy;
     const std::uint64_t tx = ux * (ux - 1) / 2 * uy, ty = uy * (uy - 1) / 2 * ux;
     const std::uint64_t edges = std::uint64_t(fmt::RBLK_EDGE_ENTRIES) * b.edge_stride;
-    for (int c = 0; c < m_channels; ++c) {
+    for (int c = 0; c < C; ++c) {
         const std::uint64_t plane = xy * b.bias[c] + tx * b.slope_x[c] + ty * b.slope_y[c];
         std::uint64_t f =
             b.corner[c] + ux * b.top_slope[c] + uy * b.left_slope[c] + (plane << b.shift[c]);
@@ -158,12 +204,37 @@ void RasterBlocked::prefix(const Block& b, int x, int y, std::uint64_t* out) con
     }
 }
 
+template <int C>
+void RasterBlocked::top_part(const Block& b, int x, std::uint64_t* out) const {
+    const std::uint64_t ux = std::uint64_t(x);
+    for (int c = 0; c < C; ++c) {
+        std::uint64_t f = b.corner[c] + ux * b.top_slope[c];
+        if (x > 0)  // top(x), entry x - 1
+            f += field(b.bits, std::uint64_t(x - 1) * b.edge_stride + b.edge_offset[c],
+                       b.edge_bits[c]);
+        out[c] = f;
+    }
+}
+
+template <int C>
+void RasterBlocked::left_part(const Block& b, int y, std::uint64_t* out) const {
+    const std::uint64_t uy = std::uint64_t(y);
+    for (int c = 0; c < C; ++c) {
+        std::uint64_t f = uy * b.left_slope[c];
+        if (y > 0)  // left(y), entry 16 + y - 1
+            f += field(b.bits, std::uint64_t(SIDE + y - 1) * b.edge_stride + b.edge_offset[c],
+                       b.edge_bits[c]);
+        out[c] = f;
+    }
+}
+
+template <int C>
 void RasterBlocked::inner(const Block& b, int x, int y, std::uint64_t* out) const {
     const std::uint64_t ux = std::uint64_t(x), uy = std::uint64_t(y), xy = ux * uy;
     const std::uint64_t tx = ux * (ux - 1) / 2 * uy, ty = uy * (uy - 1) / 2 * ux;
     const std::uint64_t edges = std::uint64_t(fmt::RBLK_EDGE_ENTRIES) * b.edge_stride;
     const std::uint64_t entry = xy > 0 ? std::uint64_t(y - 1) * SIDE + std::uint64_t(x - 1) : 0;
-    for (int c = 0; c < m_channels; ++c) {
+    for (int c = 0; c < C; ++c) {
         std::uint64_t f = xy * b.bias[c] + tx * b.slope_x[c] + ty * b.slope_y[c];
         if (xy > 0)
             f += field(b.bits, edges + entry * b.local_stride + b.local_offset[c], b.local_bits[c]);
@@ -171,17 +242,23 @@ void RasterBlocked::inner(const Block& b, int x, int y, std::uint64_t* out) cons
     }
 }
 
+template <int C>
 bool RasterBlocked::lattice(int X, int Y, int tx, int ty, std::uint64_t* out) const {
-    Block b;
     const int bx = tx / SIDE, by = ty / SIDE;
-    if (!load_block(bx, by, &b)) return false;
-    prefix(b, X - bx * SIDE, Y - by * SIDE, out);
+    const Block* b = decoded<C>(bx, by);
+    if (b == nullptr) return false;
+    prefix<C>(*b, X - bx * SIDE, Y - by * SIDE, out);
     return true;
 }
 
 bool RasterBlocked::block_sums(int i0, int j0, int i1, int j1, std::int64_t* out) const {
     for (int c = 0; c < 4; ++c) out[c] = 0;
     if (!valid()) return false;
+    return with_channels([&](auto C) { return block_sums_c<C>(i0, j0, i1, j1, out); });
+}
+
+template <int C>
+bool RasterBlocked::block_sums_c(int i0, int j0, int i1, int j1, std::int64_t* out) const {
     i0 = std::clamp(i0, 0, m_width);
     i1 = std::clamp(i1, 0, m_width);
     j0 = std::clamp(j0, 0, m_height);
@@ -189,10 +266,10 @@ bool RasterBlocked::block_sums(int i0, int j0, int i1, int j1, std::int64_t* out
     if (i1 <= i0 || j1 <= j0) return true;
     // Each corner in the block of the rectangle's own corner texel (see the file comment).
     std::uint64_t a[4], b[4], c[4], d[4];
-    if (!lattice(i0, j0, i0, j0, a) || !lattice(i1, j0, i1 - 1, j0, b) ||
-        !lattice(i0, j1, i0, j1 - 1, c) || !lattice(i1, j1, i1 - 1, j1 - 1, d))
+    if (!lattice<C>(i0, j0, i0, j0, a) || !lattice<C>(i1, j0, i1 - 1, j0, b) ||
+        !lattice<C>(i0, j1, i0, j1 - 1, c) || !lattice<C>(i1, j1, i1 - 1, j1 - 1, d))
         return false;
-    for (int k = 0; k < m_channels; ++k) out[k] = std::int64_t(d[k] - c[k] - b[k] + a[k]);
+    for (int k = 0; k < C; ++k) out[k] = std::int64_t(d[k] - c[k] - b[k] + a[k]);
     return true;
 }
 
@@ -223,6 +300,11 @@ Rgba RasterBlocked::integrate_axes(const RasterAxis& u, const RasterAxis& v) con
         if (u.line[p] >= u.line[p + 1]) return {};
     for (int q = 0; q < v.count; ++q)
         if (v.line[q] >= v.line[q + 1]) return {};
+    return with_channels([&](auto C) { return integrate_axes_c<C>(u, v); });
+}
+
+template <int C>
+Rgba RasterBlocked::integrate_axes_c(const RasterAxis& u, const RasterAxis& v) const {
     // F on the (count+1)^2 lattice; the last line of each axis is evaluated in the block of
     // the texel before it, every other line in the block of the texel after it. Consecutive
     // points usually share a block, decoded once.
@@ -231,12 +313,12 @@ Rgba RasterBlocked::integrate_axes(const RasterAxis& u, const RasterAxis& v) con
     if ((u.line[u.count] - 1) / SIDE == bx0 && (v.line[v.count] - 1) / SIDE == by0) {
         // One block holds the whole rectangle: corner and edge terms cancel in every block
         // sum below, so only the block's own part is read (and shifted once at the end).
-        Block block;
-        if (!load_block(bx0, by0, &block)) return {};
+        const Block* block = decoded<C>(bx0, by0);
+        if (block == nullptr) return {};
         for (int q = 0; q <= v.count; ++q)
             for (int p = 0; p <= u.count; ++p)
-                inner(block, u.line[p] - bx0 * SIDE, v.line[q] - by0 * SIDE, F[q][p]);
-        return combine(F, u, v, block.shift);
+                inner<C>(*block, u.line[p] - bx0 * SIDE, v.line[q] - by0 * SIDE, F[q][p]);
+        return combine<C>(F, u, v, block->shift);
     }
     // The lattice's lines fall in at most three blocks per axis (a partial first texel and
     // its neighbour, the last texel). The query is bound by memory latency, not arithmetic:
@@ -270,35 +352,69 @@ Rgba RasterBlocked::integrate_axes(const RasterAxis& u, const RasterAxis& v) con
             __builtin_prefetch(m_directory + std::size_t(uy[b]) * std::size_t(m_blocks_x) +
                                std::size_t(ux[a]));
     // Each block's header and edge entries: its first few cache lines.
-    const std::uint64_t head = fmt::rblk_header_bytes(std::uint32_t(m_channels)) + 64;
+    const std::uint64_t head = fmt::rblk_header_bytes(std::uint32_t(C)) + 64;
     for (int b = 0; b < ny; ++b)
         for (int a = 0; a < nx; ++a)
             if (const std::uint8_t* start = block_start(ux[a], uy[b]))
                 for (std::uint64_t at = 0; at < head + 4u * 64u; at += 64)
                     __builtin_prefetch(start + at);
-    Block blocks[4][4];
+    // From the decoded-block cache when the blocks take distinct slots (columns and rows
+    // distinct modulo 8: the pointers stay valid while the others are fetched), else
+    // decoded here.
+    bool distinct = true;
+    for (int a = 0; a < nx; ++a)
+        for (int k = 0; k < a; ++k)
+            distinct &= (ux[a] - ux[k]) % int(DecodedBlocks::SIDE_SLOTS) != 0;
     for (int b = 0; b < ny; ++b)
-        for (int a = 0; a < nx; ++a)
-            if (!load_block(ux[a], uy[b], &blocks[b][a])) return {};
+        for (int k = 0; k < b; ++k)
+            distinct &= (uy[b] - uy[k]) % int(DecodedBlocks::SIDE_SLOTS) != 0;
+    Block local[4][4];
+    const Block* blocks[4][4];
+    for (int b = 0; b < ny; ++b)
+        for (int a = 0; a < nx; ++a) {
+            if (distinct) {
+                blocks[b][a] = decoded<C>(ux[a], uy[b]);
+                if (blocks[b][a] == nullptr) return {};
+            } else {
+                if (!load_block<C>(ux[a], uy[b], &local[b][a])) return {};
+                blocks[b][a] = &local[b][a];
+            }
+        }
     for (int q = 0; q <= v.count; ++q)
         for (int p = 0; p <= u.count; ++p)
-            prefetch_local(blocks[row[q]][col[p]], u.line[p] - bxs[p] * SIDE,
+            prefetch_local(*blocks[row[q]][col[p]], u.line[p] - bxs[p] * SIDE,
                            v.line[q] - bys[q] * SIDE);
+    // prefix() term by term: the top-edge part depends on the point's column and block row
+    // only, the left-edge part on its row and block column, so each is read once per pair
+    // (a lattice of 16 points usually spans 2 x 2 blocks: half the edge reads).
+    int x[4], y[4];
+    for (int p = 0; p <= u.count; ++p) x[p] = u.line[p] - bxs[p] * SIDE;
+    for (int q = 0; q <= v.count; ++q) y[q] = v.line[q] - bys[q] * SIDE;
+    std::uint64_t top[4][4][4], left[4][4][4];  // [block row][p][c], [block column][q][c]
+    for (int b = 0; b < ny; ++b)
+        for (int p = 0; p <= u.count; ++p) top_part<C>(*blocks[b][col[p]], x[p], top[b][p]);
+    for (int a = 0; a < nx; ++a)
+        for (int q = 0; q <= v.count; ++q) left_part<C>(*blocks[row[q]][a], y[q], left[a][q]);
     for (int q = 0; q <= v.count; ++q)
-        for (int p = 0; p <= u.count; ++p)
-            prefix(blocks[row[q]][col[p]], u.line[p] - bxs[p] * SIDE, v.line[q] - bys[q] * SIDE,
-                   F[q][p]);
+        for (int p = 0; p <= u.count; ++p) {
+            const Block& block = *blocks[row[q]][col[p]];
+            inner<C>(block, x[p], y[q], F[q][p]);
+            for (int c = 0; c < C; ++c)
+                F[q][p][c] =
+                    top[row[q]][p][c] + left[col[p]][q][c] + (F[q][p][c] << block.shift[c]);
+        }
     const unsigned no_shift[4] = {0, 0, 0, 0};
-    return combine(F, u, v, no_shift);
+    return combine<C>(F, u, v, no_shift);
 }
 
+template <int C>
 Rgba RasterBlocked::combine(const std::uint64_t (&F)[4][4][4], const RasterAxis& u,
                             const RasterAxis& v, const unsigned* shift) const {
     double sum[4] = {0, 0, 0, 0};
     for (int q = 0; q < v.count; ++q)
         for (int p = 0; p < u.count; ++p) {
             const double w = u.weight[p] * v.weight[q];
-            for (int c = 0; c < m_channels; ++c) {
+            for (int c = 0; c < C; ++c) {
                 const std::uint64_t s =
                     (F[q + 1][p + 1][c] - F[q + 1][p][c] - F[q][p + 1][c] + F[q][p][c]) << shift[c];
                 sum[c] += w * double(std::int64_t(s));  // two's complement of the wrapped sum
@@ -334,52 +450,44 @@ void RasterBlocked::row_prefix(int i, int j, std::int64_t* out) const {
 void RasterBlocked::row_prefix(int i, int j, int tx, std::int64_t* out) const {
     for (int c = 0; c < m_channels; ++c) out[c] = 0;
     if (!valid()) return;
+    with_channels([&](auto C) { row_prefix_c<C>(i, j, tx, out); });
+}
+
+template <int C>
+void RasterBlocked::row_prefix_c(int i, int j, int tx, std::int64_t* out) const {
     i = std::clamp(i, 0, m_width);
     j = std::clamp(j, 0, m_height - 1);
     // Both points in the block of texel (tx, j), tx = i or i - 1 (i - 1 on the right edge):
     // the same block, so the difference is left(y + 1) - left(y) + local terms, no corner.
     tx = std::clamp(tx, std::max(i - 1, 0), std::min(i, m_width - 1));
     std::uint64_t lo[4], hi[4];
-    if (!lattice(i, j, tx, j, lo) || !lattice(i, j + 1, tx, j, hi)) return;
-    for (int c = 0; c < m_channels; ++c) out[c] = std::int64_t(hi[c] - lo[c]);
+    if (!lattice<C>(i, j, tx, j, lo) || !lattice<C>(i, j + 1, tx, j, hi)) return;
+    for (int c = 0; c < C; ++c) out[c] = std::int64_t(hi[c] - lo[c]);
 }
 
-const RasterBlocked::Block* RasterBlocked::cached_block(BlockCache* cache, int bx, int by) const {
-    for (int k = 0; k < 4; ++k)
-        if (cache->bx[k] == bx && cache->by[k] == by)
-            return cache->present[k] ? &cache->block[k] : nullptr;
-    const int k = cache->next;
-    cache->next = (k + 1) & 3;
-    cache->bx[k] = bx;
-    cache->by[k] = by;
-    cache->present[k] = load_block(bx, by, &cache->block[k]);
-    return cache->present[k] ? &cache->block[k] : nullptr;
-}
-
-void RasterBlocked::row_prefix_cached(BlockCache* cache, int i, int j, int tx,
-                                      std::int64_t* out) const {
-    // row_prefix(i, j, tx, out) with the block from the cache: both points lie in the block
-    // of texel (tx, j).
-    for (int c = 0; c < m_channels; ++c) out[c] = 0;
-    if (!valid()) return;
+template <int C>
+void RasterBlocked::row_prefix_decoded(int i, int j, int tx, std::int64_t* out) const {
+    // row_prefix(i, j, tx, out): both points lie in the block of texel (tx, j).
+    for (int c = 0; c < C; ++c) out[c] = 0;
     i = std::clamp(i, 0, m_width);
     j = std::clamp(j, 0, m_height - 1);
     tx = std::clamp(tx, std::max(i - 1, 0), std::min(i, m_width - 1));
     const int bx = tx / SIDE, by = j / SIDE;
-    const Block* b = cached_block(cache, bx, by);
+    const Block* b = decoded<C>(bx, by);
     if (b == nullptr) return;
     std::uint64_t step[4];
-    column_step(*b, i - bx * SIDE, j - by * SIDE, step);
-    for (int c = 0; c < m_channels; ++c) out[c] = std::int64_t(step[c]);
+    column_step<C>(*b, i - bx * SIDE, j - by * SIDE, step);
+    for (int c = 0; c < C; ++c) out[c] = std::int64_t(step[c]);
 }
 
+template <int C>
 void RasterBlocked::column_step(const Block& b, int x, int y, std::uint64_t* out) const {
     // prefix(x, y + 1) - prefix(x, y), term by term (modulo 2^64, as prefix sums): the plane
     // term's difference is x bias + x (x - 1) / 2 sx + x y sy; left(y + 1) - left(y) (left(0)
     // = 0); local(x, y + 1) - local(x, y) (zero for x = 0 or at y = 0).
     const std::uint64_t ux = std::uint64_t(x), uy = std::uint64_t(y);
     const std::uint64_t edges = std::uint64_t(fmt::RBLK_EDGE_ENTRIES) * b.edge_stride;
-    for (int c = 0; c < m_channels; ++c) {
+    for (int c = 0; c < C; ++c) {
         const std::uint64_t plane =
             ux * b.bias[c] + ux * (ux - 1) / 2 * b.slope_x[c] + ux * uy * b.slope_y[c];
         std::uint64_t f = b.left_slope[c] +
@@ -475,6 +583,11 @@ double twice_signed_area(const Vec2* v, int n) {
 
 Rgba RasterBlocked::integrate_polygon(const Vec2* v, int n) const {
     if (!valid() || v == nullptr || n < 3) return {};
+    return with_channels([&](auto C) { return integrate_polygon_c<C>(v, n); });
+}
+
+template <int C>
+Rgba RasterBlocked::integrate_polygon_c(const Vec2* v, int n) const {
     const double Wd = double(m_width), Hd = double(m_height);
     // The reference column: left of every vertex, so G's magnitude follows the polygon's
     // width, not the image's (a small polygon far right stays as precise as one at u = 0).
@@ -482,7 +595,6 @@ Rgba RasterBlocked::integrate_polygon(const Vec2* v, int n) const {
     for (int k = 1; k < n; ++k) min_x = std::min(min_x, v[k].x);
     const int ref = std::clamp(int(std::floor(min_x * Wd)), 0, m_width - 1);
     double acc[4] = {0, 0, 0, 0};
-    BlockCache cache;
     // The row prefixes last evaluated, by lattice point: consecutive pieces share one (a
     // piece's right line is the next one's left) and a row's reference column is asked
     // every piece. A prefix is an exact integer, the same from either neighbouring block.
@@ -497,7 +609,7 @@ Rgba RasterBlocked::integrate_polygon(const Vec2* v, int n) const {
                 std::copy(m.v, m.v + 4, out);
                 return;
             }
-        row_prefix_cached(&cache, i, j, tx, out);
+        row_prefix_decoded<C>(i, j, tx, out);
         Memo& m = memo[memo_next];
         memo_next = (memo_next + 1) & 3;
         m.i = i;
@@ -542,7 +654,7 @@ Rgba RasterBlocked::integrate_polygon(const Vec2* v, int n) const {
                 prefix_at(i + 1, j, i, hi);
                 prefix_at(ref, j, ref < m_width ? ref : ref - 1, base);
                 const double frac = 0.5 * ((x0 - double(i)) + (x1 - double(i)));
-                for (int c = 0; c < m_channels; ++c) {
+                for (int c = 0; c < C; ++c) {
                     const double q = double(hi[c] - lo[c]), g = double(lo[c] - base[c]);
                     acc[c] += (g + frac * q) * (y1 - y0);
                 }

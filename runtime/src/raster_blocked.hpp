@@ -118,36 +118,67 @@ class RasterBlocked {
     /// Prefetches the cache line of local entry (x, y) of every channel of block b.
     void prefetch_local(const Block& b, int x, int y) const;
     /// The weighted sum of the block sums of an F lattice (differences shifted by `shift`).
+    template <int C>
     Rgba combine(const std::uint64_t (&F)[4][4][4], const RasterAxis& u, const RasterAxis& v,
                  const unsigned* shift) const;
     /// Decodes block (bx, by); false when it is absent or out of range.
+    template <int C>
     bool load_block(int bx, int by, Block* b) const;
     /// F(X0 + x, Y0 + y) of block b for every channel, x, y in [0, 16].
+    template <int C>
     void prefix(const Block& b, int x, int y, std::uint64_t* out) const;
+    /// prefix()'s top-edge part, corner + top(x) + x top_slope, and its left-edge part,
+    /// left(y) + y left_slope (prefix = top + left + inner << shift).
+    template <int C>
+    void top_part(const Block& b, int x, std::uint64_t* out) const;
+    template <int C>
+    void left_part(const Block& b, int y, std::uint64_t* out) const;
     /// The block's own part of F, local(x, y) + P(x, y) (block units, before the shift):
     /// corner and edges cancel in any rectangle whose four corners share the block.
+    template <int C>
     void inner(const Block& b, int x, int y, std::uint64_t* out) const;
     /// F at lattice point (X, Y), evaluated in the block of texel (tx, ty) (which must hold
     /// the point on its boundary or inside): false when that block is absent.
+    template <int C>
     bool lattice(int X, int Y, int tx, int ty, std::uint64_t* out) const;
 
-    /// The last few blocks decoded, for a query that evaluates F at many points of nearby
-    /// blocks (integrate_polygon walks a boundary texel by texel, three row prefixes per
-    /// piece): each block's header is decoded once, not six times per piece.
-    struct BlockCache {
-        Block block[4];
-        int bx[4] = {-1, -1, -1, -1}, by[4] = {-1, -1, -1, -1};
-        bool present[4] = {false, false, false, false};
-        int next = 0;
-    };
-    /// Block (bx, by) from the cache, decoded into it when missing; null when absent.
-    const Block* cached_block(BlockCache* cache, int bx, int by) const;
-    /// row_prefix(i, j, tx, out) through the cache.
-    void row_prefix_cached(BlockCache* cache, int i, int j, int tx, std::int64_t* out) const;
+    struct DecodedBlocks;
+    /// This thread's decoded-block cache, one for all tables (entries carry m_identity):
+    /// 64 blocks, about 20 KB of thread-local storage per thread.
+    static DecodedBlocks& decoded_blocks();
+    /// Block (bx, by), decoded: from this thread's cache of recently decoded blocks, decoded
+    /// into it on a miss; null when absent or out of range. Queries evaluate F at many points
+    /// of few blocks (a cover's fragments share them, neighbouring footprints too, and the
+    /// polygon walk takes three row prefixes per boundary piece), so a block's header is
+    /// decoded once for many of them. The pointer is valid until this thread's next
+    /// decoded() call.
+    template <int C>
+    const Block* decoded(int bx, int by) const;
+    /// row_prefix(i, j, tx, out) of a valid table, through decoded().
+    template <int C>
+    void row_prefix_decoded(int i, int j, int tx, std::int64_t* out) const;
     /// F(X0 + x, Y0 + y + 1) - F(X0 + x, Y0 + y) of block b (y + 1 <= 16): the corner and
     /// top-edge terms cancel, so four fields are read instead of prefix()'s six.
+    template <int C>
     void column_step(const Block& b, int x, int y, std::uint64_t* out) const;
 
+    /// The public queries with the channel count C (1..4) a compile-time constant, so that
+    /// every per-channel loop of the decode unrolls (they are most of a query's work).
+    template <int C>
+    bool block_sums_c(int i0, int j0, int i1, int j1, std::int64_t* out) const;
+    template <int C>
+    Rgba integrate_axes_c(const RasterAxis& u, const RasterAxis& v) const;
+    template <int C>
+    void row_prefix_c(int i, int j, int tx, std::int64_t* out) const;
+    template <int C>
+    Rgba integrate_polygon_c(const Vec2* v, int n) const;
+    /// fn(std::integral_constant<int, C>{}) for this table's channel count.
+    template <class Fn>
+    decltype(auto) with_channels(Fn&& fn) const;
+
+    /// Tells this table's blocks apart from other tables' in the decoded-block cache: unique
+    /// per constructed table (copies share it, and the bytes).
+    std::uint64_t m_identity = 0;
     const std::uint64_t* m_directory = nullptr;
     const std::uint8_t* m_data = nullptr;
     std::uint64_t m_data_size = 0;

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <thread>
 
 namespace areal::test {
 namespace {
@@ -134,6 +135,64 @@ TEST(FixedGridCases, RowPrefixDifferencesAreRowSums) {
                 rb.row_prefix(i1, j, b);
                 for (int c = 0; c < 3; ++c) ASSERT_EQ(b[c] - a[c], ref.sum(i0, j, i1, j + 1, c));
             }
+}
+
+/// The decoded-block cache (raster_blocked.cpp, one per thread, 8 x 8 slots by block
+/// position) must never answer one table's query with another table's block, nor with a
+/// block evicted by the same query: two tables of one shape but different texels, queried
+/// alternately, a table replaced by another in the same storage, lattices whose blocks are
+/// 8 apart (one slot), and two threads at once; every sum against the brute-force table.
+TEST(FixedGridCases, DecodedBlocksStayWithTheirTable) {
+    const int W = 300, H = 200, C = 3;
+    const Image ia = random_image(W, H, C, 71), ib = random_image(W, H, C, 72);
+    const ExactTable ra(ia, 16), rb(ib, 16);
+    auto check = [&](const detail::RasterBlocked& t, const ExactTable& ref, int i0, int j0, int i1,
+                     int j1) {
+        std::int64_t got[4];
+        if (!t.block_sums(i0, j0, i1, j1, got)) return false;
+        for (int c = 0; c < C; ++c)
+            if (got[c] != ref.sum(i0, j0, i1, j1, c)) return false;
+        // The same rectangle as an integral over whole texels, through integrate_axes.
+        const Rgba g =
+            t.integrate({double(i0) / W, double(j0) / H, double(i1) / W, double(j1) / H});
+        const double area = double(i1 - i0) * double(j1 - j0) / (double(W) * H);
+        return std::fabs(g.r / area - double(ref.sum(i0, j0, i1, j1, 0)) / 65536.0 /
+                                          (double(i1 - i0) * (j1 - j0))) < 1e-12;
+    };
+    // Queries alternate between a (reference fa) and b (fb).
+    auto queries = [&](const detail::RasterBlocked& a, const ExactTable& fa,
+                       const detail::RasterBlocked& b, const ExactTable& fb, std::uint64_t seed) {
+        std::mt19937_64 rng(seed);
+        std::uniform_int_distribution<int> ux(0, W), uy(0, H);
+        for (int k = 0; k < 2000; ++k) {
+            int i0 = ux(rng), i1 = ux(rng), j0 = uy(rng), j1 = uy(rng);
+            if (k % 3 == 0) i1 = std::min(W, i0 + 128 + 1), j1 = std::min(H, j0 + 128 + 1);
+            if (i0 > i1) std::swap(i0, i1);
+            if (j0 > j1) std::swap(j0, j1);
+            if (i0 == i1 || j0 == j1) continue;
+            if (!check(a, fa, i0, j0, i1, j1) || !check(b, fb, i0, j0, i1, j1)) return k;
+        }
+        return -1;
+    };
+    const Section sa(build(ia).section), sb(build(ib).section);
+    const detail::RasterBlocked va = sa.view(), vb = sb.view();
+    EXPECT_EQ(queries(va, ra, vb, rb, 1), -1);
+    // Blocks 0, 1 and 8 on both axes in one lattice: texels 15..16 and 8 blocks further.
+    for (int d : {0, 1, 2})
+        for (int e : {0, 1})
+            EXPECT_TRUE(check(va, ra, 15 + d, 15 + e, 15 + 8 * 16 + d, 15 + 8 * 16 + e));
+    std::thread other([&] { EXPECT_EQ(queries(vb, rb, va, ra, 2), -1); });
+    EXPECT_EQ(queries(va, ra, vb, rb, 3), -1);
+    other.join();
+    // A table replaced by another of the same shape (its storage likely reused).
+    for (int round = 0; round < 3; ++round) {
+        const Image im = random_image(W, H, C, 100u + unsigned(round));
+        const ExactTable ref(im, 16);
+        const Section s(build(im).section);
+        const detail::RasterBlocked v = s.view();
+        EXPECT_TRUE(check(v, ref, 3, 4, 250, 190)) << "round " << round;
+        EXPECT_TRUE(check(v, ref, 17, 17, 18, 18)) << "round " << round;
+    }
 }
 
 /// Same bytes for the same input, whatever the thread count (tbb arena of 1 vs default).
