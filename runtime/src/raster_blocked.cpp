@@ -581,6 +581,41 @@ double twice_signed_area(const Vec2* v, int n) {
 
 }  // namespace
 
+template <int C>
+void RasterBlocked::vertical_edge(int ref, double x, double y0, double y1, double* acc) const {
+    // The edge's line integral of G (the row's integral from the reference column) is the
+    // integral of the rectangle [ref, x] x [y0, y1], signed by the edge's direction: whole
+    // texels from ref, then the partial texel x lies in. (The walk below gives the same sum
+    // piece by piece: G(x) there is exactly this rectangle's row integral.)
+    const int i = std::min(int(std::floor(x)), m_width);
+    const double frac = i < m_width ? x - double(i) : 0.0;
+    RasterAxis u;
+    u.line[0] = ref;
+    if (i > ref) {
+        u.line[1] = i;
+        u.weight[0] = 1.0;
+        u.count = 1;
+        if (frac > 0.0) {
+            u.line[2] = i + 1;
+            u.weight[1] = frac;
+            u.count = 2;
+        }
+        u.length = double(i - ref) + frac;
+    } else {
+        if (!(frac > 0.0)) return;  // on the reference line: G = 0
+        u.line[1] = ref + 1;
+        u.weight[0] = frac;
+        u.count = 1;
+        u.length = frac;
+    }
+    const RasterAxis w = m_axes.axis_v(std::min(y0, y1), std::max(y0, y1));
+    if (w.count == 0) return;
+    double values[4];
+    stored_channels(integrate_axes_c<C>(u, w), C, values);
+    const double scale = (y1 > y0 ? 1.0 : -1.0) / (m_unit * m_texel_area);
+    for (int c = 0; c < C; ++c) acc[c] += values[c] * scale;
+}
+
 Rgba RasterBlocked::integrate_polygon(const Vec2* v, int n) const {
     if (!valid() || v == nullptr || n < 3) return {};
     return with_channels([&](auto C) { return integrate_polygon_c<C>(v, n); });
@@ -621,6 +656,10 @@ Rgba RasterBlocked::integrate_polygon_c(const Vec2* v, int n) const {
         const double xa = std::clamp(a.x, 0.0, 1.0) * Wd, ya = std::clamp(a.y, 0.0, 1.0) * Hd;
         const double xb = std::clamp(b.x, 0.0, 1.0) * Wd, yb = std::clamp(b.y, 0.0, 1.0) * Hd;
         if (ya == yb) continue;  // dv = 0: nothing to add
+        if (xa == xb && std::fabs(yb - ya) > VERTICAL_ROWS) {
+            vertical_edge<C>(ref, xa, std::clamp(a.y, 0.0, 1.0), std::clamp(b.y, 0.0, 1.0), acc);
+            continue;
+        }
         // Walk the edge texel by texel: the next vertical and horizontal texel line it
         // crosses, as parameters along it; each piece between crossings lies in one texel.
         const double dx = xb - xa, dy = yb - ya;

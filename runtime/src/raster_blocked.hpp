@@ -172,6 +172,13 @@ class RasterBlocked {
     void row_prefix_c(int i, int j, int tx, std::int64_t* out) const;
     template <int C>
     Rgba integrate_polygon_c(const Vec2* v, int n) const;
+    /// integrate_polygon's shortcut for a vertical edge at x (texel units) from y0 to y1
+    /// (unit coordinates) of more than VERTICAL_ROWS rows: one rectangle query, added to acc
+    /// in the walk's units, instead of a piece per row (clipping to tiles and leaf squares
+    /// makes such edges).
+    static constexpr double VERTICAL_ROWS = 4.0;
+    template <int C>
+    void vertical_edge(int ref, double x, double y0, double y1, double* acc) const;
     /// fn(std::integral_constant<int, C>{}) for this table's channel count.
     template <class Fn>
     decltype(auto) with_channels(Fn&& fn) const;

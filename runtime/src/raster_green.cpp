@@ -1,6 +1,7 @@
 // Green's theorem over the RSAT raster (raster_green.hpp).
 #include "raster_green.hpp"
 
+#include "rgba_math.hpp"
 #include "wrap_axis.hpp"  // floor_exact
 
 #include <algorithm>
@@ -94,6 +95,10 @@ class GreenRaster {
         const double da = std::max(0.0, (a.x - m_uo) * m_wd);
         const double db = std::max(0.0, (b.x - m_uo) * m_wd);
         if (da == 0.0 && db == 0.0) return;  // on the line x = x_o, where R = 0
+        if (a.x == b.x && std::fabs(eb - ea) > VERTICAL_ROWS) {
+            vertical(a.x, a.y, b.y, eb - ea, da);
+            return;
+        }
 
         const int dirx = (db > da) - (db < da);
         const int diry = (eb > ea) - (eb < ea);
@@ -154,6 +159,22 @@ class GreenRaster {
     }
 
   private:
+    /// A vertical edge's line integral of R is the integral of the rectangle between x_o
+    /// and the edge, over the edge's rows: R(x, y) = integral of f from x_o to x, so
+    /// integral of R dy from y0 to y1 = +-(integral of f over [x_o, x] x [y0, y1]). One O(1)
+    /// table query instead of a texel-row crossing per row (clipping to tile borders and
+    /// leaf squares makes such edges, up to a tile high). Worth it from a few rows on.
+    static constexpr double VERTICAL_ROWS = 4.0;
+    void vertical(double x, double y0, double y1, double de, double d) {
+        const Rgba r = m_sat.integrate(UnitRect{m_uo, std::min(y0, y1), x, std::max(y0, y1)});
+        double v[4];
+        stored_channels(r, C, v);
+        // Unit-texture area to the texel units of m_sum, with the edge's direction.
+        const double scale = (y1 > y0 ? 1.0 : -1.0) * m_wd * m_hd;
+        for (int c = 0; c < C; ++c) m_sum[c] += v[c] * scale;
+        m_area += de * d;
+    }
+
     /// texel_index and on_line with the axis's power-of-two test made once: for a power of
     /// two n, t * n (t in [0,1]) is exact, so truncation is the index and equality with the
     /// line is the exact test.

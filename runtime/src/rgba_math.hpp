@@ -44,4 +44,15 @@ inline Rgba expand_channels(const double* values, int channels, double alpha_one
     }
 }
 
+/// The inverse of expand_channels: the stored channels of an expanded colour (Y from r, A
+/// from a, as expand_channels put them there).
+inline void stored_channels(const Rgba& c, int channels, double* out) {
+    switch (channels) {
+        case 1: out[0] = c.r; return;
+        case 2: out[0] = c.r, out[1] = c.a; return;
+        case 3: out[0] = c.r, out[1] = c.g, out[2] = c.b; return;
+        default: out[0] = c.r, out[1] = c.g, out[2] = c.b, out[3] = c.a; return;
+    }
+}
+
 }  // namespace areal::detail

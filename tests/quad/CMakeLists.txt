@@ -31,10 +31,10 @@ gtest_discover_tests(quad_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quad)
 # Quads and polygons on textures the packer made: vector content (vector_art.hpp: clamp's
 # edge profile against the ordinary walks on a squeezed region, the cover with the walk's
 # approximation against the exact mode), polygons along node lines on vector and raster
-# trees, and the blocked raster payload against the 64-bit table (the raster fast paths on
-# RBLK). packed_in_memory.hpp holds the packed bytes.
+# trees, long vertical edges on raster files (the exact walks' rectangle shortcut), and the
+# blocked raster payload against the 64-bit table (the raster fast paths on RBLK). packed_in_memory.hpp holds the packed bytes.
 add_executable(packed_quad_test clamp_profile_test.cpp vector_cover_test.cpp
-  polygon_on_node_lines_test.cpp
+  polygon_on_node_lines_test.cpp vertical_edges_test.cpp
   blocked_quad_test.cpp)
 target_compile_definitions(packed_quad_test PRIVATE
   AREAL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
