@@ -666,10 +666,15 @@ Rgba RasterBlocked::integrate_polygon_c(const Vec2* v, int n) const {
         const double step_x = dx > 0 ? 1.0 : -1.0, step_y = dy > 0 ? 1.0 : -1.0;
         double line_x = dx > 0 ? std::floor(xa) + 1 : std::ceil(xa) - 1;
         double line_y = dy > 0 ? std::floor(ya) + 1 : std::ceil(ya) - 1;
-        auto param = [](double line, double p0, double d) {
-            return d != 0.0 ? (line - p0) / d : 2.0;
+        // The parameter at a texel line from one reciprocal per edge, not a division per
+        // crossing (as raster_green.cpp): a few ulps of the edge's extent, which only order
+        // the crossings and place the pieces' ends (pieces are integrated exactly wherever
+        // those ends lie on the edge).
+        const double rx = dx != 0.0 ? 1.0 / dx : 0.0, ry = 1.0 / dy;
+        auto param = [](double line, double p0, double d, double r) {
+            return d != 0.0 ? (line - p0) * r : 2.0;
         };
-        double tx = param(line_x, xa, dx), ty = param(line_y, ya, dy);
+        double tx = param(line_x, xa, dx, rx), ty = param(line_y, ya, dy, ry);
         double t0 = 0.0, x0 = xa, y0 = ya;
         while (t0 < 1.0) {
             const double t1 = std::min({tx, ty, 1.0});
@@ -698,8 +703,8 @@ Rgba RasterBlocked::integrate_polygon_c(const Vec2* v, int n) const {
                     acc[c] += (g + frac * q) * (y1 - y0);
                 }
             }
-            if (tx <= t1) tx = param(line_x += step_x, xa, dx);
-            if (ty <= t1) ty = param(line_y += step_y, ya, dy);
+            if (tx <= t1) tx = param(line_x += step_x, xa, dx, rx);
+            if (ty <= t1) ty = param(line_y += step_y, ya, dy, ry);
             t0 = t1;
             x0 = x1;
             y0 = y1;
