@@ -130,20 +130,27 @@ class GreenRaster {
         // crossed is the line itself.
         const double rx = ci != ib ? 1.0 / (db - da) : 0.0;
         const double ry = cj != jb ? 1.0 / (eb - ea) : 0.0;
+        // The next line of each axis and its parameter, recomputed only when that line has
+        // been crossed (a crossing of the other axis leaves them as they are).
+        double lx = 0, ly = 0, tx = 2.0, ty = 2.0;
+        bool new_x = true, new_y = true;
         for (;;) {
-            double tx = 2.0, ty = 2.0;
-            if (ci != ib) tx = std::clamp((line_x(next_x) - da) * rx, 0.0, 1.0);
-            if (cj != jb) ty = std::clamp((line_y(next_y) - ea) * ry, 0.0, 1.0);
+            if (new_x)
+                tx = ci != ib ? (lx = line_x(next_x), std::clamp((lx - da) * rx, 0.0, 1.0)) : 2.0;
+            if (new_y)
+                ty = cj != jb ? (ly = line_y(next_y), std::clamp((ly - ea) * ry, 0.0, 1.0)) : 2.0;
             if (tx > 1.0 && ty > 1.0) {
                 piece(ds, es, db, eb, ci, cj);
                 return;
             }
             const double t = std::min(tx, ty);
-            const double dn = tx <= ty ? line_x(next_x) : std::clamp(da + t * (db - da), dlo, dhi);
-            const double en = ty <= tx ? line_y(next_y) : std::clamp(ea + t * (eb - ea), elo, ehi);
+            const double dn = tx <= ty ? lx : std::clamp(da + t * (db - da), dlo, dhi);
+            const double en = ty <= tx ? ly : std::clamp(ea + t * (eb - ea), elo, ehi);
             piece(ds, es, dn, en, ci, cj);
-            if (tx <= ty) ci += dirx, next_x += dirx;
-            if (ty <= tx) cj += diry, next_y += diry;
+            new_x = tx <= ty;
+            new_y = ty <= tx;
+            if (new_x) ci += dirx, next_x += dirx;
+            if (new_y) cj += diry, next_y += diry;
             ds = dn;
             es = en;
         }
@@ -193,7 +200,7 @@ class GreenRaster {
     /// Row prefix sums S(i) = sum of texels [0, i) of row j (exact integers, one per
     /// channel, up to a constant per row); every quantity below is a difference of two of
     /// the same row, so the constant cancels (RasterSat::row_prefix).
-    void prefix(int i, int j, std::int64_t* out) const { m_sat.row_prefix(i, j, out); }
+    void prefix(int i, int j, std::int64_t* out) const { m_sat.row_prefix_c<C>(i, j, out); }
     static double diff(std::int64_t a, std::int64_t b) {
         return double(std::int64_t(std::uint64_t(a) - std::uint64_t(b)));  // wraps, no UB
     }
@@ -219,15 +226,16 @@ class GreenRaster {
             }
             m_li = 0;
         } else {
-            std::int64_t lo[4], hi[4];
+            std::int64_t lo[4] = {0, 0, 0, 0},
+                         hi[4] = {0, 0, 0, 0};  // (g++ 12 cannot tell every path writes C)
             if (m_cell_i != INT_MIN && i == m_cell_i + 1) {
-                std::copy(m_s_hi, m_s_hi + 4, lo);
+                std::copy(m_s_hi, m_s_hi + C, lo);
                 prefix(i + 1, j, hi);
             } else if (m_cell_i != INT_MIN && i + 1 == m_cell_i) {
-                std::copy(m_s_lo, m_s_lo + 4, hi);
+                std::copy(m_s_lo, m_s_lo + C, hi);
                 prefix(i, j, lo);
             } else {
-                if (i == m_io + 1) std::copy(m_s_io1, m_s_io1 + 4, lo);
+                if (i == m_io + 1) std::copy(m_s_io1, m_s_io1 + C, lo);
                 else prefix(i, j, lo);
                 prefix(i + 1, j, hi);
             }
@@ -236,8 +244,8 @@ class GreenRaster {
                 m_f[c] = diff(hi[c], lo[c]) * m_unit;
                 m_a[c] = m_f0[c] * m_l1 + diff(lo[c], m_s_io1[c]) * m_unit;
             }
-            std::copy(lo, lo + 4, m_s_lo);
-            std::copy(hi, hi + 4, m_s_hi);
+            std::copy(lo, lo + C, m_s_lo);
+            std::copy(hi, hi + C, m_s_hi);
         }
         m_cell_i = i;
         m_cell_j = j;

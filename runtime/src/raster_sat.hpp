@@ -82,13 +82,23 @@ class RasterSat {
     /// [0, height - 1]. (Green's theorem in raster_green.cpp takes only such differences.)
     void row_prefix(int i, int j, std::int64_t* out) const {
         if (!valid()) return;
+        switch (m_channels) {
+            case 1: return row_prefix_c<1>(i, j, out);
+            case 2: return row_prefix_c<2>(i, j, out);
+            case 3: return row_prefix_c<3>(i, j, out);
+            default: return row_prefix_c<4>(i, j, out);
+        }
+    }
+    /// row_prefix of a valid table whose channel count is C (the Green walk's, whose channel
+    /// loops are unrolled for it): the same clamps and reads.
+    template <int C>
+    void row_prefix_c(int i, int j, std::int64_t* out) const {
         i = i < 0 ? 0 : (i > m_width ? m_width : i);
         j = j < 0 ? 0 : (j > m_height - 1 ? m_height - 1 : j);
-        const std::size_t ch = std::size_t(m_channels);
-        const std::int64_t* top =
-            m_table + (std::size_t(j) * (std::size_t(m_width) + 1) + std::size_t(i)) * ch;
-        const std::int64_t* bottom = top + (std::size_t(m_width) + 1) * ch;
-        for (std::size_t c = 0; c < ch; ++c)
+        const std::size_t row = (std::size_t(m_width) + 1) * std::size_t(C);
+        const std::int64_t* top = m_table + std::size_t(j) * row + std::size_t(i) * std::size_t(C);
+        const std::int64_t* bottom = top + row;
+        for (int c = 0; c < C; ++c)
             out[c] = std::int64_t(std::uint64_t(bottom[c]) - std::uint64_t(top[c]));
     }
 
