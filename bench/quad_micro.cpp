@@ -27,7 +27,9 @@
 //            every k-th quad so that about --quads are timed.
 //
 // Usage: areal_quad_micro [--quads N] [--reps R] [--class mag|min|horizon|plane|sphere]
-//                         [--delta D]
+//                         [--delta D] [--file F.areal]
+// --file times a packed texture (any payload, e.g. areal-pack's default RBLK) instead of the
+// in-memory RSAT noise; the classes keep their sizes in units of a 1024^2 texture's texels.
 #include <areal/areal.hpp>
 
 #include "packed_texture_fixture.hpp"
@@ -40,6 +42,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -276,6 +280,7 @@ struct Row {
 int main(int argc, char** argv) {
     int n = 4000, reps = 3;
     double only_delta = -1;  // --delta: that delta alone (0: exact mode)
+    std::string file;        // --file: a packed texture instead of the in-memory noise
     std::vector<std::string> classes = {"mag", "min", "horizon", "plane", "sphere"};
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -283,10 +288,11 @@ int main(int argc, char** argv) {
         else if (a == "--reps" && i + 1 < argc) reps = std::atoi(argv[++i]);
         else if (a == "--class" && i + 1 < argc) classes = {argv[++i]};
         else if (a == "--delta" && i + 1 < argc) only_delta = std::atof(argv[++i]);
+        else if (a == "--file" && i + 1 < argc) file = argv[++i];
         else {
             std::fprintf(stderr,
                          "usage: areal_quad_micro [--quads N] [--reps R] "
-                         "[--class mag|min|horizon|plane|sphere] [--delta D]\n");
+                         "[--class mag|min|horizon|plane|sphere] [--delta D] [--file F.areal]\n");
             return 2;
         }
     }
@@ -302,8 +308,16 @@ int main(int argc, char** argv) {
 #endif
     engines.push_back(&CURRENT);
 
-    areal::test::Image img(SIDE, SIDE);
-    {
+    std::vector<std::uint8_t> bytes;
+    if (!file.empty()) {
+        std::ifstream in(file, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        if (!in.good() && !in.eof()) {
+            std::fprintf(stderr, "areal_quad_micro: cannot read %s\n", file.c_str());
+            return 1;
+        }
+    } else {
+        areal::test::Image img(SIDE, SIDE);
         std::mt19937 rng(7);
         std::uniform_real_distribution<double> u(0.0, 1.0);
         for (int j = 0; j < SIDE; ++j)
@@ -311,8 +325,8 @@ int main(int argc, char** argv) {
                 for (int c = 0; c < 3; ++c) img.at(i, j, c) = u(rng);
                 img.at(i, j, 3) = 1.0;
             }
+        bytes = areal::test::pack_bytes(img, 3);
     }
-    const std::vector<std::uint8_t> bytes = areal::test::pack_bytes(img, 3);
     std::vector<std::uint64_t> storage((bytes.size() + 7) / 8);
     std::memcpy(storage.data(), bytes.data(), bytes.size());
     // Each engine reads its own copy of the bytes: an engine timed right after another on the

@@ -27,10 +27,12 @@ constexpr int SIDE = int(fmt::RBLK_BLOCK_SIDE);
 inline std::uint64_t field(const std::uint8_t* bits, std::uint64_t bit, unsigned n) {
     std::uint64_t w;
     std::memcpy(&w, bits + (bit >> 3), sizeof w);
-    w >>= (bit & 7u);
-    const std::uint64_t sign = std::uint64_t(1) << (n - 1);
-    const std::uint64_t mask = (sign << 1) - 1;  // n <= 57: no shift by 64
-    return ((w & mask) ^ sign) - sign;           // sign extension in unsigned arithmetic
+    // The field's top bit to bit 63 (n + 7 <= 64: the shift is >= 0), then an arithmetic
+    // shift back: two's complement sign extension in two shifts. (The u64 -> i64 conversion
+    // and >> of a negative value are modular and arithmetic on every compiler we build with,
+    // and defined so from C++20.)
+    const unsigned up = 64u - n - unsigned(bit & 7u);
+    return std::uint64_t(std::int64_t(w << up) >> (64u - n));
 }
 
 /// Only the texel split of RasterSat is used; it needs a non-null table to be valid.
@@ -167,7 +169,11 @@ RasterBlocked::DecodedBlocks& RasterBlocked::decoded_blocks() {
 
 template <int C>
 const RasterBlocked::Block* RasterBlocked::decoded(int bx, int by) const {
-    DecodedBlocks& cache = decoded_blocks();
+    return decoded<C>(decoded_blocks(), bx, by);
+}
+
+template <int C>
+const RasterBlocked::Block* RasterBlocked::decoded(DecodedBlocks& cache, int bx, int by) const {
     if (bx < 0 || by < 0 || bx >= m_blocks_x || by >= m_blocks_y) return nullptr;
     const unsigned slot = (unsigned(bx) % DecodedBlocks::SIDE_SLOTS) +
                           (unsigned(by) % DecodedBlocks::SIDE_SLOTS) * DecodedBlocks::SIDE_SLOTS;
@@ -466,14 +472,15 @@ void RasterBlocked::row_prefix_c(int i, int j, int tx, std::int64_t* out) const 
 }
 
 template <int C>
-void RasterBlocked::row_prefix_decoded(int i, int j, int tx, std::int64_t* out) const {
+void RasterBlocked::row_prefix_decoded(DecodedBlocks& cache, int i, int j, int tx,
+                                       std::int64_t* out) const {
     // row_prefix(i, j, tx, out): both points lie in the block of texel (tx, j).
     for (int c = 0; c < C; ++c) out[c] = 0;
     i = std::clamp(i, 0, m_width);
     j = std::clamp(j, 0, m_height - 1);
     tx = std::clamp(tx, std::max(i - 1, 0), std::min(i, m_width - 1));
     const int bx = tx / SIDE, by = j / SIDE;
-    const Block* b = decoded<C>(bx, by);
+    const Block* b = decoded<C>(cache, bx, by);
     if (b == nullptr) return;
     std::uint64_t step[4];
     column_step<C>(*b, i - bx * SIDE, j - by * SIDE, step);
@@ -638,13 +645,14 @@ Rgba RasterBlocked::integrate_polygon_c(const Vec2* v, int n) const {
         std::int64_t v[4] = {0, 0, 0, 0};
     } memo[4];
     int memo_next = 0;
+    DecodedBlocks& cache = decoded_blocks();
     auto prefix_at = [&](int i, int j, int tx, std::int64_t* out) {
         for (const Memo& m : memo)
             if (m.i == i && m.j == j) {
                 std::copy(m.v, m.v + 4, out);
                 return;
             }
-        row_prefix_decoded<C>(i, j, tx, out);
+        row_prefix_decoded<C>(cache, i, j, tx, out);
         Memo& m = memo[memo_next];
         memo_next = (memo_next + 1) & 3;
         m.i = i;

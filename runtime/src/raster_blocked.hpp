@@ -154,9 +154,12 @@ class RasterBlocked {
     /// decoded() call.
     template <int C>
     const Block* decoded(int bx, int by) const;
+    /// The same with the thread's cache already at hand (a walk fetches it once).
+    template <int C>
+    const Block* decoded(DecodedBlocks& cache, int bx, int by) const;
     /// row_prefix(i, j, tx, out) of a valid table, through decoded().
     template <int C>
-    void row_prefix_decoded(int i, int j, int tx, std::int64_t* out) const;
+    void row_prefix_decoded(DecodedBlocks& cache, int i, int j, int tx, std::int64_t* out) const;
     /// F(X0 + x, Y0 + y + 1) - F(X0 + x, Y0 + y) of block b (y + 1 <= 16): the corner and
     /// top-edge terms cancel, so four fields are read instead of prefix()'s six.
     template <int C>
