@@ -472,7 +472,7 @@ void RasterBlocked::row_prefix_c(int i, int j, int tx, std::int64_t* out) const 
 }
 
 template <int C>
-void RasterBlocked::row_prefix_decoded(DecodedBlocks& cache, int i, int j, int tx,
+void RasterBlocked::row_prefix_decoded(DecodedBlocks& cache, RowEdge* row, int i, int j, int tx,
                                        std::int64_t* out) const {
     // row_prefix(i, j, tx, out): both points lie in the block of texel (tx, j).
     for (int c = 0; c < C; ++c) out[c] = 0;
@@ -482,27 +482,27 @@ void RasterBlocked::row_prefix_decoded(DecodedBlocks& cache, int i, int j, int t
     const int bx = tx / SIDE, by = j / SIDE;
     const Block* b = decoded<C>(cache, bx, by);
     if (b == nullptr) return;
+    const int y = j - by * SIDE;
+    if (row->bx != bx || row->by != by || row->y != y) {
+        left_step<C>(*b, y, row->left);
+        row->bx = bx, row->by = by, row->y = y;
+    }
     std::uint64_t step[4];
-    column_step<C>(*b, i - bx * SIDE, j - by * SIDE, step);
+    column_step<C>(*b, i - bx * SIDE, y, row->left, step);
     for (int c = 0; c < C; ++c) out[c] = std::int64_t(step[c]);
 }
 
 template <int C>
-void RasterBlocked::column_step(const Block& b, int x, int y, std::uint64_t* out) const {
+void RasterBlocked::column_step(const Block& b, int x, int y, const std::uint64_t* left,
+                                std::uint64_t* out) const {
     // prefix(x, y + 1) - prefix(x, y), term by term (modulo 2^64, as prefix sums): the plane
-    // term's difference is x bias + x (x - 1) / 2 sx + x y sy; left(y + 1) - left(y) (left(0)
-    // = 0); local(x, y + 1) - local(x, y) (zero for x = 0 or at y = 0).
+    // term's difference is x bias + x (x - 1) / 2 sx + x y sy; local(x, y + 1) - local(x, y)
+    // (zero for x = 0 or at y = 0); the row's edge part `left` (left_step).
     const std::uint64_t ux = std::uint64_t(x), uy = std::uint64_t(y);
     const std::uint64_t edges = std::uint64_t(fmt::RBLK_EDGE_ENTRIES) * b.edge_stride;
     for (int c = 0; c < C; ++c) {
         const std::uint64_t plane =
             ux * b.bias[c] + ux * (ux - 1) / 2 * b.slope_x[c] + ux * uy * b.slope_y[c];
-        std::uint64_t f = b.left_slope[c] +
-                          field(b.bits, std::uint64_t(SIDE + y) * b.edge_stride + b.edge_offset[c],
-                                b.edge_bits[c]);
-        if (y > 0)
-            f -= field(b.bits, std::uint64_t(SIDE + y - 1) * b.edge_stride + b.edge_offset[c],
-                       b.edge_bits[c]);
         std::uint64_t local = 0;
         if (x > 0) {
             const std::uint64_t below = uy * SIDE + std::uint64_t(x - 1);
@@ -512,7 +512,21 @@ void RasterBlocked::column_step(const Block& b, int x, int y, std::uint64_t* out
                 local -= field(b.bits, edges + (below - SIDE) * b.local_stride + b.local_offset[c],
                                b.local_bits[c]);
         }
-        out[c] = f + ((plane + local) << b.shift[c]);
+        out[c] = left[c] + ((plane + local) << b.shift[c]);
+    }
+}
+
+template <int C>
+void RasterBlocked::left_step(const Block& b, int y, std::uint64_t* out) const {
+    // left(y + 1) - left(y) + left_slope (left(0) = 0): the same for every column of the row.
+    for (int c = 0; c < C; ++c) {
+        std::uint64_t f = b.left_slope[c] +
+                          field(b.bits, std::uint64_t(SIDE + y) * b.edge_stride + b.edge_offset[c],
+                                b.edge_bits[c]);
+        if (y > 0)
+            f -= field(b.bits, std::uint64_t(SIDE + y - 1) * b.edge_stride + b.edge_offset[c],
+                       b.edge_bits[c]);
+        out[c] = f;
     }
 }
 
@@ -646,13 +660,14 @@ Rgba RasterBlocked::integrate_polygon_c(const Vec2* v, int n) const {
     } memo[4];
     int memo_next = 0;
     DecodedBlocks& cache = decoded_blocks();
+    RowEdge row_edge;  // the edge part of the row last asked, shared by its columns
     auto prefix_at = [&](int i, int j, int tx, std::int64_t* out) {
         for (const Memo& m : memo)
             if (m.i == i && m.j == j) {
                 std::copy(m.v, m.v + 4, out);
                 return;
             }
-        row_prefix_decoded<C>(cache, i, j, tx, out);
+        row_prefix_decoded<C>(cache, &row_edge, i, j, tx, out);
         Memo& m = memo[memo_next];
         memo_next = (memo_next + 1) & 3;
         m.i = i;

@@ -158,12 +158,24 @@ class RasterBlocked {
     template <int C>
     const Block* decoded(DecodedBlocks& cache, int bx, int by) const;
     /// row_prefix(i, j, tx, out) of a valid table, through decoded().
+    /// The edge part of a row prefix, left(y + 1) - left(y) + left_slope, of the block row
+    /// last evaluated: every column of that row in that block shares it.
+    struct RowEdge {
+        int bx = -1, by = -1, y = -1;
+        std::uint64_t left[4] = {0, 0, 0, 0};
+    };
     template <int C>
-    void row_prefix_decoded(DecodedBlocks& cache, int i, int j, int tx, std::int64_t* out) const;
+    void row_prefix_decoded(DecodedBlocks& cache, RowEdge* row, int i, int j, int tx,
+                            std::int64_t* out) const;
     /// F(X0 + x, Y0 + y + 1) - F(X0 + x, Y0 + y) of block b (y + 1 <= 16): the corner and
-    /// top-edge terms cancel, so four fields are read instead of prefix()'s six.
+    /// top-edge terms cancel, leaving the row's edge part `left` (left_step, kept by the
+    /// caller across the columns of a row) and two local fields, not prefix()'s six fields.
     template <int C>
-    void column_step(const Block& b, int x, int y, std::uint64_t* out) const;
+    void column_step(const Block& b, int x, int y, const std::uint64_t* left,
+                     std::uint64_t* out) const;
+    /// column_step's edge part for row y of block b (the same for every x).
+    template <int C>
+    void left_step(const Block& b, int y, std::uint64_t* out) const;
 
     /// The public queries with the channel count C (1..4) a compile-time constant, so that
     /// every per-channel loop of the decode unrolls (they are most of a query's work).
