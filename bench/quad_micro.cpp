@@ -27,7 +27,8 @@
 //            every k-th quad so that about --quads are timed.
 //
 // Usage: areal_quad_micro [--quads N] [--reps R] [--class mag|min|horizon|plane|sphere]
-//                         [--delta D] [--file F.areal]
+//                         [--delta D] [--file F.areal] [--cover-only]
+// --cover-only times the article's cover alone (QuadOptions::cover_only) instead of the default.
 // --file times a packed texture (any payload, e.g. areal-pack's default RBLK) instead of the
 // in-memory RSAT noise; the classes keep their sizes in units of a 1024^2 texture's texels.
 #include <areal/areal.hpp>
@@ -70,6 +71,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// --cover-only: the article's cover alone (QuadOptions::cover_only) for the current engine.
+bool g_cover_only = false;
+
 struct CurrentTexture {
     std::shared_ptr<const areal::Texture> texture;
 };
@@ -94,6 +98,7 @@ bool current_quad(const void* texture, const double* corners, double delta, doub
     if (delta > 0) {
         areal::QuadOptions o;
         o.delta = delta;
+        o.cover_only = g_cover_only;
         s = t->texture->integrate_quad(c, o, &r);
     } else {
         s = t->texture->integrate_quad_exact(c, areal::SampleOptions{}, &r);
@@ -289,10 +294,12 @@ int main(int argc, char** argv) {
         else if (a == "--class" && i + 1 < argc) classes = {argv[++i]};
         else if (a == "--delta" && i + 1 < argc) only_delta = std::atof(argv[++i]);
         else if (a == "--file" && i + 1 < argc) file = argv[++i];
+        else if (a == "--cover-only") g_cover_only = true;
         else {
             std::fprintf(stderr,
                          "usage: areal_quad_micro [--quads N] [--reps R] "
-                         "[--class mag|min|horizon|plane|sphere] [--delta D] [--file F.areal]\n");
+                         "[--class mag|min|horizon|plane|sphere] [--delta D] [--file F.areal] "
+                         "[--cover-only]\n");
             return 2;
         }
     }
