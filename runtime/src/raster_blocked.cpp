@@ -187,30 +187,6 @@ const RasterBlocked::Block* RasterBlocked::decoded(DecodedBlocks& cache, int bx,
 }
 
 template <int C>
-void RasterBlocked::prefix(const Block& b, int x, int y, std::uint64_t* out) const {
-    const std::uint64_t ux = std::uint64_t(x), uy = std::uint64_t(y), xy = ux * uy;
-    const std::uint64_t tx = ux * (ux - 1) / 2 * uy, ty = uy * (uy - 1) / 2 * ux;
-    const std::uint64_t edges = std::uint64_t(fmt::RBLK_EDGE_ENTRIES) * b.edge_stride;
-    for (int c = 0; c < C; ++c) {
-        const std::uint64_t plane = xy * b.bias[c] + tx * b.slope_x[c] + ty * b.slope_y[c];
-        std::uint64_t f =
-            b.corner[c] + ux * b.top_slope[c] + uy * b.left_slope[c] + (plane << b.shift[c]);
-        if (x > 0)  // top(x), entry x - 1
-            f += field(b.bits, std::uint64_t(x - 1) * b.edge_stride + b.edge_offset[c],
-                       b.edge_bits[c]);
-        if (y > 0)  // left(y), entry 16 + y - 1
-            f += field(b.bits, std::uint64_t(SIDE + y - 1) * b.edge_stride + b.edge_offset[c],
-                       b.edge_bits[c]);
-        if (xy > 0) {  // local(x, y), entry (y - 1) * 16 + x - 1
-            const std::uint64_t entry = std::uint64_t(y - 1) * SIDE + std::uint64_t(x - 1);
-            f += field(b.bits, edges + entry * b.local_stride + b.local_offset[c], b.local_bits[c])
-                 << b.shift[c];
-        }
-        out[c] = f;
-    }
-}
-
-template <int C>
 void RasterBlocked::top_part(const Block& b, int x, std::uint64_t* out) const {
     const std::uint64_t ux = std::uint64_t(x);
     for (int c = 0; c < C; ++c) {
@@ -246,6 +222,15 @@ void RasterBlocked::inner(const Block& b, int x, int y, std::uint64_t* out) cons
             f += field(b.bits, edges + entry * b.local_stride + b.local_offset[c], b.local_bits[c]);
         out[c] = f;
     }
+}
+
+template <int C>
+void RasterBlocked::prefix(const Block& b, int x, int y, std::uint64_t* out) const {
+    std::uint64_t top[4], left[4];
+    top_part<C>(b, x, top);
+    left_part<C>(b, y, left);
+    inner<C>(b, x, y, out);
+    for (int c = 0; c < C; ++c) out[c] = top[c] + left[c] + (out[c] << b.shift[c]);
 }
 
 template <int C>
@@ -456,19 +441,8 @@ void RasterBlocked::row_prefix(int i, int j, std::int64_t* out) const {
 void RasterBlocked::row_prefix(int i, int j, int tx, std::int64_t* out) const {
     for (int c = 0; c < m_channels; ++c) out[c] = 0;
     if (!valid()) return;
-    with_channels([&](auto C) { row_prefix_c<C>(i, j, tx, out); });
-}
-
-template <int C>
-void RasterBlocked::row_prefix_c(int i, int j, int tx, std::int64_t* out) const {
-    i = std::clamp(i, 0, m_width);
-    j = std::clamp(j, 0, m_height - 1);
-    // Both points in the block of texel (tx, j), tx = i or i - 1 (i - 1 on the right edge):
-    // the same block, so the difference is left(y + 1) - left(y) + local terms, no corner.
-    tx = std::clamp(tx, std::max(i - 1, 0), std::min(i, m_width - 1));
-    std::uint64_t lo[4], hi[4];
-    if (!lattice<C>(i, j, tx, j, lo) || !lattice<C>(i, j + 1, tx, j, hi)) return;
-    for (int c = 0; c < C; ++c) out[c] = std::int64_t(hi[c] - lo[c]);
+    RowEdge row;
+    with_channels([&](auto C) { row_prefix_decoded<C>(decoded_blocks(), &row, i, j, tx, out); });
 }
 
 template <int C>
@@ -607,7 +581,9 @@ void RasterBlocked::vertical_edge(int ref, double x, double y0, double y1, doubl
     // The edge's line integral of G (the row's integral from the reference column) is the
     // integral of the rectangle [ref, x] x [y0, y1], signed by the edge's direction: whole
     // texels from ref, then the partial texel x lies in. (The walk below gives the same sum
-    // piece by piece: G(x) there is exactly this rectangle's row integral.)
+    // piece by piece: G(x) there is exactly this rectangle's row integral.) The u axis is built
+    // here rather than by axis_u(ref / W, ...): ref is a texel line, which ref / W would only
+    // approximate for a width that is not a power of two.
     const int i = std::min(int(std::floor(x)), m_width);
     const double frac = i < m_width ? x - double(i) : 0.0;
     RasterAxis u;
@@ -693,11 +669,12 @@ Rgba RasterBlocked::integrate_polygon_c(const Vec2* v, int n) const {
         // crossing (as raster_green.cpp): a few ulps of the edge's extent, which only order
         // the crossings and place the pieces' ends (pieces are integrated exactly wherever
         // those ends lie on the edge).
+        // r = 0 stands for an axis the edge does not move along (dx = 0; dy != 0 here).
         const double rx = dx != 0.0 ? 1.0 / dx : 0.0, ry = 1.0 / dy;
-        auto param = [](double line, double p0, double d, double r) {
-            return d != 0.0 ? (line - p0) * r : 2.0;
+        auto param = [](double line, double p0, double r) {
+            return r != 0.0 ? (line - p0) * r : 2.0;
         };
-        double tx = param(line_x, xa, dx, rx), ty = param(line_y, ya, dy, ry);
+        double tx = param(line_x, xa, rx), ty = param(line_y, ya, ry);
         double t0 = 0.0, x0 = xa, y0 = ya;
         while (t0 < 1.0) {
             const double t1 = std::min({tx, ty, 1.0});
@@ -726,8 +703,8 @@ Rgba RasterBlocked::integrate_polygon_c(const Vec2* v, int n) const {
                     acc[c] += (g + frac * q) * (y1 - y0);
                 }
             }
-            if (tx <= t1) tx = param(line_x += step_x, xa, dx, rx);
-            if (ty <= t1) ty = param(line_y += step_y, ya, dy, ry);
+            if (tx <= t1) tx = param(line_x += step_x, xa, rx);
+            if (ty <= t1) ty = param(line_y += step_y, ya, ry);
             t0 = t1;
             x0 = x1;
             y0 = y1;

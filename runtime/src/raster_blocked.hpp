@@ -184,8 +184,6 @@ class RasterBlocked {
     template <int C>
     Rgba integrate_axes_c(const RasterAxis& u, const RasterAxis& v) const;
     template <int C>
-    void row_prefix_c(int i, int j, int tx, std::int64_t* out) const;
-    template <int C>
     Rgba integrate_polygon_c(const Vec2* v, int n) const;
     /// integrate_polygon's shortcut for a vertical edge at x (texel units) from y0 to y1
     /// (unit coordinates) of more than VERTICAL_ROWS rows: one rectangle query, added to acc
